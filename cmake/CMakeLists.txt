@@ -1,0 +1,100 @@
+# Build of LAMMPS with the DLSM package.
+#
+# Targets (all written to the top of the build directory):
+#   lmp            LAMMPS with MPI, PLUGIN and the DLSM styles built in
+#   dlsmplugin.so  the same styles as a plugin for any LAMMPS of the same version built with PLUGIN
+#   lmp_plain      (LAMMPS's own target lmp) the same LAMMPS without the DLSM styles (host for the plugin test and for the
+#                  peer benchmarks: it has the MOLECULE, PERI and BPM packages)
+#
+# Required variables:
+#   LAMMPS_SOURCE_DIR  top of a LAMMPS source tree (the one with src/ and cmake/); cmake/setup.sh
+#                      fetches and unpacks the pinned release when none is given
+#   DLSM_SOURCE_DIR    the package sources (src/DLSM of this repository)
+#
+# The styles are built in without patching the LAMMPS tree: LAMMPS is added as a sub-project
+# (giving liblammps_plain.a and lmp_plain), and lmp recompiles only the three LAMMPS files that
+# include the generated style headers (force.cpp, modify.cpp, lammps.cpp) against style headers
+# that also list the DLSM styles. Their objects take precedence over the archive members.
+
+cmake_minimum_required(VERSION 3.16)
+project(dlsm CXX C)
+
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "Top of the LAMMPS source tree")
+set(DLSM_SOURCE_DIR "${CMAKE_CURRENT_LIST_DIR}/../src/DLSM" CACHE PATH "The DLSM package sources")
+set(DLSM_TESTS_DIR "${CMAKE_CURRENT_LIST_DIR}/../tests/unit" CACHE PATH "Unit tests of the package")
+foreach(_var LAMMPS_SOURCE_DIR DLSM_SOURCE_DIR)
+  if(NOT IS_DIRECTORY "${${_var}}")
+    message(FATAL_ERROR "${_var} must name a directory (got '${${_var}}')")
+  endif()
+endforeach()
+if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/cmake/CMakeLists.txt")
+  message(FATAL_ERROR "LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR} is not a LAMMPS source tree")
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(MPI REQUIRED COMPONENTS CXX)
+
+# LAMMPS configuration: MPI, plugins, and the peer packages for the benchmarks
+set(BUILD_MPI ON CACHE BOOL "" FORCE)
+set(BUILD_OMP OFF CACHE BOOL "")
+set(PKG_PLUGIN ON CACHE BOOL "" FORCE)
+set(PKG_MOLECULE ON CACHE BOOL "")
+set(PKG_PERI ON CACHE BOOL "")
+set(PKG_BPM ON CACHE BOOL "")
+set(LAMMPS_MACHINE plain CACHE STRING "" FORCE)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+add_subdirectory(${LAMMPS_SOURCE_DIR}/cmake lammps)
+
+set(_lmp_defs $<TARGET_PROPERTY:lammps,COMPILE_DEFINITIONS>)
+set(_lmp_incs $<TARGET_PROPERTY:lammps,INCLUDE_DIRECTORIES>)
+set(LAMMPS_SRC ${LAMMPS_SOURCE_DIR}/src)
+set(LAMMPS_STYLES ${CMAKE_BINARY_DIR}/lammps/styles)
+
+file(GLOB DLSM_SOURCES CONFIGURE_DEPENDS ${DLSM_SOURCE_DIR}/[^.]*.cpp)
+list(FILTER DLSM_SOURCES EXCLUDE REGEX "dlsmplugin\\.cpp$")
+
+# style headers = LAMMPS's plus the DLSM styles
+set(DLSM_STYLES ${CMAKE_BINARY_DIR}/dlsm_styles)
+RegisterStyles(${DLSM_SOURCE_DIR})
+GenerateStyleHeaders(${DLSM_STYLES})
+file(READ ${LAMMPS_STYLES}/lmpinstalledpkgs.h _pkgs)
+string(REPLACE "  NULL\n" "  \"DLSM\",\n  NULL\n" _pkgs "${_pkgs}")
+file(WRITE ${DLSM_STYLES}/lmpinstalledpkgs.h.tmp "${_pkgs}")
+execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different ${DLSM_STYLES}/lmpinstalledpkgs.h.tmp
+  ${DLSM_STYLES}/lmpinstalledpkgs.h)
+
+# the package as an object library, shared by lmp and the plugin
+add_library(dlsm_objects OBJECT ${DLSM_SOURCES})
+set_target_properties(dlsm_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(dlsm_objects PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC})
+target_compile_definitions(dlsm_objects PRIVATE ${_lmp_defs})
+target_link_libraries(dlsm_objects PRIVATE Eigen3::Eigen MPI::MPI_CXX)
+target_compile_definitions(dlsm_objects PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+target_compile_features(dlsm_objects PRIVATE cxx_std_17)
+add_dependencies(dlsm_objects lammps)
+
+add_executable(lmp_dlsm ${LAMMPS_SRC}/main.cpp ${LAMMPS_SRC}/force.cpp ${LAMMPS_SRC}/modify.cpp
+  ${LAMMPS_SRC}/lammps.cpp $<TARGET_OBJECTS:dlsm_objects>)
+target_include_directories(lmp_dlsm BEFORE PRIVATE ${DLSM_STYLES} ${DLSM_SOURCE_DIR})
+target_include_directories(lmp_dlsm PRIVATE ${_lmp_incs})
+target_compile_definitions(lmp_dlsm PRIVATE ${_lmp_defs})
+target_link_libraries(lmp_dlsm PRIVATE lammps)
+set_target_properties(lmp_dlsm PROPERTIES OUTPUT_NAME lmp ENABLE_EXPORTS TRUE)
+
+add_library(dlsmplugin MODULE ${DLSM_SOURCE_DIR}/dlsmplugin.cpp $<TARGET_OBJECTS:dlsm_objects>)
+target_include_directories(dlsmplugin PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC} ${LAMMPS_STYLES})
+target_compile_definitions(dlsmplugin PRIVATE ${_lmp_defs})
+target_link_libraries(dlsmplugin PRIVATE MPI::MPI_CXX)
+set_target_properties(dlsmplugin PROPERTIES PREFIX "" SUFFIX ".so")
+add_dependencies(dlsmplugin lammps)
+
+# unit tests of the pure physics functions (no LAMMPS)
+if(EXISTS ${DLSM_TESTS_DIR}/test_dlsm_physics.cpp)
+  add_executable(test_dlsm_physics ${DLSM_TESTS_DIR}/test_dlsm_physics.cpp)
+  target_include_directories(test_dlsm_physics PRIVATE ${DLSM_SOURCE_DIR})
+  find_package(GTest REQUIRED)
+  target_link_libraries(test_dlsm_physics PRIVATE Eigen3::Eigen GTest::gtest_main)
+  target_compile_features(test_dlsm_physics PRIVATE cxx_std_17)
+endif()

@@ -1,0 +1,229 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DLSM package for LAMMPS: the distinct lattice spring model
+   (Zhao et al. 2011; Zhao, Int. J. Rock Mech. Min. Sci. crack propagation paper).
+   This software is distributed under the GNU General Public License.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   The physics of the model as small pure functions, without LAMMPS:
+   spring stiffnesses from E and nu, spring deformations, the
+   least-squares particle strain, failure and contact laws, and the
+   stable time step. Units: E in pressure units, lengths in distance
+   units, alpha in 1/distance, k in force/distance.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_DLSM_PHYSICS_H
+#define LMP_DLSM_PHYSICS_H
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <limits>
+
+namespace DLSM {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+// the continuum a lattice represents
+enum Model { SOLID3D = 0, PLANE_STRESS = 1, PLANE_STRAIN = 2 };
+
+// "never breaks": an ultimate deformation no spring reaches
+static constexpr double UNBREAKABLE = std::numeric_limits<double>::infinity();
+
+struct Springs {
+  double kn;    // normal spring stiffness (force/distance)
+  double ks;    // shear spring stiffness (force/distance), negative for nu > 1/4 (3D)
+};
+
+/* spring stiffnesses from Young's modulus E, Poisson's ratio nu and the
+   geometry coefficient alpha = sum(l0^2) / V over the bonds of one particle
+   (each bond counted once), by Cauchy-Born averaging over an isotropic lattice:
+   3D (paper Eqs. 5-6):  kn = 3E / (alpha (1-2nu)),  ks = 3E (1-4nu) / (alpha (1+nu)(1-2nu))
+   plane stress:         kn = 2E / (alpha (1-nu)),   ks = 2E (1-3nu) / (alpha (1-nu^2))
+   plane strain:         kn = 2E / (alpha (1+nu)(1-2nu)), ks = 2E (1-4nu) / (alpha (1+nu)(1-2nu))
+   in 2D alpha = sum(l0^2) / (area per particle * thickness)                  */
+
+inline Springs springs_from_elastic(double E, double nu, double alpha, Model model)
+{
+  switch (model) {
+    case PLANE_STRESS:
+      return {2.0 * E / (alpha * (1.0 - nu)), 2.0 * E * (1.0 - 3.0 * nu) / (alpha * (1.0 - nu * nu))};
+    case PLANE_STRAIN:
+      return {2.0 * E / (alpha * (1.0 + nu) * (1.0 - 2.0 * nu)),
+              2.0 * E * (1.0 - 4.0 * nu) / (alpha * (1.0 + nu) * (1.0 - 2.0 * nu))};
+    case SOLID3D:
+    default:
+      return {3.0 * E / (alpha * (1.0 - 2.0 * nu)),
+              3.0 * E * (1.0 - 4.0 * nu) / (alpha * (1.0 + nu) * (1.0 - 2.0 * nu))};
+  }
+}
+
+/* Lame constants (lambda, mu) of the continuum the springs represent:
+   the inverse of springs_from_elastic(). 3D: lambda = alpha (kn - ks) / 15,
+   mu = alpha (2kn + 3ks) / 30; 2D (per unit thickness, in-plane):
+   lambda = alpha (kn - ks) / 8, mu = alpha (kn + ks) / 8. For plane stress
+   these are the in-plane (2D) constants, lambda_2D = 2 lambda mu / (lambda + 2mu). */
+
+struct Lame {
+  double lambda, mu;
+};
+
+inline Lame lame_from_springs(const Springs &k, double alpha, Model model)
+{
+  if (model == SOLID3D) return {alpha * (k.kn - k.ks) / 15.0, alpha * (2.0 * k.kn + 3.0 * k.ks) / 30.0};
+  return {alpha * (k.kn - k.ks) / 8.0, alpha * (k.kn + k.ks) / 8.0};
+}
+
+// Lame constants of an isotropic solid with modulus E and Poisson's ratio nu,
+// in-plane (2D) ones for plane stress
+
+inline Lame lame_from_elastic(double E, double nu, Model model)
+{
+  const double mu = E / (2.0 * (1.0 + nu));
+  if (model == PLANE_STRESS) return {E * nu / (1.0 - nu * nu), mu};
+  return {E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)), mu};
+}
+
+// P-wave speed sqrt((lambda + 2 mu) / rho) of the continuum (distance/time)
+
+inline double pwave_speed(const Lame &l, double rho)
+{
+  return std::sqrt((l.lambda + 2.0 * l.mu) / rho);
+}
+
+/* normal spring deformation (paper Eq. 1) from the current bond length r
+   and the reference length l0: positive in tension (distance)            */
+
+inline double normal_deformation(double r, double l0)
+{
+  return r - l0;
+}
+
+/* shear spring deformation vector (distance): the bond strain
+   eps_b = (eps_i + eps_j) / 2 applied to the unit bond vector n, minus its
+   normal part, times the reference length l0 (the paper's Eq. 3 is a strain;
+   times l0 it is a length and the elastic constants are size-independent)   */
+
+inline Vec3 shear_deformation(const Mat3 &eps_b, const Vec3 &n, double l0)
+{
+  const Vec3 t = eps_b * n;
+  return l0 * (t - n.dot(t) * n);
+}
+
+/* least-squares particle strain: accumulate A = sum dX (x) dX and
+   B = sum du (x) dX over the intact bonds (dX reference bond vector,
+   du = current minus reference bond vector), then G = B A^-1 and
+   eps = sym(G). The symmetric part makes a small rigid rotation strain-free. */
+
+struct StrainFit {
+  Mat3 A = Mat3::Zero();
+  Mat3 B = Mat3::Zero();
+  int nbond = 0;
+
+  void add(const Vec3 &dX, const Vec3 &du)
+  {
+    A.noalias() += dX * dX.transpose();
+    B.noalias() += du * dX.transpose();
+    ++nbond;
+  }
+};
+
+// relative size of the smallest pivot below which a fit counts as singular
+static constexpr double SINGULAR_TOL = 1.0e-8;
+
+/* solve the fit; dim = 2 or 3. Returns false (and eps = 0) when the intact
+   bonds do not span the space (fewer than 3 non-coplanar bonds in 3D,
+   2 non-collinear in 2D): such a particle has no strain and gives no shear force */
+
+inline bool solve_strain(const StrainFit &fit, int dim, Mat3 &eps)
+{
+  eps.setZero();
+  if (fit.nbond < dim) return false;
+  if (dim == 2) {
+    const Eigen::Matrix2d A2 = fit.A.topLeftCorner<2, 2>();
+    const double det = A2.determinant();
+    const double scale = A2.trace();
+    if (!(det > SINGULAR_TOL * scale * scale)) return false;
+    const Eigen::Matrix2d G = fit.B.topLeftCorner<2, 2>() * A2.inverse();
+    eps.topLeftCorner<2, 2>() = 0.5 * (G + G.transpose());
+    return true;
+  }
+  const double det = fit.A.determinant();
+  const double scale = fit.A.trace();
+  if (!(det > SINGULAR_TOL * scale * scale * scale)) return false;
+  const Mat3 G = fit.B * fit.A.inverse();
+  eps = 0.5 * (G + G.transpose());
+  return true;
+}
+
+// symmetric strain tensor <-> Voigt-ordered six components (xx yy zz xy xz yz)
+
+inline void strain_to_voigt(const Mat3 &e, double *v)
+{
+  v[0] = e(0, 0);
+  v[1] = e(1, 1);
+  v[2] = e(2, 2);
+  v[3] = e(0, 1);
+  v[4] = e(0, 2);
+  v[5] = e(1, 2);
+}
+
+inline Mat3 voigt_to_strain(const double *v)
+{
+  Mat3 e;
+  e << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+  return e;
+}
+
+/* failure law: a bond breaks when its normal deformation exceeds Un
+   (the paper's default) or, with the shear criterion on, when the
+   magnitude of its shear deformation exceeds Us                          */
+
+enum Failure { FAIL_NORMAL = 0, FAIL_NORMAL_SHEAR = 1 };
+
+inline bool bond_fails(double un, double us_mag, double Un, double Us, Failure mode)
+{
+  if (un > Un) return true;
+  return mode == FAIL_NORMAL_SHEAR && us_mag > Us;
+}
+
+/* contact law of a broken pair: compression-only normal spring of the
+   same stiffness, no strength; returns the (non-positive) normal deformation
+   that carries force                                                     */
+
+inline double contact_deformation(double un)
+{
+  return un < 0.0 ? un : 0.0;
+}
+
+// spring energies (energy units)
+
+inline double spring_energy(double k, double d2)
+{
+  return 0.5 * k * d2;
+}
+
+/* local non-viscous damping (paper Eq. 12): the force added to a force
+   component f with velocity component v, -chi |f| sgn(v), sgn(0) = 0     */
+
+inline double damping_force(double f, double v, double chi)
+{
+  const double sgn = (v > 0.0) - (v < 0.0);
+  return -chi * std::fabs(f) * sgn;
+}
+
+/* stable time step of a particle of mass m whose springs have stiffnesses
+   kn and ks (nbond of them): the Gershgorin bound on the highest lattice
+   frequency, omega_max^2 <= 2 sum_j max(kn, |ks|) / m, so
+   dt_crit = 2 / omega_max >= sqrt(2 m / sum_j max(kn, |ks|))            */
+
+inline double critical_timestep(double m, double kn, double ks, double nbond)
+{
+  const double ksum = nbond * std::fmax(kn, std::fabs(ks));
+  return std::sqrt(2.0 * m / ksum);
+}
+
+}    // namespace DLSM
+
+#endif

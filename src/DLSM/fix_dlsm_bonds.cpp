@@ -1,0 +1,217 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+   DLSM package: see the package README for authors.
+------------------------------------------------------------------------- */
+
+#include "fix_dlsm_bonds.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "memory.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), created(0), maxpartner(1), npartner(nullptr), partner(nullptr),
+    ref(nullptr), state(nullptr), ncut(0), nmax(0)
+{
+  if (narg != 3) error->all(FLERR, "Illegal fix {} command: takes no arguments", style);
+
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  stores_ids = 1;
+  maxexchange_dynamic = 1;
+  maxexchange = 1 + VALUES_PER_BOND * maxpartner;
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nmax; i++) npartner[i] = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixDLSMBonds::~FixDLSMBonds()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(npartner);
+  memory->destroy(partner);
+  memory->destroy(ref);
+  memory->destroy(state);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDLSMBonds::setmask()
+{
+  return 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDLSMBonds::set_maxpartner(int n)
+{
+  if (created) error->all(FLERR, "Fix {} cannot change its capacity once bonds exist", style);
+  maxpartner = MAX(n, 1);
+  maxexchange = 1 + VALUES_PER_BOND * maxpartner;
+  memory->destroy(partner);
+  memory->destroy(ref);
+  memory->destroy(state);
+  int nmax_keep = nmax;
+  nmax = 0;
+  memory->grow(npartner, nmax_keep, "dlsm/bonds:npartner");
+  grow_arrays(nmax_keep);
+  for (int i = 0; i < nmax; i++) npartner[i] = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDLSMBonds::find_partner(int i, tagint tag) const
+{
+  for (int m = 0; m < npartner[i]; m++)
+    if (partner[i][m] == tag) return m;
+  return -1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixDLSMBonds::memory_usage()
+{
+  double bytes = (double) nmax * sizeof(int);
+  bytes += (double) nmax * maxpartner * (sizeof(tagint) + 3 * sizeof(double) + sizeof(int));
+  return bytes;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDLSMBonds::grow_arrays(int n)
+{
+  memory->grow(npartner, n, "dlsm/bonds:npartner");
+  memory->grow(partner, n, maxpartner, "dlsm/bonds:partner");
+  memory->grow(ref, n, 3 * maxpartner, "dlsm/bonds:ref");
+  memory->grow(state, n, maxpartner, "dlsm/bonds:state");
+  nmax = n;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDLSMBonds::copy_arrays(int i, int j, int /*delflag*/)
+{
+  npartner[j] = npartner[i];
+  for (int m = 0; m < npartner[i]; m++) {
+    partner[j][m] = partner[i][m];
+    ref[j][3 * m] = ref[i][3 * m];
+    ref[j][3 * m + 1] = ref[i][3 * m + 1];
+    ref[j][3 * m + 2] = ref[i][3 * m + 2];
+    state[j][m] = state[i][m];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   atoms created after the bonds were made start with none
+------------------------------------------------------------------------- */
+
+void FixDLSMBonds::set_arrays(int i)
+{
+  npartner[i] = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDLSMBonds::pack_exchange(int i, double *buf)
+{
+  int m = 0;
+  buf[m++] = npartner[i];
+  for (int n = 0; n < npartner[i]; n++) {
+    buf[m++] = ubuf(partner[i][n]).d;
+    buf[m++] = ref[i][3 * n];
+    buf[m++] = ref[i][3 * n + 1];
+    buf[m++] = ref[i][3 * n + 2];
+    buf[m++] = state[i][n];
+  }
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDLSMBonds::unpack_exchange(int nlocal, double *buf)
+{
+  int m = 0;
+  npartner[nlocal] = static_cast<int>(buf[m++]);
+  for (int n = 0; n < npartner[nlocal]; n++) {
+    partner[nlocal][n] = (tagint) ubuf(buf[m++]).i;
+    ref[nlocal][3 * n] = buf[m++];
+    ref[nlocal][3 * n + 1] = buf[m++];
+    ref[nlocal][3 * n + 2] = buf[m++];
+    state[nlocal][n] = static_cast<int>(buf[m++]);
+  }
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDLSMBonds::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    double list[2] = {(double) created, (double) maxpartner};
+    int size = 2 * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 2, fp);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDLSMBonds::restart(char *buf)
+{
+  auto list = (double *) buf;
+  created = 0;
+  set_maxpartner(static_cast<int>(list[1]));
+  created = static_cast<int>(list[0]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDLSMBonds::pack_restart(int i, double *buf)
+{
+  // buf[0] = the size of this block, so other fixes can skip it; then the exchange layout
+  const int m = 1 + pack_exchange(i, buf + 1);
+  buf[0] = m;
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDLSMBonds::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  double *buf = &extra[nlocal][m];
+  unpack_exchange(nlocal, buf);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDLSMBonds::size_restart(int i)
+{
+  return 2 + VALUES_PER_BOND * npartner[i];
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDLSMBonds::maxsize_restart()
+{
+  return 2 + VALUES_PER_BOND * maxpartner;
+}

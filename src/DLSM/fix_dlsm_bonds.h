@@ -1,0 +1,74 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+   DLSM package: see the package README for authors.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(DLSM/BONDS,FixDLSMBonds);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_DLSM_BONDS_H
+#define LMP_FIX_DLSM_BONDS_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+/* ----------------------------------------------------------------------
+   Persistent bond store of pair_style dlsm (internal fix, created by the
+   pair style). Per owned atom: the number of partners, their tags, the
+   reference bond vector (partner minus atom, at bond creation) and the
+   state (intact or broken). Each bond is stored at both ends. The data
+   migrate with the atoms and go to restart files.
+------------------------------------------------------------------------- */
+
+class FixDLSMBonds : public Fix {
+ public:
+  enum { INTACT = 0, BROKEN = 1 };
+  static constexpr int VALUES_PER_BOND = 5;    // tag, reference vector (3), state
+
+  FixDLSMBonds(class LAMMPS *, int, char **);
+  ~FixDLSMBonds() override;
+  int setmask() override;
+
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+  // set the per-atom capacity (all ranks, collective); only while no bonds exist
+  void set_maxpartner(int);
+  // bond store state
+  int created;       // 1 once the bonds of this simulation have been made
+  int maxpartner;    // capacity of the per-atom partner lists
+  int *npartner;     // # of partners of each owned atom
+  tagint **partner;  // partner tags
+  double **ref;      // reference bond vectors, 3 per partner (distance)
+  int **state;       // INTACT or BROKEN
+  bigint ncut;       // # of bonds created broken (reported once, not restarted)
+
+  // index of tag in the partner list of local atom i, -1 if absent
+  int find_partner(int i, tagint tag) const;
+
+ private:
+  int nmax;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,836 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+   DLSM package: see the package README for authors.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   pair_style dlsm: the distinct lattice spring model. Every pair of
+   particles closer than rbond when the first run starts is linked by a
+   normal spring and a multi-body shear spring; bonds are persistent
+   (fix DLSM/BONDS) and break irreversibly. Each step has two passes:
+   the least-squares particle strain (only with shear springs), then the
+   spring forces.
+------------------------------------------------------------------------- */
+
+#include "pair_dlsm.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "dlsm_physics.h"
+#include "error.h"
+#include "fix_dlsm_bonds.h"
+#include "force.h"
+#include "lattice.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "potential_file_reader.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+static constexpr int NSTRAIN = 6;    // strain components per atom
+static const char FIX_ID[] = "DLSM_BONDS";
+static constexpr double BIG = 1.0e300;
+
+/* ---------------------------------------------------------------------- */
+
+PairDLSM::PairDLSM(LAMMPS *lmp) :
+    Pair(lmp), rbond(0.0), shearflag(1), failure(DLSM::FAIL_NORMAL), model(DLSM::SOLID3D),
+    thick(1.0), vuser(0.0), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
+    Unstrain(nullptr), kn(nullptr), ks(nullptr), alpha(0.0), vpart(0.0), dsize(0.0),
+    shear_active(0), break_active(0), nsingular(0), fix(nullptr), list(nullptr), nmax(0),
+    strain(nullptr), jlocal(nullptr), maxpartner_cache(0), cache_ncalls(-1), strain_step(-1),
+    first_setup(1)
+{
+  single_enable = 0;
+  restartinfo = 1;
+  manybody_flag = 1;
+  no_virial_fdotr_compute = 1;    // forces on owned atoms only: tally explicitly
+  one_coeff = 0;
+  comm_forward = NSTRAIN;
+
+  // extra quantities for compute pair: intact bonds, broken bonds, singular strain fits
+  nextra = 3;
+  pvector = new double[nextra];
+  for (int i = 0; i < nextra; i++) pvector[i] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairDLSM::~PairDLSM()
+{
+  delete[] pvector;
+  memory->destroy(strain);
+  memory->destroy(jlocal);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(E);
+    memory->destroy(nu);
+    memory->destroy(Un);
+    memory->destroy(Us);
+    memory->destroy(Unstrain);
+    memory->destroy(kn);
+    memory->destroy(ks);
+  }
+  if (fix && modify->get_fix_by_id(FIX_ID)) modify->delete_fix(FIX_ID);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDLSM::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  for (int i = 1; i < n; i++)
+    for (int j = i; j < n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(E, n, n, "pair:E");
+  memory->create(nu, n, n, "pair:nu");
+  memory->create(Un, n, n, "pair:Un");
+  memory->create(Us, n, n, "pair:Us");
+  memory->create(Unstrain, n, n, "pair:Unstrain");
+  memory->create(kn, n, n, "pair:kn");
+  memory->create(ks, n, n, "pair:ks");
+}
+
+/* ----------------------------------------------------------------------
+   pair_style dlsm rbond keyword value ...
+------------------------------------------------------------------------- */
+
+void PairDLSM::settings(int narg, char **arg)
+{
+  if (narg < 1) utils::missing_cmd_args(FLERR, "pair_style dlsm", error);
+  rbond = utils::numeric(FLERR, arg[0], false, lmp);
+  if (rbond <= 0.0) error->all(FLERR, "Pair style dlsm: rbond must be > 0, got {}", arg[0]);
+
+  const int dim = domain->dimension;
+  shearflag = 1;
+  failure = DLSM::FAIL_NORMAL;
+  model = (dim == 2) ? DLSM::PLANE_STRESS : DLSM::SOLID3D;
+  thick = 1.0;
+  vuser = 0.0;
+
+  int iarg = 1;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style dlsm " + key, error);
+    const std::string val = arg[iarg + 1];
+    if (key == "shear") {
+      shearflag = utils::logical(FLERR, val, false, lmp);
+    } else if (key == "failure") {
+      if (val == "normal")
+        failure = DLSM::FAIL_NORMAL;
+      else if (val == "normal/shear")
+        failure = DLSM::FAIL_NORMAL_SHEAR;
+      else
+        error->all(FLERR, "Pair style dlsm: unknown failure value {} (allowed: normal, normal/shear)",
+                   val);
+    } else if (key == "plane") {
+      if (dim != 2) error->all(FLERR, "Pair style dlsm: keyword plane requires dimension 2");
+      if (val == "stress")
+        model = DLSM::PLANE_STRESS;
+      else if (val == "strain")
+        model = DLSM::PLANE_STRAIN;
+      else
+        error->all(FLERR, "Pair style dlsm: unknown plane value {} (allowed: stress, strain)", val);
+    } else if (key == "thickness") {
+      if (dim != 2) error->all(FLERR, "Pair style dlsm: keyword thickness requires dimension 2");
+      thick = utils::numeric(FLERR, val, false, lmp);
+      if (thick <= 0.0) error->all(FLERR, "Pair style dlsm: thickness must be > 0, got {}", val);
+    } else if (key == "volume") {
+      vuser = utils::numeric(FLERR, val, false, lmp);
+      if (vuser <= 0.0) error->all(FLERR, "Pair style dlsm: volume must be > 0, got {}", val);
+    } else {
+      error->all(FLERR,
+                 "Pair style dlsm: unknown keyword {} (allowed: shear, failure, plane, thickness, "
+                 "volume)",
+                 key);
+    }
+    iarg += 2;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J E nu Un [Us]
+   pair_coeff * * file.dlsm name1 ... nameN   (one material per atom type)
+   Un, Us: ultimate deformations (distance) or "none" (never breaks)
+------------------------------------------------------------------------- */
+
+static double parse_ultimate(const char *file, int line, const std::string &s, const char *what,
+                             LAMMPS *lmp)
+{
+  if (s == "none") return DLSM::UNBREAKABLE;
+  const double v = utils::numeric(file, line, s, false, lmp);
+  if (v <= 0.0)
+    lmp->error->all(file, line, "Pair coeff dlsm: {} must be > 0 or none, got {}", what, s);
+  return v;
+}
+
+void PairDLSM::coeff(int narg, char **arg)
+{
+  if (!allocated) allocate();
+  if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff dlsm", error);
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  const bool numeric = utils::is_double(arg[2]);
+  int count = 0;
+
+  if (numeric) {
+    if (narg < 5 || narg > 6)
+      error->all(FLERR, "Pair coeff dlsm: expected I J E nu Un [Us], got {} arguments", narg);
+    const double E_one = utils::numeric(FLERR, arg[2], false, lmp);
+    const double nu_one = utils::numeric(FLERR, arg[3], false, lmp);
+    const double Un_one = parse_ultimate(FLERR, arg[4], "Un", lmp);
+    double Us_one = DLSM::UNBREAKABLE;
+    if (narg == 6) {
+      if (failure != DLSM::FAIL_NORMAL_SHEAR)
+        error->all(FLERR, "Pair coeff dlsm: Us requires pair_style dlsm keyword failure normal/shear");
+      Us_one = parse_ultimate(FLERR, arg[5], "Us", lmp);
+    } else if (failure == DLSM::FAIL_NORMAL_SHEAR)
+      error->all(FLERR, "Pair coeff dlsm: failure normal/shear requires Us (I J E nu Un Us)");
+    if (E_one <= 0.0) error->all(FLERR, "Pair coeff dlsm: E must be > 0, got {}", arg[2]);
+    if (nu_one <= -1.0 || nu_one >= 0.5)
+      error->all(FLERR, "Pair coeff dlsm: nu must lie in (-1, 0.5), got {}", arg[3]);
+    for (int i = ilo; i <= ihi; i++)
+      for (int j = MAX(jlo, i); j <= jhi; j++) {
+        E[i][j] = E_one;
+        nu[i][j] = nu_one;
+        Un[i][j] = Un_one;
+        Us[i][j] = Us_one;
+        Unstrain[i][j] = 0.0;
+        setflag[i][j] = 1;
+        count++;
+      }
+  } else {
+    // potential file: pair_coeff * * file name1 ... nameN
+    if (ilo != 1 || ihi != atom->ntypes || jlo != 1 || jhi != atom->ntypes)
+      error->all(FLERR, "Pair coeff dlsm: a potential file requires pair_coeff * *");
+    if (narg != 3 + atom->ntypes)
+      error->all(FLERR, "Pair coeff dlsm: expected {} material names after the file, got {}",
+                 atom->ntypes, narg - 3);
+
+    // rank 0 reads the file; each type gets the material named for it:
+    // E, nu, density, Un, d0 (d0 > 0: Un is for particles of size d0 and scales with size)
+    static constexpr int NVAL = 5;
+    const int ntypes = atom->ntypes;
+    std::vector<double> mat((ntypes + 1) * NVAL, 0.0);
+    std::string missing;
+    if (comm->me == 0) {
+      PotentialFileReader reader(lmp, arg[2], "dlsm");
+      char *line;
+      std::vector<int> found(ntypes + 1, 0);
+      while ((line = reader.next_line(NVAL + 1))) {
+        ValueTokenizer values(line);
+        const std::string name = values.next_string();
+        double v[NVAL];
+        for (double &vk : v) vk = values.next_double();
+        for (int i = 1; i <= ntypes; i++)
+          if (name == arg[2 + i]) {
+            for (int k = 0; k < NVAL; k++) mat[i * NVAL + k] = v[k];
+            found[i] = 1;
+          }
+      }
+      for (int i = 1; i <= ntypes; i++)
+        if (!found[i]) missing += std::string(" ") + arg[2 + i];
+    }
+    int nmissing = missing.size();
+    MPI_Bcast(&nmissing, 1, MPI_INT, 0, world);
+    if (nmissing)
+      error->all(FLERR, "Pair coeff dlsm: material(s){} not found in potential file {}", missing,
+                 arg[2]);
+    MPI_Bcast(mat.data(), mat.size(), MPI_DOUBLE, 0, world);
+    if (failure == DLSM::FAIL_NORMAL_SHEAR)
+      error->all(FLERR, "Pair coeff dlsm: failure normal/shear needs Us: use numeric pair_coeff");
+
+    struct Material {
+      double E, nu, rho, Un, d0;
+    };
+    std::vector<Material> per_type(ntypes + 1);
+    for (int i = 1; i <= ntypes; i++) {
+      const double *v = &mat[i * NVAL];
+      per_type[i] = {v[0], v[1], v[2], v[3], v[4]};
+    }
+    // cross pairs: mean E and nu, the weaker strength
+    for (int i = 1; i <= atom->ntypes; i++)
+      for (int j = i; j <= atom->ntypes; j++) {
+        const Material &a = per_type[i], &b = per_type[j];
+        E[i][j] = 0.5 * (a.E + b.E);
+        nu[i][j] = 0.5 * (a.nu + b.nu);
+        Us[i][j] = DLSM::UNBREAKABLE;
+        const double sa = a.d0 > 0.0 ? a.Un / a.d0 : 0.0;
+        const double sb = b.d0 > 0.0 ? b.Un / b.d0 : 0.0;
+        if ((sa > 0.0) != (sb > 0.0))
+          error->all(FLERR, "Pair coeff dlsm: materials of types {} and {} mix absolute and "
+                     "size-scaled ultimate deformations", i, j);
+        Unstrain[i][j] = MIN(sa, sb);
+        Un[i][j] = (sa > 0.0) ? 0.0 : MIN(a.Un, b.Un);
+        if (Un[i][j] <= 0.0 && Unstrain[i][j] <= 0.0) Un[i][j] = DLSM::UNBREAKABLE;
+        if (E[i][j] <= 0.0 || nu[i][j] <= -1.0 || nu[i][j] >= 0.5)
+          error->all(FLERR, "Pair coeff dlsm: material of types {} {} has E <= 0 or nu outside "
+                     "(-1, 0.5)", i, j);
+        setflag[i][j] = 1;
+        count++;
+      }
+  }
+
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients" + utils::errorurl(21));
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDLSM::init_style()
+{
+  if (!atom->tag_enable) error->all(FLERR, "Pair style dlsm requires atom IDs");
+  if (atom->map_style == Atom::MAP_NONE)
+    error->all(FLERR, "Pair style dlsm requires an atom map (atom_modify map array or hash)");
+  if (domain->dimension == 3 && model != DLSM::SOLID3D)
+    error->all(FLERR, "Pair style dlsm: plane stress/strain requires dimension 2");
+  if (domain->dimension == 2 && model == DLSM::SOLID3D)
+    error->all(FLERR, "Pair style dlsm: pair_style was defined before dimension 2; redefine it");
+
+  // the bond store, created once and kept across runs
+
+  fix = dynamic_cast<FixDLSMBonds *>(modify->get_fix_by_id(FIX_ID));
+  if (!fix) fix = dynamic_cast<FixDLSMBonds *>(modify->add_fix(fmt::format("{} all DLSM/BONDS", FIX_ID)));
+  if (!fix) error->all(FLERR, "Pair style dlsm: fix {} exists but is not of style DLSM/BONDS", FIX_ID);
+
+  // full list, built only once, when the bonds are made
+
+  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+  cache_ncalls = -1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDLSM::init_list(int /*id*/, NeighList *ptr)
+{
+  list = ptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairDLSM::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0)
+    error->all(FLERR, "Pair style dlsm: no pair_coeff for types {} {} (no mixing)", i, j);
+  for (double **p : {E, nu, Un, Us, Unstrain, kn, ks}) p[j][i] = p[i][j];
+  return rbond;
+}
+
+/* ----------------------------------------------------------------------
+   make the bonds (first run only), derive the spring constants, check the
+   time step, and index the partners. Runs before the first force call.
+------------------------------------------------------------------------- */
+
+void PairDLSM::setup()
+{
+  if (!fix->created) build_bonds();
+  derive_constants();
+  cache_ncalls = -1;
+  update_cache();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDLSM::build_bonds()
+{
+  neighbor->build_one(list);
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  double **x = atom->x;
+  tagint *tag = atom->tag;
+  const double rbsq = rbond * rbond;
+
+  // pass 1: capacity
+
+  int nlocal_max = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    int n = 0;
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = firstneigh[i][jj] & NEIGHMASK;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      if (dx * dx + dy * dy + dz * dz < rbsq) n++;
+    }
+    nlocal_max = MAX(nlocal_max, n);
+  }
+  int maxp = 0;
+  MPI_Allreduce(&nlocal_max, &maxp, 1, MPI_INT, MPI_MAX, world);
+  if (maxp == 0)
+    error->all(FLERR, "Pair style dlsm: rbond = {} creates no bonds (lattice spacing larger?)", rbond);
+  fix->set_maxpartner(maxp);
+
+  // pass 2: store partner tags and reference vectors
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    int n = 0;
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = firstneigh[i][jj] & NEIGHMASK;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      if (dx * dx + dy * dy + dz * dz >= rbsq) continue;
+      if (fix->find_partner(i, tag[j]) >= 0)
+        error->one(FLERR,
+                   "Pair style dlsm: atom {} sees two images of atom {} within rbond; the periodic "
+                   "box must be longer than 2 rbond",
+                   tag[i], tag[j]);
+      fix->partner[i][n] = tag[j];
+      fix->ref[i][3 * n] = dx;
+      fix->ref[i][3 * n + 1] = dy;
+      fix->ref[i][3 * n + 2] = dz;
+      fix->state[i][n] = FixDLSMBonds::INTACT;
+      fix->npartner[i] = ++n;
+    }
+  }
+  fix->created = 1;
+}
+
+/* ----------------------------------------------------------------------
+   alpha, particle size and spring constants from the stored bonds
+------------------------------------------------------------------------- */
+
+void PairDLSM::derive_constants()
+{
+  const int nlocal = atom->nlocal;
+  const int *npartner = fix->npartner;
+  double **ref = fix->ref;
+
+  // volume per particle: keyword volume, else the lattice
+
+  const int dim = domain->dimension;
+  if (vuser > 0.0)
+    vpart = vuser;
+  else {
+    Lattice *lat = domain->lattice;
+    if (!lat || lat->style == Lattice::NONE)
+      error->all(FLERR, "Pair style dlsm needs the volume per particle: define a lattice or use "
+                 "pair_style dlsm keyword volume");
+    // the unit cell edge vectors in box coordinates (scaled and oriented)
+    double c[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (auto &p : c) lat->lattice2box(p[0], p[1], p[2]);
+    double e[3][3];
+    for (int k = 0; k < 3; k++)
+      for (int d = 0; d < 3; d++) e[k][d] = c[k + 1][d] - c[0][d];
+    double cell;
+    if (dim == 2)
+      cell = std::fabs(e[0][0] * e[1][1] - e[0][1] * e[1][0]);
+    else
+      cell = std::fabs(e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                       e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                       e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]));
+    vpart = cell / lat->nbasis;
+  }
+  if (dim == 2) vpart *= thick;
+
+  // alpha over the fully coordinated particles (the interior of a lattice):
+  // sum over bonds, each counted once, of l0^2 / V
+
+  int nb_local = 0;
+  double dmin_local = BIG;
+  bigint nbond_local = 0;
+  for (int i = 0; i < nlocal; i++) {
+    nb_local = MAX(nb_local, npartner[i]);
+    nbond_local += npartner[i];
+    for (int m = 0; m < npartner[i]; m++) {
+      const double *r = &ref[i][3 * m];
+      dmin_local = MIN(dmin_local, std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]));
+    }
+  }
+  int nbfull = 0;
+  MPI_Allreduce(&nb_local, &nbfull, 1, MPI_INT, MPI_MAX, world);
+  MPI_Allreduce(&dmin_local, &dsize, 1, MPI_DOUBLE, MPI_MIN, world);
+  double s[2] = {0.0, 0.0}, sall[2];
+  for (int i = 0; i < nlocal; i++) {
+    if (npartner[i] != nbfull) continue;
+    double l2 = 0.0;
+    for (int m = 0; m < npartner[i]; m++) {
+      const double *r = &ref[i][3 * m];
+      l2 += r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+    }
+    s[0] += 0.5 * l2;
+    s[1] += 1.0;
+  }
+  MPI_Allreduce(s, sall, 2, MPI_DOUBLE, MPI_SUM, world);
+  bigint nbond_all = 0;
+  MPI_Allreduce(&nbond_local, &nbond_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nbond_all == 0) error->all(FLERR, "Pair style dlsm: the model has no bonds");
+  alpha = sall[0] / sall[1] / vpart;
+
+  // spring constants, failure thresholds, and the stable time step
+
+  const int ntypes = atom->ntypes;
+  double *mass = atom->mass;
+  double mmin_local = BIG;
+  if (atom->rmass_flag)
+    for (int i = 0; i < nlocal; i++) mmin_local = MIN(mmin_local, atom->rmass[i]);
+  double mmin = BIG;
+  if (atom->rmass_flag) MPI_Allreduce(&mmin_local, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  double dtcrit = BIG;
+  shear_active = 0;
+  break_active = 0;
+  std::string summary;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      const auto k = DLSM::springs_from_elastic(E[i][j], nu[i][j], alpha, (DLSM::Model) model);
+      kn[i][j] = kn[j][i] = k.kn;
+      ks[i][j] = ks[j][i] = shearflag ? k.ks : 0.0;
+      if (ks[i][j] != 0.0) shear_active = 1;
+      if (Unstrain[i][j] > 0.0) Un[i][j] = Un[j][i] = Unstrain[i][j] * dsize;
+      if (std::isfinite(Un[i][j]) || (failure == DLSM::FAIL_NORMAL_SHEAR && std::isfinite(Us[i][j])))
+        break_active = 1;
+      const double m = atom->rmass_flag ? mmin : MIN(mass[i], mass[j]);
+      const double dt_ij = DLSM::critical_timestep(m, kn[i][j], ks[i][j], nbfull);
+      dtcrit = MIN(dtcrit, dt_ij);
+      summary += fmt::format("  types {} {}: E {:.6g} nu {:.6g} kn {:.6g} ks {:.6g} Un {:.6g} "
+                             "dt_crit {:.6g}\n",
+                             i, j, E[i][j], nu[i][j], kn[i][j], ks[i][j], Un[i][j], dt_ij);
+    }
+
+  if (comm->me == 0 && first_setup) {
+    utils::logmesg(lmp,
+                   "pair dlsm: {} bonds, {:.4g} bonds per particle (max {}), particle size {:.6g}, "
+                   "volume per particle {:.6g}, alpha {:.6g}, shear springs {}, "
+                   "{}\n{}",
+                   nbond_all / 2, (double) nbond_all / atom->natoms, nbfull, dsize, vpart, alpha,
+                   shear_active ? "on" : "off", break_active ? "breakable" : "unbreakable", summary);
+  }
+  first_setup = 0;
+  if (update->dt > dtcrit)
+    error->all(FLERR,
+               "Pair style dlsm: timestep {} is above the critical time step {:.6g} of the springs; "
+               "reduce it (timestep command)",
+               update->dt, dtcrit);
+}
+
+/* ----------------------------------------------------------------------
+   local indices of the partners of owned atoms, after each reneighboring
+   (atoms migrate and are sorted only then)
+------------------------------------------------------------------------- */
+
+void PairDLSM::grow_work()
+{
+  if (atom->nmax > nmax || fix->maxpartner != maxpartner_cache) {
+    nmax = atom->nmax;
+    maxpartner_cache = fix->maxpartner;
+    memory->destroy(strain);
+    memory->destroy(jlocal);
+    memory->create(strain, nmax, NSTRAIN, "pair:strain");
+    memory->create(jlocal, nmax, maxpartner_cache, "pair:jlocal");
+    cache_ncalls = -1;
+    strain_step = -1;
+  }
+}
+
+void PairDLSM::update_cache()
+{
+  grow_work();
+  if (cache_ncalls == neighbor->ncalls) return;
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  for (int i = 0; i < nlocal; i++) {
+    for (int m = 0; m < fix->npartner[i]; m++) {
+      int j = atom->map(fix->partner[i][m]);
+      if (j >= 0) j = domain->closest_image(i, j);
+      if (j < 0 && fix->state[i][m] == FixDLSMBonds::INTACT)
+        error->one(FLERR,
+                   "Pair style dlsm: intact bond partner {} of atom {} is not on this rank (fix {}); "
+                   "increase the ghost cutoff with comm_modify cutoff",
+                   fix->partner[i][m], tag[i], FIX_ID);
+      jlocal[i][m] = j;
+    }
+  }
+  cache_ncalls = neighbor->ncalls;
+  strain_step = -1;
+}
+
+/* ----------------------------------------------------------------------
+   pass 1: least-squares strain of each owned atom from its intact bonds
+------------------------------------------------------------------------- */
+
+void PairDLSM::compute_strain()
+{
+  double **x = atom->x;
+  const int nlocal = atom->nlocal;
+  const int dim = domain->dimension;
+  const int *npartner = fix->npartner;
+  int **state = fix->state;
+  double **ref = fix->ref;
+  bigint nsing = 0;
+
+  for (int i = 0; i < nlocal; i++) {
+    DLSM::StrainFit fit;
+    const double *xi = x[i];
+    for (int m = 0; m < npartner[i]; m++) {
+      if (state[i][m] != FixDLSMBonds::INTACT) continue;
+      const int j = jlocal[i][m];
+      const DLSM::Vec3 dX(ref[i][3 * m], ref[i][3 * m + 1], ref[i][3 * m + 2]);
+      const DLSM::Vec3 dx(x[j][0] - xi[0], x[j][1] - xi[1], x[j][2] - xi[2]);
+      fit.add(dX, dx - dX);
+    }
+    DLSM::Mat3 eps;
+    if (!DLSM::solve_strain(fit, dim, eps) && npartner[i] > 0) nsing++;
+    DLSM::strain_to_voigt(eps, strain[i]);
+  }
+  nsingular = nsing;
+  strain_step = update->ntimestep;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double **PairDLSM::strain_of_owned()
+{
+  if (!fix || !fix->created) error->all(FLERR, "Pair dlsm strain requested before the first run");
+  update_cache();
+  if (strain_step != update->ntimestep) compute_strain();
+  return strain;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDLSM::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  update_cache();
+
+  if (shear_active) {
+    compute_strain();
+    comm->forward_comm(this);
+  }
+
+  const int brk = break_active && !update->setupflag;
+  if (evflag) {
+    if (shear_active) {
+      if (brk) eval<1, 1, 1>(); else eval<1, 1, 0>();
+    } else {
+      if (brk) eval<1, 0, 1>(); else eval<1, 0, 0>();
+    }
+  } else {
+    if (shear_active) {
+      if (brk) eval<0, 1, 1>(); else eval<0, 1, 0>();
+    } else {
+      if (brk) eval<0, 0, 1>(); else eval<0, 0, 0>();
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pass 2: spring forces. A bond between two owned atoms is computed once
+   (from the lower tag) and acts on both; a bond to a ghost acts on the
+   owned atom only and is computed on both ranks, so no reverse
+   communication is needed. Broken pairs keep a compression-only contact.
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
+{
+  double **x = atom->x;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  int *npartner = fix->npartner;
+  int **state = fix->state;
+  double **ref = fix->ref;
+  double nintact = 0.0, nbroken = 0.0;
+
+  for (int i = 0; i < nlocal; i++) {
+    const int itype = type[i];
+    const DLSM::Vec3 xi(x[i][0], x[i][1], x[i][2]);
+    DLSM::Mat3 eps_i;
+    if (SHEAR) eps_i = DLSM::voigt_to_strain(strain[i]);
+    DLSM::Vec3 fi = DLSM::Vec3::Zero();
+
+    for (int m = 0; m < npartner[i]; m++) {
+      const int j = jlocal[i][m];
+      if (j < 0) {    // a broken partner that drifted away
+        nbroken += 0.5;
+        continue;
+      }
+      const bool jowned = j < nlocal;
+      if (jowned && tag[j] < tag[i]) continue;
+      const double w = jowned ? 1.0 : 0.5;    // share of this bond owned here
+
+      const DLSM::Vec3 dx(x[j][0] - xi[0], x[j][1] - xi[1], x[j][2] - xi[2]);
+      const double r = dx.norm();
+      const DLSM::Vec3 n = dx / r;
+      const double l0 = std::sqrt(ref[i][3 * m] * ref[i][3 * m] + ref[i][3 * m + 1] * ref[i][3 * m + 1] +
+                                  ref[i][3 * m + 2] * ref[i][3 * m + 2]);
+      const int jtype = type[j];
+      const double kn_ij = kn[itype][jtype];
+      double un = DLSM::normal_deformation(r, l0);
+      DLSM::Vec3 F;
+      double energy = 0.0;
+
+      bool intact = state[i][m] == FixDLSMBonds::INTACT;
+      DLSM::Vec3 us = DLSM::Vec3::Zero();
+      if (intact && SHEAR) {
+        const DLSM::Mat3 eps_b = 0.5 * (eps_i + DLSM::voigt_to_strain(strain[j]));
+        us = DLSM::shear_deformation(eps_b, n, l0);
+      }
+      if (intact && BREAK) {
+        if (DLSM::bond_fails(un, us.norm(), Un[itype][jtype], Us[itype][jtype],
+                             (DLSM::Failure) failure)) {
+          intact = false;
+          state[i][m] = FixDLSMBonds::BROKEN;
+          if (jowned) state[j][fix->find_partner(j, tag[i])] = FixDLSMBonds::BROKEN;
+        }
+      }
+      if (intact) {
+        const double ks_ij = ks[itype][jtype];
+        F = kn_ij * un * n;
+        if (SHEAR) F += ks_ij * us;
+        if (EVFLAG && eflag_either)
+          energy = DLSM::spring_energy(kn_ij, un * un) + DLSM::spring_energy(ks_ij, us.squaredNorm());
+        nintact += w;
+      } else {
+        const double c = DLSM::contact_deformation(un);
+        F = kn_ij * c * n;
+        if (EVFLAG && eflag_either) energy = DLSM::spring_energy(kn_ij, c * c);
+        nbroken += w;
+      }
+
+      fi += F;
+      if (jowned) {
+        f[j][0] -= F[0];
+        f[j][1] -= F[1];
+        f[j][2] -= F[2];
+      }
+      if (EVFLAG) ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, F[0], F[1], F[2], -dx[0], -dx[1], -dx[2]);
+    }
+    f[i][0] += fi[0];
+    f[i][1] += fi[1];
+    f[i][2] += fi[2];
+  }
+
+  pvector[0] = nintact;
+  pvector[1] = nbroken;
+  pvector[2] = nsingular;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairDLSM::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  int m = 0;
+  for (int ii = 0; ii < n; ii++) {
+    const double *s = strain[list[ii]];
+    for (int k = 0; k < NSTRAIN; k++) buf[m++] = s[k];
+  }
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDLSM::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < NSTRAIN; k++) strain[i][k] = buf[m++];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDLSM::write_restart_settings(FILE *fp)
+{
+  fwrite(&rbond, sizeof(double), 1, fp);
+  fwrite(&shearflag, sizeof(int), 1, fp);
+  fwrite(&failure, sizeof(int), 1, fp);
+  fwrite(&model, sizeof(int), 1, fp);
+  fwrite(&thick, sizeof(double), 1, fp);
+  fwrite(&vuser, sizeof(double), 1, fp);
+}
+
+void PairDLSM::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &rbond, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &shearflag, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &failure, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &model, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &thick, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &vuser, sizeof(double), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&rbond, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&shearflag, 1, MPI_INT, 0, world);
+  MPI_Bcast(&failure, 1, MPI_INT, 0, world);
+  MPI_Bcast(&model, 1, MPI_INT, 0, world);
+  MPI_Bcast(&thick, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&vuser, 1, MPI_DOUBLE, 0, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDLSM::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        double v[5] = {E[i][j], nu[i][j], Un[i][j], Us[i][j], Unstrain[i][j]};
+        fwrite(v, sizeof(double), 5, fp);
+      }
+    }
+}
+
+void PairDLSM::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        double v[5];
+        if (comm->me == 0) utils::sfread(FLERR, v, sizeof(double), 5, fp, nullptr, error);
+        MPI_Bcast(v, 5, MPI_DOUBLE, 0, world);
+        E[i][j] = v[0];
+        nu[i][j] = v[1];
+        Un[i][j] = v[2];
+        Us[i][j] = v[3];
+        Unstrain[i][j] = v[4];
+      }
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairDLSM::extract(const char *name, int &dim)
+{
+  dim = 2;
+  if (strcmp(name, "kn") == 0) return (void *) kn;
+  if (strcmp(name, "ks") == 0) return (void *) ks;
+  if (strcmp(name, "E") == 0) return (void *) E;
+  if (strcmp(name, "nu") == 0) return (void *) nu;
+  dim = 0;
+  if (strcmp(name, "alpha") == 0) return (void *) &alpha;
+  if (strcmp(name, "rbond") == 0) return (void *) &rbond;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairDLSM::memory_usage()
+{
+  double bytes = (double) nmax * NSTRAIN * sizeof(double);
+  bytes += (double) nmax * maxpartner_cache * sizeof(int);
+  return bytes;
+}

@@ -1,0 +1,98 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+   DLSM package: see the package README for authors.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(dlsm,PairDLSM);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_DLSM_H
+#define LMP_PAIR_DLSM_H
+
+#include "pair.h"
+
+namespace LAMMPS_NS {
+
+class PairDLSM : public Pair {
+ public:
+  PairDLSM(class LAMMPS *);
+  ~PairDLSM() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  void init_list(int, class NeighList *) override;
+  double init_one(int, int) override;
+  void setup() override;
+
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+  // per-atom strain (xx yy zz xy xz yz) of the owned atoms at the current step,
+  // computed on demand when the force pass did not need it
+  double **strain_of_owned();
+
+ protected:
+  // settings
+  double rbond;      // bond distance at set-up (distance)
+  int shearflag;     // 1 if shear springs are on
+  int failure;       // DLSM::Failure
+  int model;         // DLSM::Model
+  double thick;      // thickness of a 2D model (distance)
+  double vuser;      // volume (3D) or area (2D) per particle given by the user, 0 if none
+
+  // per type pair
+  double **E, **nu;        // Young's modulus (pressure), Poisson's ratio
+  double **Un, **Us;       // ultimate normal / shear deformations (distance), inf: unbreakable
+  double **Unstrain;       // critical bond strain (Un = Unstrain * particle size) or 0
+  double **kn, **ks;       // spring stiffnesses (force/distance)
+
+  // derived at set-up
+  double alpha;            // geometry coefficient sum(l0^2) / V (1/distance)
+  double vpart;            // volume per particle (distance^3)
+  double dsize;            // particle size: the shortest reference bond (distance)
+  int shear_active;        // shear springs on and some ks != 0
+  int break_active;        // some pair can break
+  bigint nsingular;        // # of owned particles whose strain fit was singular (last pass)
+
+  class FixDLSMBonds *fix;
+  class NeighList *list;
+
+  // per-atom work arrays
+  int nmax;
+  double **strain;         // 6 components per atom, owned and ghost
+  int **jlocal;            // local index of each partner, -1 if absent (broken only)
+  int maxpartner_cache;
+  bigint cache_ncalls;     // neighbor->ncalls when jlocal was built
+  bigint strain_step;      // timestep of the last strain pass
+  int first_setup;         // 1 until the set-up summary was printed
+
+  void allocate();
+  void grow_work();
+  void build_bonds();
+  void derive_constants();
+  void update_cache();
+  void compute_strain();
+  template <int EVFLAG, int SHEAR, int BREAK> void eval();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

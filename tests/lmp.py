@@ -1,0 +1,66 @@
+"""Run LAMMPS input scripts for the tests and read back their results.
+
+A script reports numbers with   print "RESULT name value"   lines; run() returns them
+as a dict of floats, with the whole screen output for error checks.
+"""
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+LMP = ROOT / "build" / "lmp"
+LMP_PLAIN = ROOT / "build" / "lmp_plain"
+PLUGIN = ROOT / "build" / "dlsmplugin.so"
+
+
+class Run:
+    def __init__(self, rc, output, results, workdir):
+        self.rc = rc
+        self.output = output
+        self.results = results
+        self.workdir = workdir
+
+    def __getitem__(self, key):
+        return self.results[key]
+
+    def error(self):
+        """The first ERROR line LAMMPS printed, or None."""
+        m = re.search(r"^ERROR(?: on proc \d+)?: (.*)$", self.output, re.M)
+        return m.group(1) if m else None
+
+
+def mpi_command(np):
+    cmd = ["mpirun", "-np", str(np), "--oversubscribe"]
+    if os.geteuid() == 0:
+        cmd.insert(1, "--allow-run-as-root")
+    return cmd
+
+
+def run(script, np=1, binary=LMP, workdir=None, timeout=900, files=None):
+    """Run script (text) on np MPI ranks; returns a Run."""
+    workdir = Path(workdir or tempfile.mkdtemp(prefix="dlsm_test_"))
+    workdir.mkdir(parents=True, exist_ok=True)
+    for name, text in (files or {}).items():
+        (workdir / name).write_text(text)
+    (workdir / "in.test").write_text(script)
+    cmd = mpi_command(np) + [str(binary), "-in", "in.test", "-log", "log.lammps", "-nocite"]
+    env = dict(os.environ, OMPI_MCA_rmaps_base_oversubscribe="1")
+    p = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout, env=env)
+    out = p.stdout + p.stderr
+    results = {}
+    for m in re.finditer(r"^RESULT (\S+) (\S+)\s*$", p.stdout, re.M):
+        results[m.group(1)] = float(m.group(2))
+    return Run(p.returncode, out, results, workdir)
+
+
+def run_ok(script, **kw):
+    r = run(script, **kw)
+    assert r.rc == 0 and r.error() is None, f"LAMMPS failed:\n{r.output[-3000:]}"
+    return r
+
+
+def cleanup(r):
+    shutil.rmtree(r.workdir, ignore_errors=True)

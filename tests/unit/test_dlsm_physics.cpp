@@ -1,0 +1,224 @@
+// Unit tests of the DLSM physics functions (src/DLSM/dlsm_physics.h), without LAMMPS.
+// Each test checks a closed-form fact: Cauchy-Born energy of an isotropic lattice equals the
+// continuum energy; the strain fit is exact for affine fields; rigid rotations are strain-free.
+
+#include "dlsm_physics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace DLSM;
+
+static const double NUS[] = {-0.5, 0.0, 0.19, 0.25, 0.3, 0.45};
+
+// the 18 bonds of simple cubic (spacing a) with first and second neighbours
+static std::vector<Vec3> sc18(double a)
+{
+  std::vector<Vec3> b;
+  for (int i = -1; i <= 1; i++)
+    for (int j = -1; j <= 1; j++)
+      for (int k = -1; k <= 1; k++) {
+        const int n = std::abs(i) + std::abs(j) + std::abs(k);
+        if (n == 1 || n == 2) b.emplace_back(a * i, a * j, a * k);
+      }
+  return b;
+}
+
+// the 6 nearest-neighbour bonds of the triangular lattice (spacing a)
+static std::vector<Vec3> hex6(double a)
+{
+  std::vector<Vec3> b;
+  for (int k = 0; k < 6; k++) b.emplace_back(a * std::cos(k * M_PI / 3), a * std::sin(k * M_PI / 3), 0.0);
+  return b;
+}
+
+static double alpha_of(const std::vector<Vec3> &bonds, double volume)
+{
+  double s = 0.0;
+  for (const auto &b : bonds) s += 0.5 * b.squaredNorm();    // each bond shared by two particles
+  return s / volume;
+}
+
+// spring energy per unit volume of a uniform small strain eps (linearised deformations)
+static double lattice_energy_density(const std::vector<Vec3> &bonds, const Springs &k, const Mat3 &eps,
+                                     double volume)
+{
+  double w = 0.0;
+  for (const auto &b : bonds) {
+    const double l0 = b.norm();
+    const Vec3 n = b / l0;
+    const double un = l0 * n.dot(eps * n);
+    const Vec3 us = shear_deformation(eps, n, l0);
+    w += 0.5 * (spring_energy(k.kn, un * un) + spring_energy(k.ks, us.squaredNorm()));
+  }
+  return w / volume;
+}
+
+static double continuum_energy_density(const Lame &l, const Mat3 &eps)
+{
+  const double tr = eps.trace();
+  return 0.5 * l.lambda * tr * tr + l.mu * (eps.array() * eps.array()).sum();
+}
+
+static Mat3 test_strain(int dim)
+{
+  Mat3 e;
+  e << 1.0e-3, 0.4e-3, -0.7e-3, 0.4e-3, -2.0e-3, 0.3e-3, -0.7e-3, 0.3e-3, 0.5e-3;
+  if (dim == 2) e.row(2).setZero(), e.col(2).setZero();
+  return e;
+}
+
+TEST(Stiffness, RoundTripLame)
+{
+  for (double nu : NUS)
+    for (Model m : {SOLID3D, PLANE_STRESS, PLANE_STRAIN}) {
+      const double E = 3.7e9, alpha = 15.0 / 2.0e-3;
+      const Lame got = lame_from_springs(springs_from_elastic(E, nu, alpha, m), alpha, m);
+      const Lame want = lame_from_elastic(E, nu, m);
+      EXPECT_NEAR(got.lambda, want.lambda, 1e-12 * E) << "nu " << nu << " model " << m;
+      EXPECT_NEAR(got.mu, want.mu, 1e-12 * E) << "nu " << nu << " model " << m;
+    }
+}
+
+TEST(Stiffness, PaperEquations5And6)
+{
+  // Eqs. 5-6 written out independently
+  const double E = 10.0, nu = 0.19, alpha = 3.0;
+  const Springs k = springs_from_elastic(E, nu, alpha, SOLID3D);
+  EXPECT_DOUBLE_EQ(k.kn, 3 * E / (alpha * (1 - 2 * nu)));
+  EXPECT_DOUBLE_EQ(k.ks, 3 * (1 - 4 * nu) * E / (alpha * (1 + nu) * (1 - 2 * nu)));
+  EXPECT_LT(springs_from_elastic(E, 0.3, alpha, SOLID3D).ks, 0.0);
+  EXPECT_EQ(springs_from_elastic(E, 0.25, alpha, SOLID3D).ks, 0.0);
+}
+
+TEST(Lattice, SimpleCubicAlpha)
+{
+  const double a = 0.7;
+  EXPECT_NEAR(alpha_of(sc18(a), a * a * a), 15.0 / a, 1e-12 / a);
+  // 2D, per unit thickness: alpha = 3 a^2 / (sqrt(3)/2 a^2), dimensionless
+  EXPECT_NEAR(alpha_of(hex6(a), std::sqrt(3.0) / 2 * a * a), 2 * std::sqrt(3.0), 1e-12);
+}
+
+TEST(CauchyBorn, SimpleCubic18IsIsotropic)
+{
+  const double a = 1.3, V = a * a * a;
+  const auto bonds = sc18(a);
+  const double alpha = alpha_of(bonds, V);
+  for (double nu : NUS) {
+    const double E = 2.0;
+    const Springs k = springs_from_elastic(E, nu, alpha, SOLID3D);
+    const Mat3 eps = test_strain(3);
+    const double w = lattice_energy_density(bonds, k, eps, V);
+    const double want = continuum_energy_density(lame_from_elastic(E, nu, SOLID3D), eps);
+    EXPECT_NEAR(w, want, 1e-12 * std::fabs(want)) << "nu " << nu;
+  }
+}
+
+TEST(CauchyBorn, HexPlaneStressAndStrain)
+{
+  const double a = 0.9, t = 0.25, V = std::sqrt(3.0) / 2 * a * a * t;
+  const auto bonds = hex6(a);
+  const double alpha = alpha_of(bonds, V);
+  for (Model m : {PLANE_STRESS, PLANE_STRAIN})
+    for (double nu : NUS) {
+      const double E = 5.0;
+      const Springs k = springs_from_elastic(E, nu, alpha, m);
+      const Mat3 eps = test_strain(2);
+      const double w = lattice_energy_density(bonds, k, eps, V);
+      const double want = continuum_energy_density(lame_from_elastic(E, nu, m), eps);
+      EXPECT_NEAR(w, want, 1e-12 * std::fabs(want)) << "nu " << nu << " model " << m;
+    }
+}
+
+TEST(StrainFit, ExactForAffineField)
+{
+  Mat3 G;
+  G << 1e-3, 2e-4, -3e-4, 5e-4, -1e-3, 7e-4, 1e-4, -2e-4, 4e-4;
+  StrainFit fit;
+  for (const auto &b : sc18(1.0)) fit.add(b, G * b);
+  Mat3 eps;
+  ASSERT_TRUE(solve_strain(fit, 3, eps));
+  EXPECT_LT((eps - 0.5 * (G + G.transpose())).norm(), 1e-15);
+}
+
+TEST(StrainFit, SmallRotationIsStrainFree)
+{
+  Mat3 W;
+  const double w = 1e-4;
+  W << 0, -w, 0.5 * w, w, 0, -0.3 * w, -0.5 * w, 0.3 * w, 0;
+  StrainFit fit;
+  for (const auto &b : sc18(1.0)) fit.add(b, W * b);
+  Mat3 eps;
+  ASSERT_TRUE(solve_strain(fit, 3, eps));
+  EXPECT_LT(eps.norm(), 1e-18);
+}
+
+TEST(StrainFit, Exact2D)
+{
+  Mat3 G = Mat3::Zero();
+  G.topLeftCorner<2, 2>() << 2e-3, -1e-3, 4e-4, 3e-4;
+  StrainFit fit;
+  for (const auto &b : hex6(1.0)) fit.add(b, G * b);
+  Mat3 eps;
+  ASSERT_TRUE(solve_strain(fit, 2, eps));
+  EXPECT_LT((eps - 0.5 * (G + G.transpose())).norm(), 1e-15);
+}
+
+TEST(StrainFit, SingularCases)
+{
+  Mat3 eps;
+  StrainFit coplanar;    // all bonds in the xy plane: singular in 3D
+  for (const auto &b : hex6(1.0)) coplanar.add(b, Vec3(1e-3, 0, 0));
+  EXPECT_FALSE(solve_strain(coplanar, 3, eps));
+  EXPECT_EQ(eps.norm(), 0.0);
+  StrainFit collinear;    // bonds along x only: singular in 2D
+  collinear.add(Vec3(1, 0, 0), Vec3(1e-3, 0, 0));
+  collinear.add(Vec3(-1, 0, 0), Vec3(-1e-3, 0, 0));
+  EXPECT_FALSE(solve_strain(collinear, 2, eps));
+  EXPECT_FALSE(solve_strain(StrainFit(), 3, eps));
+}
+
+TEST(Springs, ShearDeformationIsTangential)
+{
+  const Mat3 eps = test_strain(3);
+  const Vec3 n = Vec3(1, 2, -2).normalized();
+  const Vec3 us = shear_deformation(eps, n, 2.0);
+  EXPECT_NEAR(us.dot(n), 0.0, 1e-18);
+  Mat3 axial = 1e-3 * n * n.transpose();    // pure stretch along the bond: no shear
+  EXPECT_LT(shear_deformation(axial, n, 2.0).norm(), 1e-18);
+  EXPECT_DOUBLE_EQ(normal_deformation(1.25, 1.0), 0.25);
+}
+
+TEST(Failure, NormalAndShearCriteria)
+{
+  EXPECT_FALSE(bond_fails(0.9, 5.0, 1.0, 2.0, FAIL_NORMAL));    // shear ignored by default
+  EXPECT_TRUE(bond_fails(1.1, 0.0, 1.0, 2.0, FAIL_NORMAL));
+  EXPECT_TRUE(bond_fails(0.9, 2.1, 1.0, 2.0, FAIL_NORMAL_SHEAR));
+  EXPECT_FALSE(bond_fails(0.9, 1.9, 1.0, 2.0, FAIL_NORMAL_SHEAR));
+  EXPECT_FALSE(bond_fails(1.0e30, 1.0e30, UNBREAKABLE, UNBREAKABLE, FAIL_NORMAL_SHEAR));
+  EXPECT_FALSE(bond_fails(-5.0, 0.0, 1.0, 2.0, FAIL_NORMAL));    // compression never breaks
+}
+
+TEST(Contact, CompressionOnly)
+{
+  EXPECT_EQ(contact_deformation(0.3), 0.0);
+  EXPECT_EQ(contact_deformation(-0.3), -0.3);
+}
+
+TEST(Damping, SignConvention)
+{
+  EXPECT_DOUBLE_EQ(damping_force(-2.0, 1.0, 0.5), -1.0);     // opposes the motion
+  EXPECT_DOUBLE_EQ(damping_force(-2.0, -1.0, 0.5), 1.0);
+  EXPECT_EQ(damping_force(3.0, 0.0, 0.5), 0.0);               // sgn(0) = 0
+}
+
+TEST(TimeStep, ChainIsExact)
+{
+  // a 1D chain with nearest-neighbour springs k: omega_max = 2 sqrt(k/m), dt_crit = sqrt(m/k)
+  const double m = 2.0, k = 8.0;
+  EXPECT_DOUBLE_EQ(critical_timestep(m, k, 0.0, 2), std::sqrt(m / k));
+  // the larger of kn and |ks| counts (negative ks for nu > 1/4)
+  EXPECT_DOUBLE_EQ(critical_timestep(m, 1.0, -4.0, 1), std::sqrt(2.0 * m / 4.0));
+}
