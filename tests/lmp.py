@@ -46,7 +46,10 @@ def run(script, np=1, binary=LMP, workdir=None, timeout=900, files=None):
     for name, text in (files or {}).items():
         (workdir / name).write_text(text)
     (workdir / "in.test").write_text(script)
-    cmd = mpi_command(np) + [str(binary), "-in", "in.test", "-log", "log.lammps", "-nocite"]
+    # one rank runs as an MPI singleton: same code path, without mpirun's start-up and its
+    # two-second wait after an error exit
+    launcher = mpi_command(np) if np > 1 else []
+    cmd = launcher + [str(binary), "-in", "in.test", "-log", "log.lammps", "-nocite"]
     env = dict(os.environ, OMPI_MCA_rmaps_base_oversubscribe="1")
     p = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout, env=env)
     out = p.stdout + p.stderr

@@ -20,7 +20,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), created(0), maxpartner(1), npartner(nullptr), partner(nullptr),
+    Fix(lmp, narg, arg), created(0), maxpartner(1), npartner(nullptr), selftag(nullptr), partner(nullptr),
     ref(nullptr), state(nullptr), ncut(0), nmax(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: takes no arguments", style);
@@ -30,12 +30,12 @@ FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
   create_attribute = 1;
   stores_ids = 1;
   maxexchange_dynamic = 1;
-  maxexchange = 1 + VALUES_PER_BOND * maxpartner;
+  maxexchange = 2 + VALUES_PER_BOND * maxpartner;
 
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nmax; i++) npartner[i] = 0;
+  for (int i = 0; i < atom->nmax; i++) set_arrays(i);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -45,6 +45,7 @@ FixDLSMBonds::~FixDLSMBonds()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(npartner);
+  memory->destroy(selftag);
   memory->destroy(partner);
   memory->destroy(ref);
   memory->destroy(state);
@@ -63,15 +64,14 @@ void FixDLSMBonds::set_maxpartner(int n)
 {
   if (created) error->all(FLERR, "Fix {} cannot change its capacity once bonds exist", style);
   maxpartner = MAX(n, 1);
-  maxexchange = 1 + VALUES_PER_BOND * maxpartner;
+  maxexchange = 2 + VALUES_PER_BOND * maxpartner;
   memory->destroy(partner);
   memory->destroy(ref);
   memory->destroy(state);
   int nmax_keep = nmax;
   nmax = 0;
-  memory->grow(npartner, nmax_keep, "dlsm/bonds:npartner");
   grow_arrays(nmax_keep);
-  for (int i = 0; i < nmax; i++) npartner[i] = 0;
+  for (int i = 0; i < nmax; i++) set_arrays(i);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -87,7 +87,7 @@ int FixDLSMBonds::find_partner(int i, tagint tag) const
 
 double FixDLSMBonds::memory_usage()
 {
-  double bytes = (double) nmax * sizeof(int);
+  double bytes = (double) nmax * (sizeof(int) + sizeof(tagint));
   bytes += (double) nmax * maxpartner * (sizeof(tagint) + 3 * sizeof(double) + sizeof(int));
   return bytes;
 }
@@ -97,6 +97,7 @@ double FixDLSMBonds::memory_usage()
 void FixDLSMBonds::grow_arrays(int n)
 {
   memory->grow(npartner, n, "dlsm/bonds:npartner");
+  memory->grow(selftag, n, "dlsm/bonds:selftag");
   memory->grow(partner, n, maxpartner, "dlsm/bonds:partner");
   memory->grow(ref, n, 3 * maxpartner, "dlsm/bonds:ref");
   memory->grow(state, n, maxpartner, "dlsm/bonds:state");
@@ -108,6 +109,7 @@ void FixDLSMBonds::grow_arrays(int n)
 void FixDLSMBonds::copy_arrays(int i, int j, int /*delflag*/)
 {
   npartner[j] = npartner[i];
+  selftag[j] = selftag[i];
   for (int m = 0; m < npartner[i]; m++) {
     partner[j][m] = partner[i][m];
     ref[j][3 * m] = ref[i][3 * m];
@@ -124,6 +126,7 @@ void FixDLSMBonds::copy_arrays(int i, int j, int /*delflag*/)
 void FixDLSMBonds::set_arrays(int i)
 {
   npartner[i] = 0;
+  selftag[i] = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -132,6 +135,7 @@ int FixDLSMBonds::pack_exchange(int i, double *buf)
 {
   int m = 0;
   buf[m++] = npartner[i];
+  buf[m++] = ubuf(selftag[i]).d;
   for (int n = 0; n < npartner[i]; n++) {
     buf[m++] = ubuf(partner[i][n]).d;
     buf[m++] = ref[i][3 * n];
@@ -148,6 +152,7 @@ int FixDLSMBonds::unpack_exchange(int nlocal, double *buf)
 {
   int m = 0;
   npartner[nlocal] = static_cast<int>(buf[m++]);
+  selftag[nlocal] = (tagint) ubuf(buf[m++]).i;
   for (int n = 0; n < npartner[nlocal]; n++) {
     partner[nlocal][n] = (tagint) ubuf(buf[m++]).i;
     ref[nlocal][3 * n] = buf[m++];
@@ -206,12 +211,12 @@ void FixDLSMBonds::unpack_restart(int nlocal, int nth)
 
 int FixDLSMBonds::size_restart(int i)
 {
-  return 2 + VALUES_PER_BOND * npartner[i];
+  return 3 + VALUES_PER_BOND * npartner[i];
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixDLSMBonds::maxsize_restart()
 {
-  return 2 + VALUES_PER_BOND * maxpartner;
+  return 3 + VALUES_PER_BOND * maxpartner;
 }

@@ -24,7 +24,9 @@ namespace LAMMPS_NS {
    Persistent bond store of pair_style dlsm (internal fix, created by the
    pair style). Per owned atom: the number of partners, their tags, the
    reference bond vector (partner minus atom, at bond creation) and the
-   state (intact or broken). Each bond is stored at both ends. The data
+   state (intact or broken), plus the atom's own tag at bond creation, so
+   that a renumbering of atom IDs is detected instead of silently
+   re-wiring the bonds. Each bond is stored at both ends. The data
    migrate with the atoms and go to restart files.
 ------------------------------------------------------------------------- */
 
@@ -56,6 +58,7 @@ class FixDLSMBonds : public Fix {
   int created;       // 1 once the bonds of this simulation have been made
   int maxpartner;    // capacity of the per-atom partner lists
   int *npartner;     // # of partners of each owned atom
+  tagint *selftag;   // the atom's own tag when its bonds were made (detects renumbering)
   tagint **partner;  // partner tags
   double **ref;      // reference bond vectors, 3 per partner (distance)
   int **state;       // INTACT or BROKEN

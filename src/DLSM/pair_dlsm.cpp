@@ -48,7 +48,7 @@ static constexpr double BIG = 1.0e300;
 PairDLSM::PairDLSM(LAMMPS *lmp) :
     Pair(lmp), rbond(0.0), shearflag(1), failure(DLSM::FAIL_NORMAL), model(DLSM::SOLID3D),
     thick(1.0), vuser(0.0), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
-    Unstrain(nullptr), kn(nullptr), ks(nullptr), alpha(0.0), vpart(0.0), dsize(0.0),
+    Unstrain(nullptr), kn(nullptr), ks(nullptr), density(nullptr), alpha(0.0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), fix(nullptr), list(nullptr), nmax(0),
     strain(nullptr), jlocal(nullptr), maxpartner_cache(0), cache_ncalls(-1), strain_step(-1),
     first_setup(1)
@@ -83,6 +83,7 @@ PairDLSM::~PairDLSM()
     memory->destroy(Unstrain);
     memory->destroy(kn);
     memory->destroy(ks);
+    memory->destroy(density);
   }
   if (fix && modify->get_fix_by_id(FIX_ID)) modify->delete_fix(FIX_ID);
 }
@@ -104,6 +105,8 @@ void PairDLSM::allocate()
   memory->create(Unstrain, n, n, "pair:Unstrain");
   memory->create(kn, n, n, "pair:kn");
   memory->create(ks, n, n, "pair:ks");
+  memory->create(density, n, "pair:density");
+  for (int i = 0; i < n; i++) density[i] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -161,6 +164,8 @@ void PairDLSM::settings(int narg, char **arg)
     }
     iarg += 2;
   }
+  if (!shearflag && failure == DLSM::FAIL_NORMAL_SHEAR)
+    error->all(FLERR, "Pair style dlsm: failure normal/shear requires shear yes");
 }
 
 /* ----------------------------------------------------------------------
@@ -265,6 +270,7 @@ void PairDLSM::coeff(int narg, char **arg)
     for (int i = 1; i <= ntypes; i++) {
       const double *v = &mat[i * NVAL];
       per_type[i] = {v[0], v[1], v[2], v[3], v[4]};
+      density[i] = v[2];
     }
     // cross pairs: mean E and nu, the weaker strength
     for (int i = 1; i <= atom->ntypes; i++)
@@ -278,9 +284,11 @@ void PairDLSM::coeff(int narg, char **arg)
         if ((sa > 0.0) != (sb > 0.0))
           error->all(FLERR, "Pair coeff dlsm: materials of types {} and {} mix absolute and "
                      "size-scaled ultimate deformations", i, j);
+        // Un = 0 in a file: never breaks
+        const double ua = a.Un > 0.0 ? a.Un : DLSM::UNBREAKABLE;
+        const double ub = b.Un > 0.0 ? b.Un : DLSM::UNBREAKABLE;
         Unstrain[i][j] = MIN(sa, sb);
-        Un[i][j] = (sa > 0.0) ? 0.0 : MIN(a.Un, b.Un);
-        if (Un[i][j] <= 0.0 && Unstrain[i][j] <= 0.0) Un[i][j] = DLSM::UNBREAKABLE;
+        Un[i][j] = (sa > 0.0) ? DLSM::UNBREAKABLE : MIN(ua, ub);
         if (E[i][j] <= 0.0 || nu[i][j] <= -1.0 || nu[i][j] >= 0.5)
           error->all(FLERR, "Pair coeff dlsm: material of types {} {} has E <= 0 or nu outside "
                      "(-1, 0.5)", i, j);
@@ -399,6 +407,7 @@ void PairDLSM::build_bonds()
       fix->state[i][n] = FixDLSMBonds::INTACT;
       fix->npartner[i] = ++n;
     }
+    fix->selftag[i] = tag[i];
   }
   fix->created = 1;
 }
@@ -413,12 +422,13 @@ void PairDLSM::derive_constants()
   const int *npartner = fix->npartner;
   double **ref = fix->ref;
 
-  // volume per particle: keyword volume, else the lattice
+  // volume per particle: keyword volume, else the lattice when the bonds are made; kept
+  // (and written to restart files) afterwards, like the bonds
 
   const int dim = domain->dimension;
   if (vuser > 0.0)
-    vpart = vuser;
-  else {
+    vpart = vuser * (dim == 2 ? thick : 1.0);
+  else if (vpart == 0.0) {
     Lattice *lat = domain->lattice;
     if (!lat || lat->style == Lattice::NONE)
       error->all(FLERR, "Pair style dlsm needs the volume per particle: define a lattice or use "
@@ -436,9 +446,8 @@ void PairDLSM::derive_constants()
       cell = std::fabs(e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
                        e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
                        e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]));
-    vpart = cell / lat->nbasis;
+    vpart = cell / lat->nbasis * (dim == 2 ? thick : 1.0);
   }
-  if (dim == 2) vpart *= thick;
 
   // alpha over the fully coordinated particles (the interior of a lattice):
   // sum over bonds, each counted once, of l0^2 / V
@@ -489,15 +498,17 @@ void PairDLSM::derive_constants()
   std::string summary;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
+      // E * length is a force per length in lj, si, cgs; nktv2p converts it elsewhere
       const auto k = DLSM::springs_from_elastic(E[i][j], nu[i][j], alpha, (DLSM::Model) model);
-      kn[i][j] = kn[j][i] = k.kn;
-      ks[i][j] = ks[j][i] = shearflag ? k.ks : 0.0;
+      kn[i][j] = kn[j][i] = k.kn / force->nktv2p;
+      ks[i][j] = ks[j][i] = shearflag ? k.ks / force->nktv2p : 0.0;
       if (ks[i][j] != 0.0) shear_active = 1;
       if (Unstrain[i][j] > 0.0) Un[i][j] = Un[j][i] = Unstrain[i][j] * dsize;
       if (std::isfinite(Un[i][j]) || (failure == DLSM::FAIL_NORMAL_SHEAR && std::isfinite(Us[i][j])))
         break_active = 1;
       const double m = atom->rmass_flag ? mmin : MIN(mass[i], mass[j]);
-      const double dt_ij = DLSM::critical_timestep(m, kn[i][j], ks[i][j], nbfull);
+      // a = f / m * ftm2v: the time step of a mass m / ftm2v in the run's units
+      const double dt_ij = DLSM::critical_timestep(m / force->ftm2v, kn[i][j], ks[i][j], nbfull);
       dtcrit = MIN(dtcrit, dt_ij);
       summary += fmt::format("  types {} {}: E {:.6g} nu {:.6g} kn {:.6g} ks {:.6g} Un {:.6g} "
                              "dt_crit {:.6g}\n",
@@ -505,6 +516,15 @@ void PairDLSM::derive_constants()
     }
 
   if (comm->me == 0 && first_setup) {
+    // masses should be density * volume per particle (a deliberate mass scaling is allowed)
+    static constexpr double MASS_TOL = 1.0e-6;
+    if (!atom->rmass_flag)
+      for (int i = 1; i <= ntypes; i++)
+        if (density[i] > 0.0 && std::fabs(mass[i] - density[i] * vpart) > MASS_TOL * mass[i])
+          error->warning(FLERR,
+                         "Pair style dlsm: mass {:.6g} of type {} differs from density * volume "
+                         "per particle = {:.6g}",
+                         mass[i], i, density[i] * vpart);
     utils::logmesg(lmp,
                    "pair dlsm: {} bonds, {:.4g} bonds per particle (max {}), particle size {:.6g}, "
                    "volume per particle {:.6g}, alpha {:.6g}, shear springs {}, "
@@ -512,6 +532,8 @@ void PairDLSM::derive_constants()
                    nbond_all / 2, (double) nbond_all / atom->natoms, nbfull, dsize, vpart, alpha,
                    shear_active ? "on" : "off", break_active ? "breakable" : "unbreakable", summary);
   }
+  // the shear failure criterion needs the strain pass even where ks = 0 (nu = 1/4)
+  if (failure == DLSM::FAIL_NORMAL_SHEAR) shear_active = 1;
   first_setup = 0;
   if (update->dt > dtcrit)
     error->all(FLERR,
@@ -546,6 +568,11 @@ void PairDLSM::update_cache()
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
   for (int i = 0; i < nlocal; i++) {
+    if (fix->npartner[i] > 0 && fix->selftag[i] != tag[i])
+      error->one(FLERR,
+                 "Pair style dlsm: atom IDs changed after the bonds were made (atom {} is now {}): "
+                 "use delete_atoms ... compress no, and no reset_atoms id, once fix {} has bonds",
+                 fix->selftag[i], tag[i], FIX_ID);
     for (int m = 0; m < fix->npartner[i]; m++) {
       int j = atom->map(fix->partner[i][m]);
       if (j >= 0) j = domain->closest_image(i, j);
@@ -755,6 +782,7 @@ void PairDLSM::write_restart_settings(FILE *fp)
   fwrite(&model, sizeof(int), 1, fp);
   fwrite(&thick, sizeof(double), 1, fp);
   fwrite(&vuser, sizeof(double), 1, fp);
+  fwrite(&vpart, sizeof(double), 1, fp);
 }
 
 void PairDLSM::read_restart_settings(FILE *fp)
@@ -766,6 +794,7 @@ void PairDLSM::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &model, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &thick, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &vuser, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &vpart, sizeof(double), 1, fp, nullptr, error);
   }
   MPI_Bcast(&rbond, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&shearflag, 1, MPI_INT, 0, world);
@@ -773,6 +802,7 @@ void PairDLSM::read_restart_settings(FILE *fp)
   MPI_Bcast(&model, 1, MPI_INT, 0, world);
   MPI_Bcast(&thick, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&vuser, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&vpart, 1, MPI_DOUBLE, 0, world);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -62,6 +62,7 @@ class PairDLSM : public Pair {
   double **Un, **Us;       // ultimate normal / shear deformations (distance), inf: unbreakable
   double **Unstrain;       // critical bond strain (Un = Unstrain * particle size) or 0
   double **kn, **ks;       // spring stiffnesses (force/distance)
+  double *density;         // per type, from a potential file (mass/volume), 0 if not given
 
   // derived at set-up
   double alpha;            // geometry coefficient sum(l0^2) / V (1/distance)

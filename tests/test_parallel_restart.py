@@ -1,0 +1,111 @@
+"""Bond bookkeeping across MPI ranks, restarts and the plugin build.
+
+A notched block is torn apart while it drifts through a periodic box, so bonds break across
+processor boundaries and atoms migrate between ranks. The same run on 1, 2 and 4 ranks, a run
+split by write_restart/read_restart, and the plugin loaded into a LAMMPS without the styles
+must agree: the broken-bond count exactly, energies and positions to 1e-9 relative (the runs
+differ only in the order of floating-point sums).
+"""
+import numpy as np
+import pytest
+
+from lmp import LMP_PLAIN, PLUGIN, run_ok
+
+SETUP = """
+units lj
+atom_modify map array
+boundary p s p
+lattice sc 1.0
+region box block 0 16 0 10 0 4
+create_box 1 box
+create_atoms 1 box
+region notch block 7.6 8.4 INF 3.5 INF INF
+delete_atoms region notch
+mass 1 1.0
+pair_style dlsm 1.5
+pair_coeff * * 2.5 0.19 0.004
+compute b all pair dlsm
+neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+region top block INF INF 5 INF INF INF
+group top region top
+group bottom subtract all top
+velocity top set 0.6 0.03 0 units box
+velocity bottom set 0.6 -0.03 0 units box
+"""
+
+RUN = """
+fix 1 all nve
+timestep 0.05
+thermo_style custom step pe ke c_b[1] c_b[2]
+thermo_modify norm no
+thermo 100
+run {n}
+"""
+
+REPORT = """
+print "RESULT pe $(pe:%.16e)"
+print "RESULT ke $(ke:%.16e)"
+print "RESULT intact $(c_b[1]:%.1f)"
+print "RESULT broken $(c_b[2]:%.1f)"
+write_dump all custom final.dump id xu yu zu vx vy vz modify sort id format float %.16e
+"""
+
+NSTEPS = 300
+
+
+def positions(r):
+    """Final unwrapped positions and velocities, ordered by position: atom IDs from
+    create_atoms depend on the number of ranks, so atoms are matched by where they are."""
+    p = np.loadtxt(r.workdir / "final.dump", skiprows=9)[:, 1:]
+    key = np.round(p[:, :3], 6)
+    return p[np.lexsort((key[:, 2], key[:, 1], key[:, 0]))]
+
+
+def assert_same(a, b, tol=1e-9):
+    assert a["broken"] == b["broken"] and a["intact"] == b["intact"]
+    for k in ("pe", "ke"):
+        assert abs(a[k] - b[k]) <= tol * abs(a[k]), f"{k}: {a[k]} vs {b[k]}"
+    pa, pb = positions(a), positions(b)
+    assert pa.shape == pb.shape
+    assert np.max(np.abs(pa[:, :3] - pb[:, :3])) <= tol * 16      # box length 16
+    assert np.max(np.abs(pa[:, 3:] - pb[:, 3:])) <= tol * 0.6     # drift speed 0.6
+
+
+@pytest.fixture(scope="module")
+def serial():
+    return run_ok(SETUP + RUN.format(n=NSTEPS) + REPORT)
+
+
+def test_fracture_happens(serial):
+    assert serial["broken"] > 20    # the crack runs: bonds break across the notch plane
+    assert serial["intact"] > 10 * serial["broken"]
+
+
+@pytest.mark.parametrize("np_", [2, 4])
+def test_same_on_more_ranks(serial, np_):
+    r = run_ok(SETUP + RUN.format(n=NSTEPS) + REPORT, np=np_)
+    assert "atoms" in r.output
+    assert_same(serial, r)
+
+
+@pytest.mark.parametrize("np_write,np_read", [(1, 1), (2, 4), (2, 1)])
+def test_restart_equals_straight_run(serial, np_write, np_read):
+    first = run_ok(SETUP + RUN.format(n=NSTEPS // 2) + "write_restart half.restart\n", np=np_write)
+    r = run_ok("read_restart half.restart\n" + "compute b all pair dlsm\n"
+               "neighbor 0.3 bin\nneigh_modify every 1 delay 0 check yes\n"
+               + RUN.format(n=NSTEPS // 2) + REPORT,
+               np=np_read, workdir=first.workdir)
+    assert_same(serial, r)
+
+
+def test_plugin_matches_builtin(serial):
+    r = run_ok(f"plugin load {PLUGIN}\n" + SETUP + RUN.format(n=NSTEPS) + REPORT, binary=LMP_PLAIN)
+    assert_same(serial, r, tol=1e-13)
+
+
+def test_plain_lammps_lacks_the_styles():
+    # the plugin test above is meaningful only if lmp_plain does not have the styles built in
+    from lmp import run
+    r = run(SETUP, binary=LMP_PLAIN)
+    assert r.rc != 0 and "Unrecognized pair style 'dlsm'" in r.output
