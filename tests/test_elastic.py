@@ -141,3 +141,76 @@ def test_patch_hex(nu, plane, mode):
     for k, w in zip(keys, [want[0], want[1], want[3]]):
         got = -r[k] / t
         assert abs(got - w) <= 1e-6 * ref, f"{k}: stress {got:.10e}, continuum {w:.10e}"
+
+
+def test_peratom_energy_and_stress_sum_to_global():
+    # compute pe/atom and stress/atom use the same per-bond tallies as thermo: their sums
+    # equal the total energy and -pressure * volume to round-off (1e-10 relative)
+    r = run_ok(f"""
+units lj
+atom_modify map array
+boundary p p p
+lattice sc 1.0
+region box prism 0 5 0 5 0 5 0 0 0
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm 1.5
+pair_coeff * * {E} 0.3 none
+timestep 0.01
+thermo_modify norm no
+run 0
+displace_atoms all random 0.01 0.01 0.01 1234 units box
+change_box all xy final 0.001 x scale 1.0002 remap units box
+compute pa all pe/atom
+compute sa all stress/atom NULL virial
+compute ps all reduce sum c_pa c_sa[1] c_sa[2] c_sa[3] c_sa[4] c_sa[5] c_sa[6]
+{thermo_block()}
+thermo_style custom step pe pxx pyy pzz pxy pxz pyz c_ps[*]
+thermo_modify norm no
+run 0
+print "RESULT pe $(pe:%.16e)"
+print "RESULT pe_atoms $(c_ps[1]:%.16e)"
+print "RESULT vol $(vol:%.16e)"
+{results_block()}
+""" + "\n".join(f'print "RESULT s{k} $(c_ps[{k + 1}]:%.16e)"' for k in range(1, 7)) + "\n")
+    assert r["pe"] > 0
+    assert abs(r["pe_atoms"] - r["pe"]) < 1e-10 * r["pe"]
+    keys = ["pxx", "pyy", "pzz", "pxy", "pxz", "pyz"]
+    scale = max(abs(r[k]) for k in keys) * r["vol"]
+    for k, name in enumerate(keys, start=1):
+        assert abs(r[f"s{k}"] + r[name] * r["vol"]) < 1e-10 * scale, name
+
+
+def test_atoms_created_later_have_no_bonds():
+    # create_atoms after the bonds exist: the bond count is unchanged, and the new atom feels
+    # no force from the lattice (it is not bonded, and pair dlsm has no other interaction)
+    r = run_ok(f"""
+units lj
+atom_modify map array
+boundary f f f
+lattice sc 1.0
+region box block 0 6 0 6 0 6
+create_box 1 box
+region body block 0 3.5 0 3.5 0 3.5
+create_atoms 1 region body
+mass 1 1.0
+pair_style dlsm 1.5
+pair_coeff * * {E} 0.2 none
+compute b all pair dlsm
+thermo_modify norm no
+thermo_style custom step pe c_b[1] c_b[2]
+timestep 0.01
+run 0
+print "RESULT before $(c_b[1]:%.1f)"
+create_atoms 1 single 4.2 1.0 1.0 units box
+variable fnew equal sqrt(fx[65]^2+fy[65]^2+fz[65]^2)
+run 0
+print "RESULT after $(c_b[1]:%.1f)"
+print "RESULT natoms $(atoms)"
+print "RESULT fnew $(v_fnew:%.16e)"
+""")
+    assert r["natoms"] == 65
+    n = 4    # a cube of n^3 particles: 3 n^2 (n-1) axial and 6 n (n-1)^2 diagonal bonds
+    assert r["after"] == r["before"] == 3 * n * n * (n - 1) + 6 * n * (n - 1) ** 2
+    assert r["fnew"] == 0.0
