@@ -100,64 +100,11 @@ inline double normal_deformation(double r, double l0)
   return r - l0;
 }
 
-/* shear spring deformation vector (distance): the bond strain
-   eps_b = (eps_i + eps_j) / 2 applied to the unit bond vector n, minus its
-   normal part, times the reference length l0 (the paper's Eq. 3 is a strain;
-   times l0 it is a length and the elastic constants are size-independent)   */
+/* Strains are stored as the six Voigt-ordered tensor components
+   (xx yy zz xy xz yz); the off-diagonal ones are tensor, not engineering,
+   components.                                                            */
 
-inline Vec3 shear_deformation(const Mat3 &eps_b, const Vec3 &n, double l0)
-{
-  const Vec3 t = eps_b * n;
-  return l0 * (t - n.dot(t) * n);
-}
-
-/* least-squares particle strain: accumulate A = sum dX (x) dX and
-   B = sum du (x) dX over the intact bonds (dX reference bond vector,
-   du = current minus reference bond vector), then G = B A^-1 and
-   eps = sym(G). The symmetric part makes a small rigid rotation strain-free. */
-
-struct StrainFit {
-  Mat3 A = Mat3::Zero();
-  Mat3 B = Mat3::Zero();
-  int nbond = 0;
-
-  void add(const Vec3 &dX, const Vec3 &du)
-  {
-    A.noalias() += dX * dX.transpose();
-    B.noalias() += du * dX.transpose();
-    ++nbond;
-  }
-};
-
-// relative size of the smallest pivot below which a fit counts as singular
-static constexpr double SINGULAR_TOL = 1.0e-8;
-
-/* solve the fit; dim = 2 or 3. Returns false (and eps = 0) when the intact
-   bonds do not span the space (fewer than 3 non-coplanar bonds in 3D,
-   2 non-collinear in 2D): such a particle has no strain and gives no shear force */
-
-inline bool solve_strain(const StrainFit &fit, int dim, Mat3 &eps)
-{
-  eps.setZero();
-  if (fit.nbond < dim) return false;
-  if (dim == 2) {
-    const Eigen::Matrix2d A2 = fit.A.topLeftCorner<2, 2>();
-    const double det = A2.determinant();
-    const double scale = A2.trace();
-    if (!(det > SINGULAR_TOL * scale * scale)) return false;
-    const Eigen::Matrix2d G = fit.B.topLeftCorner<2, 2>() * A2.inverse();
-    eps.topLeftCorner<2, 2>() = 0.5 * (G + G.transpose());
-    return true;
-  }
-  const double det = fit.A.determinant();
-  const double scale = fit.A.trace();
-  if (!(det > SINGULAR_TOL * scale * scale * scale)) return false;
-  const Mat3 G = fit.B * fit.A.inverse();
-  eps = 0.5 * (G + G.transpose());
-  return true;
-}
-
-// symmetric strain tensor <-> Voigt-ordered six components (xx yy zz xy xz yz)
+static constexpr int NVOIGT = 6;
 
 inline void strain_to_voigt(const Mat3 &e, double *v)
 {
@@ -174,6 +121,83 @@ inline Mat3 voigt_to_strain(const double *v)
   Mat3 e;
   e << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
   return e;
+}
+
+/* shear spring deformation vector us (distance) of a bond with unit vector
+   n and reference length l0: the bond strain eps_b = (eps_i + eps_j) / 2
+   applied to n, minus its normal part, times l0 (the paper's Eq. 3 is a
+   strain; times l0 it is a length and the elastic constants are
+   size-independent). eps_i, eps_j in Voigt order.                        */
+
+inline void shear_deformation(const double *eps_i, const double *eps_j, const double *n, double l0,
+                              double *us)
+{
+  double e[NVOIGT];
+  for (int k = 0; k < NVOIGT; k++) e[k] = 0.5 * (eps_i[k] + eps_j[k]);
+  const double tx = e[0] * n[0] + e[3] * n[1] + e[4] * n[2];
+  const double ty = e[3] * n[0] + e[1] * n[1] + e[5] * n[2];
+  const double tz = e[4] * n[0] + e[5] * n[1] + e[2] * n[2];
+  const double tn = tx * n[0] + ty * n[1] + tz * n[2];
+  us[0] = l0 * (tx - tn * n[0]);
+  us[1] = l0 * (ty - tn * n[1]);
+  us[2] = l0 * (tz - tn * n[2]);
+}
+
+/* least-squares particle strain: accumulate A = sum dX (x) dX and
+   B = sum du (x) dX over the intact bonds (dX reference bond vector,
+   du = current minus reference bond vector), then G = B A^-1 and
+   eps = sym(G). The symmetric part makes a small rigid rotation strain-free. */
+
+struct StrainFit {
+  double A[NVOIGT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // symmetric, Voigt order
+  double B[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // row-major
+  int nbond = 0;
+
+  void add(const double *dX, const double *du)
+  {
+    A[0] += dX[0] * dX[0];
+    A[1] += dX[1] * dX[1];
+    A[2] += dX[2] * dX[2];
+    A[3] += dX[0] * dX[1];
+    A[4] += dX[0] * dX[2];
+    A[5] += dX[1] * dX[2];
+    for (int r = 0; r < 3; r++)
+      for (int c = 0; c < 3; c++) B[3 * r + c] += du[r] * dX[c];
+    ++nbond;
+  }
+};
+
+// relative size of the smallest pivot below which a fit counts as singular
+static constexpr double SINGULAR_TOL = 1.0e-8;
+
+/* solve the fit; dim = 2 or 3. Returns false (and eps = 0) when the intact
+   bonds do not span the space (fewer than 3 non-coplanar bonds in 3D,
+   2 non-collinear in 2D): such a particle has no strain and gives no shear
+   force. eps in Voigt order.                                             */
+
+inline bool solve_strain(const StrainFit &fit, int dim, double *eps)
+{
+  for (int k = 0; k < NVOIGT; k++) eps[k] = 0.0;
+  if (fit.nbond < dim) return false;
+  const Mat3 A = voigt_to_strain(fit.A);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> B(fit.B);
+  if (dim == 2) {
+    const Eigen::Matrix2d A2 = A.topLeftCorner<2, 2>();
+    const double det = A2.determinant();
+    const double scale = A2.trace();
+    if (!(det > SINGULAR_TOL * scale * scale)) return false;
+    const Eigen::Matrix2d G = B.topLeftCorner<2, 2>() * A2.inverse();
+    eps[0] = G(0, 0);
+    eps[1] = G(1, 1);
+    eps[3] = 0.5 * (G(0, 1) + G(1, 0));
+    return true;
+  }
+  const double det = A.determinant();
+  const double scale = A.trace();
+  if (!(det > SINGULAR_TOL * scale * scale * scale)) return false;
+  const Mat3 G = B * A.inverse();
+  strain_to_voigt(0.5 * (G + G.transpose()), eps);
+  return true;
 }
 
 /* failure law: a bond breaks when its normal deformation exceeds Un

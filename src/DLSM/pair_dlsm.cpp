@@ -605,16 +605,15 @@ void PairDLSM::compute_strain()
   for (int i = 0; i < nlocal; i++) {
     DLSM::StrainFit fit;
     const double *xi = x[i];
+    const double *refi = ref[i];
     for (int m = 0; m < npartner[i]; m++) {
       if (state[i][m] != FixDLSMBonds::INTACT) continue;
-      const int j = jlocal[i][m];
-      const DLSM::Vec3 dX(ref[i][3 * m], ref[i][3 * m + 1], ref[i][3 * m + 2]);
-      const DLSM::Vec3 dx(x[j][0] - xi[0], x[j][1] - xi[1], x[j][2] - xi[2]);
-      fit.add(dX, dx - dX);
+      const double *xj = x[jlocal[i][m]];
+      const double *dX = &refi[3 * m];
+      const double du[3] = {xj[0] - xi[0] - dX[0], xj[1] - xi[1] - dX[1], xj[2] - xi[2] - dX[2]};
+      fit.add(dX, du);
     }
-    DLSM::Mat3 eps;
-    if (!DLSM::solve_strain(fit, dim, eps) && npartner[i] > 0) nsing++;
-    DLSM::strain_to_voigt(eps, strain[i]);
+    if (!DLSM::solve_strain(fit, dim, strain[i]) && npartner[i] > 0) nsing++;
   }
   nsingular = nsing;
   strain_step = update->ntimestep;
@@ -672,20 +671,20 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  int *npartner = fix->npartner;
+  const int *npartner = fix->npartner;
   int **state = fix->state;
   double **ref = fix->ref;
   double nintact = 0.0, nbroken = 0.0;
 
   for (int i = 0; i < nlocal; i++) {
     const int itype = type[i];
-    const DLSM::Vec3 xi(x[i][0], x[i][1], x[i][2]);
-    DLSM::Mat3 eps_i;
-    if (SHEAR) eps_i = DLSM::voigt_to_strain(strain[i]);
-    DLSM::Vec3 fi = DLSM::Vec3::Zero();
+    const double *xi = x[i];
+    const double *refi = ref[i];
+    const int *jl = jlocal[i];
+    double fi[3] = {0.0, 0.0, 0.0};
 
     for (int m = 0; m < npartner[i]; m++) {
-      const int j = jlocal[i][m];
+      const int j = jl[m];
       if (j < 0) {    // a broken partner that drifted away
         nbroken += 0.5;
         continue;
@@ -694,25 +693,24 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
       if (jowned && tag[j] < tag[i]) continue;
       const double w = jowned ? 1.0 : 0.5;    // share of this bond owned here
 
-      const DLSM::Vec3 dx(x[j][0] - xi[0], x[j][1] - xi[1], x[j][2] - xi[2]);
-      const double r = dx.norm();
-      const DLSM::Vec3 n = dx / r;
-      const double l0 = std::sqrt(ref[i][3 * m] * ref[i][3 * m] + ref[i][3 * m + 1] * ref[i][3 * m + 1] +
-                                  ref[i][3 * m + 2] * ref[i][3 * m + 2]);
+      const double dx[3] = {x[j][0] - xi[0], x[j][1] - xi[1], x[j][2] - xi[2]};
+      const double r = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
+      const double rinv = 1.0 / r;
+      const double n[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
+      const double *dX = &refi[3 * m];
+      const double l0 = std::sqrt(dX[0] * dX[0] + dX[1] * dX[1] + dX[2] * dX[2]);
       const int jtype = type[j];
       const double kn_ij = kn[itype][jtype];
-      double un = DLSM::normal_deformation(r, l0);
-      DLSM::Vec3 F;
+      const double un = DLSM::normal_deformation(r, l0);
+      double F[3];
       double energy = 0.0;
 
       bool intact = state[i][m] == FixDLSMBonds::INTACT;
-      DLSM::Vec3 us = DLSM::Vec3::Zero();
-      if (intact && SHEAR) {
-        const DLSM::Mat3 eps_b = 0.5 * (eps_i + DLSM::voigt_to_strain(strain[j]));
-        us = DLSM::shear_deformation(eps_b, n, l0);
-      }
-      if (intact && BREAK) {
-        if (DLSM::bond_fails(un, us.norm(), Un[itype][jtype], Us[itype][jtype],
+      double us[3] = {0.0, 0.0, 0.0};
+      if (SHEAR && intact) DLSM::shear_deformation(strain[i], strain[j], n, l0, us);
+      if (BREAK && intact) {
+        const double usmag = SHEAR ? std::sqrt(us[0] * us[0] + us[1] * us[1] + us[2] * us[2]) : 0.0;
+        if (DLSM::bond_fails(un, usmag, Un[itype][jtype], Us[itype][jtype],
                              (DLSM::Failure) failure)) {
           intact = false;
           state[i][m] = FixDLSMBonds::BROKEN;
@@ -720,20 +718,24 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
         }
       }
       if (intact) {
-        const double ks_ij = ks[itype][jtype];
-        F = kn_ij * un * n;
-        if (SHEAR) F += ks_ij * us;
+        const double fn = kn_ij * un;
+        const double ks_ij = SHEAR ? ks[itype][jtype] : 0.0;
+        for (int k = 0; k < 3; k++) F[k] = fn * n[k] + ks_ij * us[k];
         if (EVFLAG && eflag_either)
-          energy = DLSM::spring_energy(kn_ij, un * un) + DLSM::spring_energy(ks_ij, us.squaredNorm());
+          energy = DLSM::spring_energy(kn_ij, un * un) +
+              DLSM::spring_energy(ks_ij, us[0] * us[0] + us[1] * us[1] + us[2] * us[2]);
         nintact += w;
       } else {
         const double c = DLSM::contact_deformation(un);
-        F = kn_ij * c * n;
+        const double fn = kn_ij * c;
+        for (int k = 0; k < 3; k++) F[k] = fn * n[k];
         if (EVFLAG && eflag_either) energy = DLSM::spring_energy(kn_ij, c * c);
         nbroken += w;
       }
 
-      fi += F;
+      fi[0] += F[0];
+      fi[1] += F[1];
+      fi[2] += F[2];
       if (jowned) {
         f[j][0] -= F[0];
         f[j][1] -= F[1];

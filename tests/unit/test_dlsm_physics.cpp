@@ -41,6 +41,28 @@ static double alpha_of(const std::vector<Vec3> &bonds, double volume)
   return s / volume;
 }
 
+// shear deformation for a uniform strain eps (both particles strained alike)
+static Vec3 shear_of(const Mat3 &eps, const Vec3 &n, double l0)
+{
+  double e[NVOIGT];
+  strain_to_voigt(eps, e);
+  Vec3 us;
+  shear_deformation(e, e, n.data(), l0, us.data());
+  return us;
+}
+
+static void add_bond(StrainFit &fit, const Vec3 &dX, const Vec3 &du)
+{
+  fit.add(dX.data(), du.data());
+}
+
+static Mat3 solved(const StrainFit &fit, int dim, bool &ok)
+{
+  double e[NVOIGT];
+  ok = solve_strain(fit, dim, e);
+  return voigt_to_strain(e);
+}
+
 // spring energy per unit volume of a uniform small strain eps (linearised deformations)
 static double lattice_energy_density(const std::vector<Vec3> &bonds, const Springs &k, const Mat3 &eps,
                                      double volume)
@@ -50,7 +72,7 @@ static double lattice_energy_density(const std::vector<Vec3> &bonds, const Sprin
     const double l0 = b.norm();
     const Vec3 n = b / l0;
     const double un = l0 * n.dot(eps * n);
-    const Vec3 us = shear_deformation(eps, n, l0);
+    const Vec3 us = shear_of(eps, n, l0);
     w += 0.5 * (spring_energy(k.kn, un * un) + spring_energy(k.ks, us.squaredNorm()));
   }
   return w / volume;
@@ -137,9 +159,10 @@ TEST(StrainFit, ExactForAffineField)
   Mat3 G;
   G << 1e-3, 2e-4, -3e-4, 5e-4, -1e-3, 7e-4, 1e-4, -2e-4, 4e-4;
   StrainFit fit;
-  for (const auto &b : sc18(1.0)) fit.add(b, G * b);
-  Mat3 eps;
-  ASSERT_TRUE(solve_strain(fit, 3, eps));
+  for (const auto &b : sc18(1.0)) add_bond(fit, b, G * b);
+  bool ok;
+  const Mat3 eps = solved(fit, 3, ok);
+  ASSERT_TRUE(ok);
   EXPECT_LT((eps - 0.5 * (G + G.transpose())).norm(), 1e-15);
 }
 
@@ -149,9 +172,10 @@ TEST(StrainFit, SmallRotationIsStrainFree)
   const double w = 1e-4;
   W << 0, -w, 0.5 * w, w, 0, -0.3 * w, -0.5 * w, 0.3 * w, 0;
   StrainFit fit;
-  for (const auto &b : sc18(1.0)) fit.add(b, W * b);
-  Mat3 eps;
-  ASSERT_TRUE(solve_strain(fit, 3, eps));
+  for (const auto &b : sc18(1.0)) add_bond(fit, b, W * b);
+  bool ok;
+  const Mat3 eps = solved(fit, 3, ok);
+  ASSERT_TRUE(ok);
   EXPECT_LT(eps.norm(), 1e-18);
 }
 
@@ -160,34 +184,47 @@ TEST(StrainFit, Exact2D)
   Mat3 G = Mat3::Zero();
   G.topLeftCorner<2, 2>() << 2e-3, -1e-3, 4e-4, 3e-4;
   StrainFit fit;
-  for (const auto &b : hex6(1.0)) fit.add(b, G * b);
-  Mat3 eps;
-  ASSERT_TRUE(solve_strain(fit, 2, eps));
+  for (const auto &b : hex6(1.0)) add_bond(fit, b, G * b);
+  bool ok;
+  const Mat3 eps = solved(fit, 2, ok);
+  ASSERT_TRUE(ok);
   EXPECT_LT((eps - 0.5 * (G + G.transpose())).norm(), 1e-15);
 }
 
 TEST(StrainFit, SingularCases)
 {
-  Mat3 eps;
+  bool ok;
   StrainFit coplanar;    // all bonds in the xy plane: singular in 3D
-  for (const auto &b : hex6(1.0)) coplanar.add(b, Vec3(1e-3, 0, 0));
-  EXPECT_FALSE(solve_strain(coplanar, 3, eps));
-  EXPECT_EQ(eps.norm(), 0.0);
+  for (const auto &b : hex6(1.0)) add_bond(coplanar, b, Vec3(1e-3, 0, 0));
+  EXPECT_EQ(solved(coplanar, 3, ok).norm(), 0.0);
+  EXPECT_FALSE(ok);
   StrainFit collinear;    // bonds along x only: singular in 2D
-  collinear.add(Vec3(1, 0, 0), Vec3(1e-3, 0, 0));
-  collinear.add(Vec3(-1, 0, 0), Vec3(-1e-3, 0, 0));
-  EXPECT_FALSE(solve_strain(collinear, 2, eps));
-  EXPECT_FALSE(solve_strain(StrainFit(), 3, eps));
+  add_bond(collinear, Vec3(1, 0, 0), Vec3(1e-3, 0, 0));
+  add_bond(collinear, Vec3(-1, 0, 0), Vec3(-1e-3, 0, 0));
+  solved(collinear, 2, ok);
+  EXPECT_FALSE(ok);
+  solved(StrainFit(), 3, ok);
+  EXPECT_FALSE(ok);
 }
 
 TEST(Springs, ShearDeformationIsTangential)
 {
   const Mat3 eps = test_strain(3);
   const Vec3 n = Vec3(1, 2, -2).normalized();
-  const Vec3 us = shear_deformation(eps, n, 2.0);
+  const Vec3 us = shear_of(eps, n, 2.0);
   EXPECT_NEAR(us.dot(n), 0.0, 1e-18);
+  EXPECT_GT(us.norm(), 1e-4);
   Mat3 axial = 1e-3 * n * n.transpose();    // pure stretch along the bond: no shear
-  EXPECT_LT(shear_deformation(axial, n, 2.0).norm(), 1e-18);
+  EXPECT_LT(shear_of(axial, n, 2.0).norm(), 1e-18);
+  // the bond strain is the mean of the two particles' strains
+  double ei[NVOIGT], ej[NVOIGT], zero[NVOIGT] = {0, 0, 0, 0, 0, 0};
+  strain_to_voigt(eps, ei);
+  strain_to_voigt(2.0 * eps, ej);
+  Vec3 mixed, half;
+  shear_deformation(zero, ej, n.data(), 2.0, mixed.data());
+  shear_deformation(ei, zero, n.data(), 2.0, half.data());
+  EXPECT_LT((mixed - us).norm(), 1e-18);
+  EXPECT_LT((2.0 * half - us).norm(), 1e-18);
   EXPECT_DOUBLE_EQ(normal_deformation(1.25, 1.0), 0.25);
 }
 
