@@ -90,6 +90,17 @@ target_link_libraries(dlsmplugin PRIVATE MPI::MPI_CXX)
 set_target_properties(dlsmplugin PROPERTIES PREFIX "" SUFFIX ".so")
 add_dependencies(dlsmplugin lammps)
 
+# the package must also compile with 64-bit atom IDs (-DLAMMPS_BIGBIG); objects only, so a
+# default build checks it without a second LAMMPS build (cmake/setup.sh --bigbig builds one)
+string(TOUPPER "${LAMMPS_SIZES}" _dlsm_sizes)
+if(NOT _dlsm_sizes STREQUAL "BIGBIG")
+  add_library(dlsm_bigbig_check OBJECT ${DLSM_SOURCES} ${DLSM_SOURCE_DIR}/dlsmplugin.cpp)
+  target_include_directories(dlsm_bigbig_check PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC} ${LAMMPS_STYLES})
+  target_compile_definitions(dlsm_bigbig_check PRIVATE LAMMPS_BIGBIG OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_link_libraries(dlsm_bigbig_check PRIVATE Eigen3::Eigen MPI::MPI_CXX)
+  target_compile_features(dlsm_bigbig_check PRIVATE cxx_std_17)
+endif()
+
 # unit tests of the pure physics functions (no LAMMPS)
 if(EXISTS ${DLSM_TESTS_DIR}/test_dlsm_physics.cpp)
   add_executable(test_dlsm_physics ${DLSM_TESTS_DIR}/test_dlsm_physics.cpp)

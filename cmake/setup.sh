@@ -88,7 +88,8 @@ cmake --build "$bdir" -j "$(nproc)" -- --no-print-directory > "$bdir/build.log" 
 
 mkdir -p "$repo/build"
 for f in lmp lmp_plain dlsmplugin.so test_dlsm_physics; do
-  cp -p "$bdir/$f" "$repo/build/$f"
+  # copy, then rename: a running binary (text file busy) is replaced, not overwritten
+  cp -p "$bdir/$f" "$repo/build/$f.new" && mv -f "$repo/build/$f.new" "$repo/build/$f"
 done
 echo "setup.sh: built $repo/build/lmp, dlsmplugin.so, lmp_plain (LAMMPS from $lammps_dir, $sizes)"
 

@@ -218,3 +218,44 @@ run 100
     comp = un[after] < 0
     assert comp.sum() > 10
     assert np.allclose(f1[after][comp], kn * un[after][comp], rtol=1e-9)
+
+
+def test_bonds_outlive_pair_redefinition():
+    # the bond store is the material's state: broken bonds stay broken when the pair style is
+    # replaced and defined again; unfix DLSM_BONDS discards the bonds, the next run makes new ones
+    r = run_ok(block(nx=4, ny=4, nz=8, Un=0.02) + """
+compute b all pair dlsm
+thermo_style custom step c_b[1] c_b[2]
+timestep 0.05
+run 0
+region up block INF INF INF INF 4.5 INF
+group up region up
+displace_atoms up move 0 0 1.0 units box
+fix 1 all nve
+run 1
+print "RESULT broken1 $(c_b[2]:%.1f)"
+print "RESULT intact1 $(c_b[1]:%.1f)"
+unfix 1
+thermo_style one
+uncompute b
+pair_style zero 1.5
+pair_coeff * *
+run 0
+pair_style dlsm 1.5
+pair_coeff * * 2.5 0.19 0.02
+compute b all pair dlsm
+thermo_style custom step c_b[1] c_b[2]
+run 0
+print "RESULT broken2 $(c_b[2]:%.1f)"
+unfix DLSM_BONDS
+run 0
+print "RESULT broken3 $(c_b[2]:%.1f)"
+print "RESULT intact3 $(c_b[1]:%.1f)"
+""")
+    # 5 x 5 x 9 particles split between z = 4 and 5: 25 axial and 2 x 2 x (4 x 5) diagonal bonds
+    assert r["broken1"] == 25 + 80
+    assert r["broken2"] == r["broken1"]
+    assert r["broken3"] == 0
+    # new bonds from the current positions: the halves are now 2 apart, more than rbond,
+    # so the bonds that crossed the gap are not made again
+    assert r["intact3"] == r["intact1"]

@@ -14,6 +14,7 @@
 
 #include "version.h"
 
+#include "compute_dlsm_damage.h"
 #include "compute_dlsm_strain.h"
 #include "fix_dlsm_bonds.h"
 #include "fix_dlsm_damp.h"
@@ -31,9 +32,9 @@ template <class T> static Fix *fix_creator(LAMMPS *lmp, int argc, char **argv)
   return new T(lmp, argc, argv);
 }
 
-static Compute *compute_dlsm_strain_creator(LAMMPS *lmp, int argc, char **argv)
+template <class T> static Compute *compute_creator(LAMMPS *lmp, int argc, char **argv)
 {
-  return new ComputeDLSMStrain(lmp, argc, argv);
+  return new T(lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -64,6 +65,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.style = "compute";
   plugin.name = "dlsm/strain";
   plugin.info = "DLSM per-atom strain";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dlsm_strain_creator;
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_creator<ComputeDLSMStrain>;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "dlsm/damage";
+  plugin.info = "DLSM per-atom damage";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_creator<ComputeDLSMDamage>;
   (*register_plugin)(&plugin, lmp);
 }

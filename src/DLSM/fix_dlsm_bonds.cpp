@@ -21,7 +21,7 @@ using namespace FixConst;
 
 FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), created(0), maxpartner(1), npartner(nullptr), selftag(nullptr), partner(nullptr),
-    ref(nullptr), state(nullptr), ncut(0), nmax(0)
+    ref(nullptr), state(nullptr), nmax(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: takes no arguments", style);
 

@@ -62,7 +62,6 @@ class FixDLSMBonds : public Fix {
   tagint **partner;  // partner tags
   double **ref;      // reference bond vectors, 3 per partner (distance)
   int **state;       // INTACT or BROKEN
-  bigint ncut;       // # of bonds created broken (reported once, not restarted)
 
   // index of tag in the partner list of local atom i, -1 if absent
   int find_partner(int i, tagint tag) const;

@@ -85,7 +85,8 @@ PairDLSM::~PairDLSM()
     memory->destroy(ks);
     memory->destroy(density);
   }
-  if (fix && modify->get_fix_by_id(FIX_ID)) modify->delete_fix(FIX_ID);
+  // the bond store (fix DLSM_BONDS) is the state of the material: it outlives a redefinition
+  // of the pair style (e.g. to switch shear springs off); unfix DLSM_BONDS starts afresh
 }
 
 /* ---------------------------------------------------------------------- */
@@ -337,7 +338,7 @@ double PairDLSM::init_one(int i, int j)
 {
   if (setflag[i][j] == 0)
     error->all(FLERR, "Pair style dlsm: no pair_coeff for types {} {} (no mixing)", i, j);
-  for (double **p : {E, nu, Un, Us, Unstrain, kn, ks}) p[j][i] = p[i][j];
+  for (double **p : {E, nu, Un, Us, Unstrain}) p[j][i] = p[i][j];
   return rbond;
 }
 

@@ -1,0 +1,66 @@
+"""Calibrate the ultimate normal deformation Un of Johnstone so that the SCB mode I peak load
+matches the mean of the paper's Table 3 beta = 0 rows (Lim et al. 1994a).
+
+    /usr/bin/python3 calibrate.py [--np 2] [--d 0.002] [--lmp ../../build/lmp]
+
+In a brittle lattice the peak load scales linearly with Un (LEFM: K_Ic ~ sqrt(G_c) ~ Un at
+fixed E and geometry), so each iteration rescales Un by target / peak; it stops when the peak
+is within 1 % of the target. It prints the critical bond strain Un/d to put in
+potentials/rock.dlsm (column Un, with d0 = 1 mm: Un(1 mm) = strain * 1 mm).
+"""
+import argparse
+import os
+import re
+import subprocess
+import tempfile
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+TABLE3_BETA0_KN = [0.187, 0.193, 0.183, 0.235]    # F_peak of the beta = 0 rows (kN)
+TARGET_N = 1e3 * sum(TABLE3_BETA0_KN) / len(TABLE3_BETA0_KN)
+
+
+def material_line(path, name):
+    for line in Path(path).read_text().splitlines():
+        if line.split() and line.split()[0] == name:
+            return line.split()
+    raise SystemExit(f"{name} not in {path}")
+
+
+def peak_load(lmp, np_, d, un_strain, workdir):
+    """Run in.scb with a potential file whose Un is un_strain * 1 mm (d0 = 1 mm)."""
+    name, E, nu, rho, _, _ = material_line(HERE / "../../potentials/rock.dlsm", "johnstone")
+    pot = Path(workdir) / "trial.dlsm"
+    pot.write_text("# DATE: calibration UNITS: si\n"
+                   f"{name} {E} {nu} {rho} {un_strain * 1e-3:.8e} 1.0e-3\n")
+    cmd = ["mpirun", "-np", str(np_), "--oversubscribe"]
+    if os.geteuid() == 0:
+        cmd.insert(1, "--allow-run-as-root")
+    cmd += [str(lmp), "-in", str(HERE / "in.scb"), "-var", "d", str(d), "-var", "potfile", str(pot),
+            "-var", "python", "true", "-log", "log.lammps", "-screen", "none"]
+    subprocess.run(cmd, cwd=workdir, check=True)
+    text = (Path(workdir) / "log.lammps").read_text()
+    return float(re.findall(r"^RESULT peak_load_N (\S+)", text, re.M)[-1])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--np", type=int, default=2)
+    ap.add_argument("--d", type=float, default=0.002, help="particle size (m)")
+    ap.add_argument("--lmp", default=str(HERE / "../../build/lmp"))
+    ap.add_argument("--strain", type=float, default=None, help="initial critical bond strain")
+    args = ap.parse_args()
+    fields = material_line(HERE / "../../potentials/rock.dlsm", "johnstone")
+    strain = args.strain or float(fields[4]) / float(fields[5])
+    with tempfile.TemporaryDirectory() as work:
+        for it in range(8):
+            p = peak_load(args.lmp, args.np, args.d, strain, work)
+            print(f"iteration {it}: Un/d = {strain:.6e}  peak {p:.1f} N  target {TARGET_N:.1f} N")
+            if abs(p / TARGET_N - 1) < 0.01:
+                break
+            strain *= TARGET_N / p
+    print(f"calibrated critical bond strain Un/d = {strain:.4e} (Un = {strain * 1e-3:.4e} m at d0 = 1 mm)")
+
+
+if __name__ == "__main__":
+    main()
