@@ -39,17 +39,17 @@ def results_block(keys=("pxx", "pyy", "pzz", "pxy", "pxz", "pyz")):
     return "\n".join(f'print "RESULT {k} $(v_{k}:%.16e)"' for k in keys) + "\n"
 
 
-def sc_script(nu, deform, shear=True):
+def patch_script(header, pair_style, nu, deform):
+    """A periodic lattice: make the bonds, apply an affine deformation, report the pressure."""
     return f"""
 units lj
 atom_modify map array
 boundary p p p
-lattice sc 1.0
-region box prism 0 5 0 5 0 5 0 0 0
+{header}
 create_box 1 box
 create_atoms 1 box
 mass 1 1.0
-pair_style dlsm 1.5 shear {"yes" if shear else "no"}
+{pair_style}
 pair_coeff * * {E} {nu} none
 timestep 0.01
 {thermo_block()}
@@ -58,6 +58,11 @@ run 0
 run 0
 {results_block()}
 """
+
+
+def sc_script(nu, deform):
+    return patch_script("lattice sc 1.0\nregion box prism 0 5 0 5 0 5 0 0 0", "pair_style dlsm 1.5",
+                        nu, deform)
 
 
 # (change_box command, strain tensor (xx, yy, zz, xy, xz, yz)) in 3D
@@ -93,25 +98,8 @@ def test_patch_sc18(nu, mode):
 
 
 def hex_script(nu, plane, thickness, deform):
-    return f"""
-units lj
-dimension 2
-atom_modify map array
-boundary p p p
-lattice hex 1.0
-region box prism 0 6 0 4 -0.5 0.5 0 0 0
-create_box 1 box
-create_atoms 1 box
-mass 1 1.0
-pair_style dlsm 1.1 plane {plane} thickness {thickness}
-pair_coeff * * {E} {nu} none
-timestep 0.01
-{thermo_block()}
-run 0
-{deform}
-run 0
-{results_block()}
-"""
+    return patch_script("dimension 2\nlattice hex 1.0\nregion box prism 0 6 0 4 -0.5 0.5 0 0 0",
+                        f"pair_style dlsm 1.1 plane {plane} thickness {thickness}", nu, deform)
 
 
 DEFORMS_2D = {

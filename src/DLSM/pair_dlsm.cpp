@@ -367,6 +367,11 @@ void PairDLSM::build_bonds()
   double **x = atom->x;
   tagint *tag = atom->tag;
   const double rbsq = rbond * rbond;
+  auto bonded = [&](int i, int j, double *d) {
+    for (int k = 0; k < 3; k++) d[k] = x[j][k] - x[i][k];
+    return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < rbsq;
+  };
+  double d[3];
 
   // pass 1: capacity
 
@@ -375,9 +380,7 @@ void PairDLSM::build_bonds()
     const int i = ilist[ii];
     int n = 0;
     for (int jj = 0; jj < numneigh[i]; jj++) {
-      const int j = firstneigh[i][jj] & NEIGHMASK;
-      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-      if (dx * dx + dy * dy + dz * dz < rbsq) n++;
+      if (bonded(i, firstneigh[i][jj] & NEIGHMASK, d)) n++;
     }
     nlocal_max = MAX(nlocal_max, n);
   }
@@ -394,17 +397,14 @@ void PairDLSM::build_bonds()
     int n = 0;
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = firstneigh[i][jj] & NEIGHMASK;
-      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-      if (dx * dx + dy * dy + dz * dz >= rbsq) continue;
+      if (!bonded(i, j, d)) continue;
       if (fix->find_partner(i, tag[j]) >= 0)
         error->one(FLERR,
                    "Pair style dlsm: atom {} sees two images of atom {} within rbond; the periodic "
                    "box must be longer than 2 rbond",
                    tag[i], tag[j]);
       fix->partner[i][n] = tag[j];
-      fix->ref[i][3 * n] = dx;
-      fix->ref[i][3 * n + 1] = dy;
-      fix->ref[i][3 * n + 2] = dz;
+      for (int k = 0; k < 3; k++) fix->ref[i][3 * n + k] = d[k];
       fix->state[i][n] = FixDLSMBonds::INTACT;
       fix->npartner[i] = ++n;
     }
