@@ -58,6 +58,8 @@ CASES = {
                                     "requires pair_style dlsm"),
     "partner deleted": (GOOD_PAIR + "timestep 0.01\nrun 0\ngroup g id 10\n"
                         "delete_atoms group g compress no\nrun 0\n", "intact bond partner 10 of atom"),
+    "non-finite force": (GOOD_PAIR + "timestep 0.01\nrun 0\nset atom 2 x 0 y 0 z 0\nrun 0\n",
+                         "non-finite force on atom"),
     "atom IDs renumbered": (GOOD_PAIR + "timestep 0.01\nrun 0\ngroup g id 10\n"
                             "delete_atoms group g\nrun 0\n", "atom IDs changed after the bonds were made"),
 }

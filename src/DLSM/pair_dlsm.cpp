@@ -744,6 +744,12 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
       }
       if (EVFLAG) ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, F[0], F[1], F[2], -dx[0], -dx[1], -dx[2]);
     }
+    // stop at the first non-finite force instead of propagating it (one test per atom)
+    if (!std::isfinite(fi[0] + fi[1] + fi[2]))
+      error->one(FLERR,
+                 "Pair style dlsm: non-finite force on atom {} at step {} (coincident particles, "
+                 "or an unstable run: check the time step and loading)",
+                 tag[i], update->ntimestep);
     f[i][0] += fi[0];
     f[i][1] += fi[1];
     f[i][2] += fi[2];
