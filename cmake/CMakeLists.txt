@@ -12,9 +12,10 @@
 #   DLSM_SOURCE_DIR    the package sources (src/DLSM of this repository)
 #
 # The styles are built in without patching the LAMMPS tree: LAMMPS is added as a sub-project
-# (giving liblammps_plain.a and lmp_plain), and lmp recompiles only the three LAMMPS files that
-# include the generated style headers (force.cpp, modify.cpp, lammps.cpp) against style headers
-# that also list the DLSM styles. Their objects take precedence over the archive members.
+# (giving liblammps_plain.a and lmp_plain), and lmp recompiles only the LAMMPS files that
+# include the generated style headers of the kinds DLSM adds (DLSM_STYLE_USERS below) against
+# style headers that also list the DLSM styles. Their objects take precedence over the
+# archive members.
 
 cmake_minimum_required(VERSION 3.16)
 project(dlsm CXX C)
@@ -75,8 +76,11 @@ target_compile_definitions(dlsm_objects PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPIC
 target_compile_features(dlsm_objects PRIVATE cxx_std_17)
 add_dependencies(dlsm_objects lammps)
 
-add_executable(lmp_dlsm ${LAMMPS_SRC}/main.cpp ${LAMMPS_SRC}/force.cpp ${LAMMPS_SRC}/modify.cpp
-  ${LAMMPS_SRC}/lammps.cpp $<TARGET_OBJECTS:dlsm_objects>)
+# the LAMMPS files that include the style headers of the kinds DLSM adds (pair: force.cpp,
+# fix and compute: modify.cpp, command: input.cpp, the style lists: lammps.cpp)
+set(DLSM_STYLE_USERS force.cpp modify.cpp input.cpp lammps.cpp)
+list(TRANSFORM DLSM_STYLE_USERS PREPEND ${LAMMPS_SRC}/)
+add_executable(lmp_dlsm ${LAMMPS_SRC}/main.cpp ${DLSM_STYLE_USERS} $<TARGET_OBJECTS:dlsm_objects>)
 target_include_directories(lmp_dlsm BEFORE PRIVATE ${DLSM_STYLES} ${DLSM_SOURCE_DIR})
 target_include_directories(lmp_dlsm PRIVATE ${_lmp_incs})
 target_compile_definitions(lmp_dlsm PRIVATE ${_lmp_defs})

@@ -237,6 +237,38 @@ inline double damping_force(double f, double v, double chi)
   return -chi * std::fabs(f) * sgn;
 }
 
+/* pre-existing cracks: does the bond segment p -> q cross a crack?
+   A crossing is strict: a segment that only touches the crack, or lies in
+   its plane, does not cross it (place cracks between lattice planes).   */
+
+// 2D segment a -> b (x, y; in 3D through the whole thickness: z is ignored)
+inline bool crosses_segment(const double *p, const double *q, const double *a, const double *b)
+{
+  auto orient = [](const double *o, const double *u, const double *v) {
+    return (u[0] - o[0]) * (v[1] - o[1]) - (u[1] - o[1]) * (v[0] - o[0]);
+  };
+  const double d1 = orient(a, b, p), d2 = orient(a, b, q);
+  const double d3 = orient(p, q, a), d4 = orient(p, q, b);
+  return d1 * d2 < 0.0 && d3 * d4 < 0.0;
+}
+
+// 3D planar parallelogram with corner c and edge vectors u, v
+inline bool crosses_parallelogram(const double *p, const double *q, const double *c, const double *u,
+                                  const double *v)
+{
+  const Vec3 P(p[0], p[1], p[2]), Q(q[0], q[1], q[2]), C(c[0], c[1], c[2]);
+  const Vec3 U(u[0], u[1], u[2]), V(v[0], v[1], v[2]);
+  const Vec3 nrm = U.cross(V);
+  const double sp = (P - C).dot(nrm), sq = (Q - C).dot(nrm);
+  if (!(sp * sq < 0.0)) return false;
+  const Vec3 X = P + (sp / (sp - sq)) * (Q - P) - C;    // where the segment meets the plane
+  // X = a U + b V with 0 < a, b < 1 (solve in the plane by the normal equations)
+  const double uu = U.dot(U), uv = U.dot(V), vv = V.dot(V), xu = X.dot(U), xv = X.dot(V);
+  const double det = uu * vv - uv * uv;
+  const double a = (xu * vv - xv * uv) / det, b = (xv * uu - xu * uv) / det;
+  return a > 0.0 && a < 1.0 && b > 0.0 && b < 1.0;
+}
+
 /* stable time step of a particle of mass m whose springs have stiffnesses
    kn and ks (nbond of them): the Gershgorin bound on the highest lattice
    frequency, omega_max^2 <= 2 sum_j max(kn, |ks|) / m, so

@@ -16,6 +16,7 @@
 
 #include "compute_dlsm_damage.h"
 #include "compute_dlsm_strain.h"
+#include "dlsm_crack.h"
 #include "fix_dlsm_bonds.h"
 #include "fix_dlsm_damp.h"
 #include "pair_dlsm.h"
@@ -35,6 +36,11 @@ template <class T> static Fix *fix_creator(LAMMPS *lmp, int argc, char **argv)
 template <class T> static Compute *compute_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new T(lmp, argc, argv);
+}
+
+static Command *dlsm_crack_creator(LAMMPS *lmp)
+{
+  return new DLSMCrack(lmp);
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -71,5 +77,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "dlsm/damage";
   plugin.info = "DLSM per-atom damage";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_creator<ComputeDLSMDamage>;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "command";
+  plugin.name = "dlsm_crack";
+  plugin.info = "DLSM pre-existing crack: cut the bonds crossing a segment or rectangle";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &dlsm_crack_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -1,0 +1,127 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+   DLSM package: see the package README for authors.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   dlsm_crack: a pre-existing crack. Every intact bond of pair_style dlsm
+   whose reference segment crosses the crack becomes broken (zero strength,
+   compression-only contact).
+     dlsm_crack segment x1 y1 x2 y2 [units box|lattice]
+     dlsm_crack rect cx cy cz ux uy uz vx vy vz [units box|lattice]
+   A bond is cut at both of its ends whichever end finds the crossing, so
+   the result does not depend on the number of ranks.
+------------------------------------------------------------------------- */
+
+#include "dlsm_crack.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "dlsm_physics.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_dlsm_bonds.h"
+#include "lattice.h"
+#include "modify.h"
+
+#include <algorithm>
+#include <cstring>
+#include <utility>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+void DLSMCrack::command(int narg, char **arg)
+{
+  if (narg < 1) utils::missing_cmd_args(FLERR, "dlsm_crack", error);
+  auto fix = dynamic_cast<FixDLSMBonds *>(modify->get_fix_by_id("DLSM_BONDS"));
+  if (!fix || !fix->created)
+    error->all(FLERR, "dlsm_crack needs the bonds of pair_style dlsm: issue run 0 before it");
+
+  const std::string shape = arg[0];
+  int nvalues;
+  if (shape == "segment")
+    nvalues = 4;
+  else if (shape == "rect") {
+    if (domain->dimension == 2) error->all(FLERR, "dlsm_crack rect requires dimension 3");
+    nvalues = 9;
+  } else
+    error->all(FLERR, "dlsm_crack: unknown crack shape {} (allowed: segment, rect)", shape);
+  if (narg < 1 + nvalues)
+    error->all(FLERR, "dlsm_crack {} needs {} coordinates, got {}", shape, nvalues, narg - 1);
+
+  double v[9];
+  for (int k = 0; k < nvalues; k++) v[k] = utils::numeric(FLERR, arg[1 + k], false, lmp);
+  int iarg = 1 + nvalues;
+  bool lattice_units = false;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "units") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "dlsm_crack units", error);
+      if (strcmp(arg[iarg + 1], "box") == 0)
+        lattice_units = false;
+      else if (strcmp(arg[iarg + 1], "lattice") == 0)
+        lattice_units = true;
+      else
+        error->all(FLERR, "dlsm_crack: unknown units value {} (allowed: box, lattice)", arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "dlsm_crack: unknown keyword {} (allowed: units)", arg[iarg]);
+  }
+  if (lattice_units) {
+    const double scale[3] = {domain->lattice->xlattice, domain->lattice->ylattice,
+                             domain->lattice->zlattice};
+    if (shape == "segment")
+      for (int k = 0; k < 4; k++) v[k] *= scale[k % 2];
+    else
+      for (int k = 0; k < 9; k++) v[k] *= scale[k % 3];
+  }
+  double a[3] = {v[0], v[1], 0.0}, b[3] = {v[2], v[3], 0.0};
+
+  // local decisions, as (lower tag, higher tag) pairs
+
+  double **x = atom->x;
+  const tagint *tag = atom->tag;
+  std::vector<tagint> cut;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < fix->npartner[i]; m++) {
+      if (fix->state[i][m] != FixDLSMBonds::INTACT) continue;
+      const double *r = &fix->ref[i][3 * m];
+      const double q[3] = {x[i][0] + r[0], x[i][1] + r[1], x[i][2] + r[2]};
+      const bool crosses = (shape == "segment") ? DLSM::crosses_segment(x[i], q, a, b)
+                                                : DLSM::crosses_parallelogram(x[i], q, v, v + 3, v + 6);
+      if (crosses) {
+        cut.push_back(MIN(tag[i], fix->partner[i][m]));
+        cut.push_back(MAX(tag[i], fix->partner[i][m]));
+      }
+    }
+
+  // every rank learns every cut pair, then cuts its own ends of them
+
+  int nmine = cut.size(), nprocs = comm->nprocs;
+  std::vector<int> counts(nprocs), displs(nprocs, 0);
+  MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<tagint> all(displs[nprocs - 1] + counts[nprocs - 1]);
+  MPI_Allgatherv(cut.data(), nmine, MPI_LMP_TAGINT, all.data(), counts.data(), displs.data(),
+                 MPI_LMP_TAGINT, world);
+  std::vector<std::pair<tagint, tagint>> pairs;
+  for (size_t k = 0; k < all.size(); k += 2) pairs.emplace_back(all[k], all[k + 1]);
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < fix->npartner[i]; m++) {
+      const std::pair<tagint, tagint> key(MIN(tag[i], fix->partner[i][m]),
+                                          MAX(tag[i], fix->partner[i][m]));
+      if (std::binary_search(pairs.begin(), pairs.end(), key)) fix->state[i][m] = FixDLSMBonds::BROKEN;
+    }
+
+  if (comm->me == 0)
+    utils::logmesg(lmp, "dlsm_crack {}: {} bonds cut\n", shape, pairs.size());
+}
