@@ -18,6 +18,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace DLSM {
@@ -235,6 +236,39 @@ inline double damping_force(double f, double v, double chi)
 {
   const double sgn = (v > 0.0) - (v < 0.0);
   return -chi * std::fabs(f) * sgn;
+}
+
+/* heterogeneity (paper Eqs. 17-18): the ultimate deformation of a bond is
+   lambda * Un0 with lambda Weibull-distributed, f(lambda) = m lambda^(m-1)
+   exp(-lambda^m): Un0 is the scale (the 63rd percentile), the mean is
+   Gamma(1 + 1/m) Un0. lambda is a function of where the bond is (its
+   reference midpoint on a fine grid) and a seed only, so it does not depend
+   on the number of ranks, on atom IDs or on atom ordering.              */
+
+inline std::uint64_t splitmix64(std::uint64_t z)
+{
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// grid spacing of the bond midpoints, relative to rbond: fine enough to tell bonds apart,
+// coarse enough that round-off in the midpoint never changes the grid point of a lattice bond
+static constexpr double MIDPOINT_GRID = 1.0e-6;
+
+// uniform in [0, 1) from a grid point and a seed
+inline double point_uniform(std::int64_t qx, std::int64_t qy, std::int64_t qz, std::uint64_t seed)
+{
+  std::uint64_t h = splitmix64(seed);
+  for (std::int64_t q : {qx, qy, qz}) h = splitmix64(h ^ static_cast<std::uint64_t>(q));
+  return (h >> 11) * 0x1.0p-53;
+}
+
+// inverse of the Weibull CDF F(lambda) = 1 - exp(-lambda^m)
+inline double weibull_from_uniform(double u, double m)
+{
+  return std::pow(-std::log1p(-u), 1.0 / m);
 }
 
 /* pre-existing cracks: does the bond segment p -> q cross a crack?

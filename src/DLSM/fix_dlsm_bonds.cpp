@@ -21,7 +21,7 @@ using namespace FixConst;
 
 FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), created(0), maxpartner(1), npartner(nullptr), selftag(nullptr), partner(nullptr),
-    ref(nullptr), state(nullptr), nmax(0)
+    ref(nullptr), state(nullptr), strength(nullptr), nmax(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: takes no arguments", style);
 
@@ -49,6 +49,7 @@ FixDLSMBonds::~FixDLSMBonds()
   memory->destroy(partner);
   memory->destroy(ref);
   memory->destroy(state);
+  memory->destroy(strength);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -68,6 +69,7 @@ void FixDLSMBonds::set_maxpartner(int n)
   memory->destroy(partner);
   memory->destroy(ref);
   memory->destroy(state);
+  memory->destroy(strength);
   int nmax_keep = nmax;
   nmax = 0;
   grow_arrays(nmax_keep);
@@ -88,7 +90,7 @@ int FixDLSMBonds::find_partner(int i, tagint tag) const
 double FixDLSMBonds::memory_usage()
 {
   double bytes = (double) nmax * (sizeof(int) + sizeof(tagint));
-  bytes += (double) nmax * maxpartner * (sizeof(tagint) + 3 * sizeof(double) + sizeof(int));
+  bytes += (double) nmax * maxpartner * (sizeof(tagint) + 4 * sizeof(double) + sizeof(int));
   return bytes;
 }
 
@@ -101,6 +103,7 @@ void FixDLSMBonds::grow_arrays(int n)
   memory->grow(partner, n, maxpartner, "dlsm/bonds:partner");
   memory->grow(ref, n, 3 * maxpartner, "dlsm/bonds:ref");
   memory->grow(state, n, maxpartner, "dlsm/bonds:state");
+  memory->grow(strength, n, maxpartner, "dlsm/bonds:strength");
   nmax = n;
 }
 
@@ -116,6 +119,7 @@ void FixDLSMBonds::copy_arrays(int i, int j, int /*delflag*/)
     ref[j][3 * m + 1] = ref[i][3 * m + 1];
     ref[j][3 * m + 2] = ref[i][3 * m + 2];
     state[j][m] = state[i][m];
+    strength[j][m] = strength[i][m];
   }
 }
 
@@ -142,6 +146,7 @@ int FixDLSMBonds::pack_exchange(int i, double *buf)
     buf[m++] = ref[i][3 * n + 1];
     buf[m++] = ref[i][3 * n + 2];
     buf[m++] = state[i][n];
+    buf[m++] = strength[i][n];
   }
   return m;
 }
@@ -159,6 +164,7 @@ int FixDLSMBonds::unpack_exchange(int nlocal, double *buf)
     ref[nlocal][3 * n + 1] = buf[m++];
     ref[nlocal][3 * n + 2] = buf[m++];
     state[nlocal][n] = static_cast<int>(buf[m++]);
+    strength[nlocal][n] = buf[m++];
   }
   return m;
 }

@@ -24,7 +24,7 @@ namespace LAMMPS_NS {
    Persistent bond store of pair_style dlsm (internal fix, created by the
    pair style). Per owned atom: the number of partners, their tags, the
    reference bond vector (partner minus atom, at bond creation) and the
-   state (intact or broken), plus the atom's own tag at bond creation, so
+   state (intact or broken), a strength factor (heterogeneity), plus the atom's own tag at bond creation, so
    that a renumbering of atom IDs is detected instead of silently
    re-wiring the bonds. Each bond is stored at both ends. The data
    migrate with the atoms and go to restart files.
@@ -33,7 +33,7 @@ namespace LAMMPS_NS {
 class FixDLSMBonds : public Fix {
  public:
   enum { INTACT = 0, BROKEN = 1 };
-  static constexpr int VALUES_PER_BOND = 5;    // tag, reference vector (3), state
+  static constexpr int VALUES_PER_BOND = 6;    // tag, reference vector (3), state, strength
 
   FixDLSMBonds(class LAMMPS *, int, char **);
   ~FixDLSMBonds() override;
@@ -62,6 +62,7 @@ class FixDLSMBonds : public Fix {
   tagint **partner;  // partner tags
   double **ref;      // reference bond vectors, 3 per partner (distance)
   int **state;       // INTACT or BROKEN
+  double **strength; // factor on the ultimate deformations of each bond (heterogeneity), 1 if none
 
   // index of tag in the partner list of local atom i, -1 if absent
   int find_partner(int i, tagint tag) const;

@@ -34,6 +34,7 @@
 #include "update.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -47,7 +48,7 @@ static constexpr double BIG = 1.0e300;
 
 PairDLSM::PairDLSM(LAMMPS *lmp) :
     Pair(lmp), rbond(0.0), shearflag(1), failure(DLSM::FAIL_NORMAL), model(DLSM::SOLID3D),
-    thick(1.0), vuser(0.0), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
+    thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
     Unstrain(nullptr), kn(nullptr), ks(nullptr), density(nullptr), alpha(0.0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), fix(nullptr), list(nullptr), nmax(0),
     strain(nullptr), jlocal(nullptr), maxpartner_cache(0), cache_ncalls(-1), strain_step(-1),
@@ -126,6 +127,8 @@ void PairDLSM::settings(int narg, char **arg)
   model = (dim == 2) ? DLSM::PLANE_STRESS : DLSM::SOLID3D;
   thick = 1.0;
   vuser = 0.0;
+  weibull_m = 0.0;
+  weibull_seed = 0;
 
   int iarg = 1;
   while (iarg < narg) {
@@ -154,13 +157,21 @@ void PairDLSM::settings(int narg, char **arg)
       if (dim != 2) error->all(FLERR, "Pair style dlsm: keyword thickness requires dimension 2");
       thick = utils::numeric(FLERR, val, false, lmp);
       if (thick <= 0.0) error->all(FLERR, "Pair style dlsm: thickness must be > 0, got {}", val);
+    } else if (key == "weibull") {
+      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "pair_style dlsm weibull", error);
+      weibull_m = utils::numeric(FLERR, val, false, lmp);
+      weibull_seed = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+      if (weibull_m <= 0.0) error->all(FLERR, "Pair style dlsm: weibull shape m must be > 0, got {}", val);
+      if (weibull_seed <= 0)
+        error->all(FLERR, "Pair style dlsm: weibull seed must be > 0, got {}", arg[iarg + 2]);
+      iarg++;
     } else if (key == "volume") {
       vuser = utils::numeric(FLERR, val, false, lmp);
       if (vuser <= 0.0) error->all(FLERR, "Pair style dlsm: volume must be > 0, got {}", val);
     } else {
       error->all(FLERR,
                  "Pair style dlsm: unknown keyword {} (allowed: shear, failure, plane, thickness, "
-                 "volume)",
+                 "volume, weibull)",
                  key);
     }
     iarg += 2;
@@ -406,11 +417,30 @@ void PairDLSM::build_bonds()
       fix->partner[i][n] = tag[j];
       for (int k = 0; k < 3; k++) fix->ref[i][3 * n + k] = d[k];
       fix->state[i][n] = FixDLSMBonds::INTACT;
+      fix->strength[i][n] = strength_of(x[i], d);
       fix->npartner[i] = ++n;
     }
     fix->selftag[i] = tag[i];
   }
   fix->created = 1;
+}
+
+/* ----------------------------------------------------------------------
+   strength factor of the bond from xi along d: 1, or Weibull-distributed
+   from its midpoint (wrapped into the periodic box, on a grid of
+   MIDPOINT_GRID rbond) and the seed: the same at both ends, on any rank
+   count, for any atom IDs
+------------------------------------------------------------------------- */
+
+double PairDLSM::strength_of(const double *xi, const double *d) const
+{
+  if (weibull_m <= 0.0) return 1.0;
+  double mid[3] = {xi[0] + 0.5 * d[0], xi[1] + 0.5 * d[1], xi[2] + 0.5 * d[2]};
+  domain->remap(mid);
+  std::int64_t q[3];
+  for (int k = 0; k < 3; k++)
+    q[k] = std::llround((mid[k] - domain->boxlo[k]) / (DLSM::MIDPOINT_GRID * rbond));
+  return DLSM::weibull_from_uniform(DLSM::point_uniform(q[0], q[1], q[2], weibull_seed), weibull_m);
 }
 
 /* ----------------------------------------------------------------------
@@ -711,7 +741,8 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
       if (SHEAR && intact) DLSM::shear_deformation(strain[i], strain[j], n, l0, us);
       if (BREAK && intact) {
         const double usmag = SHEAR ? std::sqrt(us[0] * us[0] + us[1] * us[1] + us[2] * us[2]) : 0.0;
-        if (DLSM::bond_fails(un, usmag, Un[itype][jtype], Us[itype][jtype],
+        const double lambda = fix->strength[i][m];
+        if (DLSM::bond_fails(un, usmag, lambda * Un[itype][jtype], lambda * Us[itype][jtype],
                              (DLSM::Failure) failure)) {
           intact = false;
           state[i][m] = FixDLSMBonds::BROKEN;
@@ -792,6 +823,8 @@ void PairDLSM::write_restart_settings(FILE *fp)
   fwrite(&thick, sizeof(double), 1, fp);
   fwrite(&vuser, sizeof(double), 1, fp);
   fwrite(&vpart, sizeof(double), 1, fp);
+  fwrite(&weibull_m, sizeof(double), 1, fp);
+  fwrite(&weibull_seed, sizeof(int), 1, fp);
 }
 
 void PairDLSM::read_restart_settings(FILE *fp)
@@ -804,6 +837,8 @@ void PairDLSM::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &thick, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &vuser, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &vpart, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &weibull_m, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &weibull_seed, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&rbond, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&shearflag, 1, MPI_INT, 0, world);
@@ -812,6 +847,8 @@ void PairDLSM::read_restart_settings(FILE *fp)
   MPI_Bcast(&thick, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&vuser, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&vpart, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&weibull_m, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&weibull_seed, 1, MPI_INT, 0, world);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -56,6 +56,8 @@ class PairDLSM : public Pair {
   int model;         // DLSM::Model
   double thick;      // thickness of a 2D model (distance)
   double vuser;      // volume (3D) or area (2D) per particle given by the user, 0 if none
+  double weibull_m;  // Weibull shape of the bond strengths, 0 = homogeneous
+  int weibull_seed;  // seed of the bond strengths
 
   // per type pair
   double **E, **nu;        // Young's modulus (pressure), Poisson's ratio
@@ -88,6 +90,7 @@ class PairDLSM : public Pair {
   void grow_work();
   void build_bonds();
   void derive_constants();
+  double strength_of(const double *, const double *) const;
   void update_cache();
   void compute_strain();
   template <int EVFLAG, int SHEAR, int BREAK> void eval();

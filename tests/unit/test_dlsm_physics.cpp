@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <vector>
 
 using namespace DLSM;
@@ -258,4 +259,32 @@ TEST(TimeStep, ChainIsExact)
   EXPECT_DOUBLE_EQ(critical_timestep(m, k, 0.0, 2), std::sqrt(m / k));
   // the larger of kn and |ks| counts (negative ks for nu > 1/4)
   EXPECT_DOUBLE_EQ(critical_timestep(m, 1.0, -4.0, 1), std::sqrt(2.0 * m / 4.0));
+}
+
+TEST(Weibull, Seeded)
+{
+  EXPECT_NE(point_uniform(17, 4, 3, 99), point_uniform(17, 4, 3, 100));
+  EXPECT_NE(point_uniform(17, 4, 3, 99), point_uniform(17, 3, 4, 99));
+  EXPECT_EQ(point_uniform(-2, 4, 3, 99), point_uniform(-2, 4, 3, 99));
+}
+
+TEST(Weibull, KolmogorovSmirnov)
+{
+  // the factors of 40,000 bond midpoints of a lattice-like pattern follow F(x) = 1 - exp(-x^m):
+  // the Kolmogorov-Smirnov distance stays below 1.63 / sqrt(N), the 1 % critical value
+  for (double m : {1.5, 5.0, 12.0}) {
+    std::vector<double> v;
+    for (std::int64_t i = 0; i < 20; i++)
+      for (std::int64_t j = 0; j < 20; j++)
+        for (std::int64_t k = 0; k < 100; k++)
+          v.push_back(weibull_from_uniform(point_uniform(333333 * i, 500000 * j, 666667 * k, 7), m));
+    std::sort(v.begin(), v.end());
+    double dmax = 0.0;
+    const double n = v.size();
+    for (size_t k = 0; k < v.size(); k++) {
+      const double F = 1.0 - std::exp(-std::pow(v[k], m));
+      dmax = std::max({dmax, std::fabs(F - k / n), std::fabs(F - (k + 1) / n)});
+    }
+    EXPECT_LT(dmax, 1.63 / std::sqrt(n)) << "m " << m;
+  }
 }

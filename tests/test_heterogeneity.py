@@ -1,0 +1,70 @@
+"""Weibull heterogeneity of the bond strengths (pair_style dlsm keyword weibull m seed)."""
+import math
+
+import pytest
+
+from lmp import run, run_ok
+
+M, SEED, UN, EPS, A = 5.0, 4711, 1.0e-3, 1.0e-3, 1.0
+
+STRETCH = f"""
+units lj
+atom_modify map array
+boundary p p p
+lattice sc {A}
+region box block 0 6 0 6 0 6
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm 1.5 weibull {M} {SEED}
+pair_coeff * * 2.5 0.19 {UN}
+compute b all pair dlsm
+thermo_style custom step c_b[1] c_b[2]
+thermo_modify norm no
+timestep 0.05
+run 0
+change_box all x scale {1 + EPS} remap
+fix 1 all nve
+run 1
+print "RESULT broken $(c_b[2]:%.1f)"
+"""
+
+
+def weibull_cdf(x):
+    return 1.0 - math.exp(-x ** M)
+
+
+@pytest.mark.parametrize("np_", [1, 4])
+def test_uniform_stretch_breaks_the_weibull_fraction(np_):
+    # A homogeneous stretch eps along x of a periodic 6^3 lattice stays affine for the first step;
+    # a bond breaks when u_n > lambda Un, so the expected number of broken bonds is
+    # N_axial F(u_axial / Un) + N_diagonal F(u_diagonal / Un) with F the Weibull CDF (the bonds
+    # without an x component are not stretched). Assert the count within 4 binomial standard
+    # deviations, and the same count on 1 and 4 ranks (the strengths depend on atom IDs only).
+    u_ax = A * EPS
+    u_d = math.hypot(A * (1 + EPS), A) - math.sqrt(2) * A
+    n = 6 ** 3
+    counts = [(n, weibull_cdf(u_ax / UN)), (4 * n, weibull_cdf(u_d / UN))]
+    mean = sum(k * p for k, p in counts)
+    sd = math.sqrt(sum(k * p * (1 - p) for k, p in counts))
+    r = run_ok(STRETCH, np=np_)
+    assert abs(r["broken"] - mean) < 4 * sd, (r["broken"], mean, sd)
+    if np_ == 4:
+        assert r["broken"] == run_ok(STRETCH)["broken"]
+
+
+def test_homogeneous_stretch_without_weibull():
+    # without heterogeneity every x-axial bond (u = Un exactly at eps = Un / a, here just above)
+    # breaks and no diagonal one does
+    r = run_ok(STRETCH.replace(f" weibull {M} {SEED}", "").replace(f"scale {1 + EPS}", f"scale {1 + 1.01 * EPS}"))
+    assert r["broken"] == 6 ** 3
+
+
+@pytest.mark.parametrize("args,message", [
+    ("weibull 0 5", "weibull shape m must be > 0"),
+    ("weibull 5 0", "weibull seed must be > 0"),
+    ("weibull 5", "missing argument"),
+])
+def test_weibull_errors(args, message):
+    r = run(STRETCH.replace(f"weibull {M} {SEED}", args))
+    assert r.rc != 0 and message in (r.error() or ""), r.output[-800:]
