@@ -109,3 +109,17 @@ def test_plain_lammps_lacks_the_styles():
     from lmp import run
     r = run(SETUP, binary=LMP_PLAIN)
     assert r.rc != 0 and "Unrecognized pair style 'dlsm'" in r.output
+
+
+@pytest.mark.parametrize("extra", [
+    "atom_modify sort 7 1.0",
+    "balance 1.0 shift x 10 1.01\nfix bal all balance 50 1.0 shift x 10 1.01",
+])
+def test_sorting_and_balancing_keep_bonds_and_results(serial, extra):
+    # sorting atoms in memory and moving processor boundaries reorder and migrate atoms and
+    # their bonds: the bond count (intact + broken) is conserved and the run is unchanged
+    script = SETUP.replace("mass 1 1.0", "mass 1 1.0\n" + extra.split("\n")[0]) \
+        if extra.startswith("atom_modify") else SETUP + extra + "\n"
+    r = run_ok(script + RUN.format(n=NSTEPS) + REPORT, np=2)
+    assert r["intact"] + r["broken"] == serial["intact"] + serial["broken"]
+    assert_same(serial, r)

@@ -20,7 +20,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), created(0), maxpartner(1), npartner(nullptr), selftag(nullptr), partner(nullptr),
+    Fix(lmp, narg, arg), created(0), maxpartner(1), npartner(nullptr), selftag(nullptr), erel(nullptr), partner(nullptr),
     ref(nullptr), state(nullptr), strength(nullptr), nmax(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: takes no arguments", style);
@@ -30,7 +30,7 @@ FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
   create_attribute = 1;
   stores_ids = 1;
   maxexchange_dynamic = 1;
-  maxexchange = 2 + VALUES_PER_BOND * maxpartner;
+  maxexchange = PER_ATOM + VALUES_PER_BOND * maxpartner;
 
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -46,6 +46,7 @@ FixDLSMBonds::~FixDLSMBonds()
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(npartner);
   memory->destroy(selftag);
+  memory->destroy(erel);
   memory->destroy(partner);
   memory->destroy(ref);
   memory->destroy(state);
@@ -65,7 +66,7 @@ void FixDLSMBonds::set_maxpartner(int n)
 {
   if (created) error->all(FLERR, "Fix {} cannot change its capacity once bonds exist", style);
   maxpartner = MAX(n, 1);
-  maxexchange = 2 + VALUES_PER_BOND * maxpartner;
+  maxexchange = PER_ATOM + VALUES_PER_BOND * maxpartner;
   memory->destroy(partner);
   memory->destroy(ref);
   memory->destroy(state);
@@ -89,7 +90,7 @@ int FixDLSMBonds::find_partner(int i, tagint tag) const
 
 double FixDLSMBonds::memory_usage()
 {
-  double bytes = (double) nmax * (sizeof(int) + sizeof(tagint));
+  double bytes = (double) nmax * (sizeof(int) + sizeof(tagint) + sizeof(double));
   bytes += (double) nmax * maxpartner * (sizeof(tagint) + 4 * sizeof(double) + sizeof(int));
   return bytes;
 }
@@ -100,6 +101,7 @@ void FixDLSMBonds::grow_arrays(int n)
 {
   memory->grow(npartner, n, "dlsm/bonds:npartner");
   memory->grow(selftag, n, "dlsm/bonds:selftag");
+  memory->grow(erel, n, "dlsm/bonds:erel");
   memory->grow(partner, n, maxpartner, "dlsm/bonds:partner");
   memory->grow(ref, n, 3 * maxpartner, "dlsm/bonds:ref");
   memory->grow(state, n, maxpartner, "dlsm/bonds:state");
@@ -113,6 +115,7 @@ void FixDLSMBonds::copy_arrays(int i, int j, int /*delflag*/)
 {
   npartner[j] = npartner[i];
   selftag[j] = selftag[i];
+  erel[j] = erel[i];
   for (int m = 0; m < npartner[i]; m++) {
     partner[j][m] = partner[i][m];
     ref[j][3 * m] = ref[i][3 * m];
@@ -131,6 +134,7 @@ void FixDLSMBonds::set_arrays(int i)
 {
   npartner[i] = 0;
   selftag[i] = 0;
+  erel[i] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -140,6 +144,7 @@ int FixDLSMBonds::pack_exchange(int i, double *buf)
   int m = 0;
   buf[m++] = npartner[i];
   buf[m++] = ubuf(selftag[i]).d;
+  buf[m++] = erel[i];
   for (int n = 0; n < npartner[i]; n++) {
     buf[m++] = ubuf(partner[i][n]).d;
     buf[m++] = ref[i][3 * n];
@@ -158,6 +163,7 @@ int FixDLSMBonds::unpack_exchange(int nlocal, double *buf)
   int m = 0;
   npartner[nlocal] = static_cast<int>(buf[m++]);
   selftag[nlocal] = (tagint) ubuf(buf[m++]).i;
+  erel[nlocal] = buf[m++];
   for (int n = 0; n < npartner[nlocal]; n++) {
     partner[nlocal][n] = (tagint) ubuf(buf[m++]).i;
     ref[nlocal][3 * n] = buf[m++];
@@ -217,12 +223,12 @@ void FixDLSMBonds::unpack_restart(int nlocal, int nth)
 
 int FixDLSMBonds::size_restart(int i)
 {
-  return 3 + VALUES_PER_BOND * npartner[i];
+  return 1 + PER_ATOM + VALUES_PER_BOND * npartner[i];
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixDLSMBonds::maxsize_restart()
 {
-  return 3 + VALUES_PER_BOND * maxpartner;
+  return 1 + PER_ATOM + VALUES_PER_BOND * maxpartner;
 }

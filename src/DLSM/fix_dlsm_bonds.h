@@ -34,6 +34,7 @@ class FixDLSMBonds : public Fix {
  public:
   enum { INTACT = 0, BROKEN = 1 };
   static constexpr int VALUES_PER_BOND = 6;    // tag, reference vector (3), state, strength
+  static constexpr int PER_ATOM = 3;           // npartner, selftag, erel
 
   FixDLSMBonds(class LAMMPS *, int, char **);
   ~FixDLSMBonds() override;
@@ -59,6 +60,7 @@ class FixDLSMBonds : public Fix {
   int maxpartner;    // capacity of the per-atom partner lists
   int *npartner;     // # of partners of each owned atom
   tagint *selftag;   // the atom's own tag when its bonds were made (detects renumbering)
+  double *erel;      // energy released by the atom's broken bonds (half of each, energy units)
   tagint **partner;  // partner tags
   double **ref;      // reference bond vectors, 3 per partner (distance)
   int **state;       // INTACT or BROKEN

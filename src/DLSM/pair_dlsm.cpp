@@ -50,7 +50,7 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
     Pair(lmp), rbond(0.0), shearflag(1), failure(DLSM::FAIL_NORMAL), model(DLSM::SOLID3D),
     thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
     Unstrain(nullptr), kn(nullptr), ks(nullptr), density(nullptr), alpha(0.0), vpart(0.0), dsize(0.0),
-    shear_active(0), break_active(0), nsingular(0), fix(nullptr), list(nullptr), nmax(0),
+    shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
     strain(nullptr), jlocal(nullptr), maxpartner_cache(0), cache_ncalls(-1), strain_step(-1),
     first_setup(1)
 {
@@ -61,8 +61,9 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
   one_coeff = 0;
   comm_forward = NSTRAIN;
 
-  // extra quantities for compute pair: intact bonds, broken bonds, singular strain fits
-  nextra = 3;
+  // extra quantities for compute pair: intact bonds, broken bonds, singular strain fits,
+  // energy released by broken bonds
+  nextra = 4;
   pvector = new double[nextra];
   for (int i = 0; i < nextra; i++) pvector[i] = 0.0;
 }
@@ -196,6 +197,15 @@ static double parse_ultimate(const char *file, int line, const std::string &s, c
   return v;
 }
 
+// E > 0 and -1 < nu < 1/2: the range in which the lattice's bulk and shear moduli are positive
+
+static void check_elastic(double E, double nu, const std::string &what, Error *error)
+{
+  if (!(E > 0.0)) error->all(FLERR, "Pair coeff dlsm: E must be > 0, got {} ({})", E, what);
+  if (!(nu > -1.0 && nu < 0.5))
+    error->all(FLERR, "Pair coeff dlsm: nu must lie in (-1, 0.5), got {} ({})", nu, what);
+}
+
 void PairDLSM::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
@@ -221,9 +231,7 @@ void PairDLSM::coeff(int narg, char **arg)
       Us_one = parse_ultimate(FLERR, arg[5], "Us", lmp);
     } else if (failure == DLSM::FAIL_NORMAL_SHEAR)
       error->all(FLERR, "Pair coeff dlsm: failure normal/shear requires Us (I J E nu Un Us)");
-    if (E_one <= 0.0) error->all(FLERR, "Pair coeff dlsm: E must be > 0, got {}", arg[2]);
-    if (nu_one <= -1.0 || nu_one >= 0.5)
-      error->all(FLERR, "Pair coeff dlsm: nu must lie in (-1, 0.5), got {}", arg[3]);
+    check_elastic(E_one, nu_one, fmt::format("types {} {}", arg[0], arg[1]), error);
     for (int i = ilo; i <= ihi; i++)
       for (int j = MAX(jlo, i); j <= jhi; j++) {
         E[i][j] = E_one;
@@ -241,6 +249,8 @@ void PairDLSM::coeff(int narg, char **arg)
     if (narg != 3 + atom->ntypes)
       error->all(FLERR, "Pair coeff dlsm: expected {} material names after the file, got {}",
                  atom->ntypes, narg - 3);
+    if (failure == DLSM::FAIL_NORMAL_SHEAR)
+      error->all(FLERR, "Pair coeff dlsm: failure normal/shear needs Us: use numeric pair_coeff");
 
     // rank 0 reads the file; each type gets the material named for it:
     // E, nu, density, Un, d0 (d0 > 0: Un is for particles of size d0 and scales with size)
@@ -272,8 +282,6 @@ void PairDLSM::coeff(int narg, char **arg)
       error->all(FLERR, "Pair coeff dlsm: material(s){} not found in potential file {}", missing,
                  arg[2]);
     MPI_Bcast(mat.data(), mat.size(), MPI_DOUBLE, 0, world);
-    if (failure == DLSM::FAIL_NORMAL_SHEAR)
-      error->all(FLERR, "Pair coeff dlsm: failure normal/shear needs Us: use numeric pair_coeff");
 
     struct Material {
       double E, nu, rho, Un, d0;
@@ -283,6 +291,7 @@ void PairDLSM::coeff(int narg, char **arg)
       const double *v = &mat[i * NVAL];
       per_type[i] = {v[0], v[1], v[2], v[3], v[4]};
       density[i] = v[2];
+      check_elastic(v[0], v[1], fmt::format("material {} in {}", arg[2 + i], arg[2]), error);
     }
     // cross pairs: mean E and nu, the weaker strength
     for (int i = 1; i <= atom->ntypes; i++)
@@ -301,9 +310,6 @@ void PairDLSM::coeff(int narg, char **arg)
         const double ub = b.Un > 0.0 ? b.Un : DLSM::UNBREAKABLE;
         Unstrain[i][j] = MIN(sa, sb);
         Un[i][j] = (sa > 0.0) ? DLSM::UNBREAKABLE : MIN(ua, ub);
-        if (E[i][j] <= 0.0 || nu[i][j] <= -1.0 || nu[i][j] >= 0.5)
-          error->all(FLERR, "Pair coeff dlsm: material of types {} {} has E <= 0 or nu outside "
-                     "(-1, 0.5)", i, j);
         setflag[i][j] = 1;
         count++;
       }
@@ -617,6 +623,10 @@ void PairDLSM::update_cache()
   }
   cache_ncalls = neighbor->ncalls;
   strain_step = -1;
+
+  // the released energy of the atoms this rank owns now
+  ereleased = 0.0;
+  for (int i = 0; i < nlocal; i++) ereleased += fix->erel[i];
 }
 
 /* ----------------------------------------------------------------------
@@ -740,13 +750,21 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
       double us[3] = {0.0, 0.0, 0.0};
       if (SHEAR && intact) DLSM::shear_deformation(strain[i], strain[j], n, l0, us);
       if (BREAK && intact) {
-        const double usmag = SHEAR ? std::sqrt(us[0] * us[0] + us[1] * us[1] + us[2] * us[2]) : 0.0;
+        const double us2 = us[0] * us[0] + us[1] * us[1] + us[2] * us[2];
         const double lambda = fix->strength[i][m];
-        if (DLSM::bond_fails(un, usmag, lambda * Un[itype][jtype], lambda * Us[itype][jtype],
-                             (DLSM::Failure) failure)) {
+        if (DLSM::bond_fails(un, SHEAR ? std::sqrt(us2) : 0.0, lambda * Un[itype][jtype],
+                             lambda * Us[itype][jtype], (DLSM::Failure) failure)) {
           intact = false;
           state[i][m] = FixDLSMBonds::BROKEN;
           if (jowned) state[j][fix->find_partner(j, tag[i])] = FixDLSMBonds::BROKEN;
+          // the spring energy beyond what the contact keeps is released; half of it is
+          // booked on each atom (the other half of a bond to a ghost on the other rank)
+          const double c = DLSM::contact_deformation(un);
+          const double e = DLSM::spring_energy(kn_ij, un * un - c * c) +
+              DLSM::spring_energy(SHEAR ? ks[itype][jtype] : 0.0, us2);
+          fix->erel[i] += 0.5 * e;
+          if (jowned) fix->erel[j] += 0.5 * e;
+          ereleased += w * e;
         }
       }
       if (intact) {
@@ -789,6 +807,7 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
   pvector[0] = nintact;
   pvector[1] = nbroken;
   pvector[2] = nsingular;
+  pvector[3] = ereleased;
 }
 
 /* ---------------------------------------------------------------------- */

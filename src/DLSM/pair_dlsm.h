@@ -73,6 +73,7 @@ class PairDLSM : public Pair {
   int shear_active;        // shear springs on and some ks != 0
   int break_active;        // some pair can break
   bigint nsingular;        // # of owned particles whose strain fit was singular (last pass)
+  double ereleased;        // energy released by bonds broken so far (this rank's share)
 
   class FixDLSMBonds *fix;
   class NeighList *list;
