@@ -1,6 +1,8 @@
 """Weibull heterogeneity of the bond strengths (pair_style dlsm keyword weibull m seed)."""
 import math
 
+import numpy as np
+
 import pytest
 
 from lmp import run, run_ok
@@ -68,3 +70,28 @@ def test_homogeneous_stretch_without_weibull():
 def test_weibull_errors(args, message):
     r = run(STRETCH.replace(f"weibull {M} {SEED}", args))
     assert r.rc != 0 and message in (r.error() or ""), r.output[-800:]
+
+
+def test_two_phase_strength_by_types():
+    # two phases with the same elastic constants: 30 % of the particles (set type/fraction)
+    # are weak (Un_w), the others strong; bonds between phases take the weak value (the
+    # documented rule: pair_coeff 1 2 gets the weaker strength). A uniform stretch between the
+    # two strengths breaks exactly the stretched bonds (x-axial, u = eps a, and the four
+    # diagonals with an x component, u = eps a / sqrt(2)) that touch a weak particle.
+    script = STRETCH.replace("create_box 1 box", "create_box 2 box").replace(
+        f" weibull {M} {SEED}", "").replace(
+        f"pair_coeff * * 2.5 0.19 {UN}",
+        f"set type 1 type/fraction 2 0.3 8123\nmass 2 1.0\n"
+        f"pair_coeff 1 1 2.5 0.19 {3 * UN}\npair_coeff 2 2 2.5 0.19 {0.5 * UN}\n"
+        f"pair_coeff 1 2 2.5 0.19 {0.5 * UN}").replace(
+        "run 1\n", "run 1\nwrite_dump all custom types.dump id type x y z modify sort id\n")
+    r = run_ok(script)
+    d = np.loadtxt(r.workdir / "types.dump", skiprows=9)
+    typ, pos = d[:, 1].astype(int), d[:, 2:5]
+    # partners with an x component on the periodic 6^3 lattice: x + 1 and y or z +-1 or 0
+    key = {tuple(np.round(p).astype(int) % 6): t for p, t in zip(pos, typ)}
+    steps = [(1, 0, 0), (1, 1, 0), (1, -1, 0), (1, 0, 1), (1, 0, -1)]
+    weak_bonds = sum(1 for (x, y, z), t in key.items() for dx, dy, dz in steps
+                     if t == 2 or key[((x + dx) % 6, (y + dy) % 6, (z + dz) % 6)] == 2)
+    assert 0 < weak_bonds < 5 * 6 ** 3
+    assert r["broken"] == weak_bonds
