@@ -52,7 +52,7 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
     Unstrain(nullptr), kn(nullptr), ks(nullptr), density(nullptr), alpha(0.0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
     strain(nullptr), jlocal(nullptr), maxpartner_cache(0), cache_ncalls(-1), strain_step(-1),
-    first_setup(1)
+    first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -370,6 +370,91 @@ void PairDLSM::setup()
   derive_constants();
   cache_ncalls = -1;
   update_cache();
+
+  // the stable time step of the actual lattice, measured once per pair definition
+  if (dtcrit_measured <= 0.0) {
+    dtcrit_measured = measure_critical_timestep();
+    if (comm->me == 0)
+      utils::logmesg(lmp, "pair dlsm: critical time step {:.6g} (highest lattice frequency, power "
+                     "iteration; the Gershgorin bounds above are {:.3g} of it)\n",
+                     dtcrit_measured, dtcrit_bound / dtcrit_measured);
+  }
+  if (update->dt > dtcrit_measured)
+    error->all(FLERR,
+               "Pair style dlsm: timestep {} is above the critical time step {:.6g} of the springs; "
+               "reduce it (timestep command)",
+               update->dt, dtcrit_measured);
+}
+
+/* ----------------------------------------------------------------------
+   critical time step 2 / omega_max of velocity Verlet for the actual bonds
+   and masses: omega_max^2 is the largest eigenvalue of M^-1 K, found by
+   power iteration with K applied as a difference of spring forces under a
+   small displacement (no breaking: this runs during set-up)
+------------------------------------------------------------------------- */
+
+double PairDLSM::measure_critical_timestep()
+{
+  static constexpr int NITER = 100;         // power iterations (converge from below)
+  static constexpr double PERTURB = 1.0e-6; // largest displacement, in particle sizes
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int dim = domain->dimension;
+  double **x = atom->x;
+  double **f = atom->f;
+  const tagint *tag = atom->tag;
+
+  std::vector<double> x0(3 * nlocal), f0(3 * nlocal), v(3 * nlocal), m(nlocal);
+  for (int i = 0; i < nlocal; i++) {
+    m[i] = (atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]]) / force->ftm2v;
+    for (int k = 0; k < 3; k++) {
+      x0[3 * i + k] = x[i][k];
+      // a start vector that depends on the atom IDs only
+      v[3 * i + k] = (k < dim) ? DLSM::point_uniform(tag[i], k, 0, 2718281) - 0.5 : 0.0;
+    }
+  }
+  auto forces = [&](std::vector<double> &out) {
+    for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
+    comm->forward_comm();
+    compute(0, 0);
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 3; k++) out[3 * i + k] = f[i][k];
+  };
+  forces(f0);
+
+  std::vector<double> f1(3 * nlocal);
+  double lambda = 0.0;
+  for (int it = 0; it < NITER; it++) {
+    double vmax_local = 0.0, vmax = 0.0;
+    for (double vk : v) vmax_local = MAX(vmax_local, std::fabs(vk));
+    MPI_Allreduce(&vmax_local, &vmax, 1, MPI_DOUBLE, MPI_MAX, world);
+    if (vmax == 0.0) break;
+    const double eps = PERTURB * dsize / vmax;
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 3; k++) x[i][k] = x0[3 * i + k] + eps * v[3 * i + k];
+    forces(f1);
+    // v <- M^-1 K v; lambda = |M^-1 K v|_M / |v|_M
+    double s[2] = {0.0, 0.0}, sall[2];
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 3; k++) {
+        const double y = -(f1[3 * i + k] - f0[3 * i + k]) / (eps * m[i]);
+        s[0] += m[i] * y * y;
+        s[1] += m[i] * v[3 * i + k] * v[3 * i + k];
+        v[3 * i + k] = y;
+      }
+    MPI_Allreduce(s, sall, 2, MPI_DOUBLE, MPI_SUM, world);
+    if (!(sall[0] > 0.0 && sall[1] > 0.0)) break;
+    lambda = std::sqrt(sall[0] / sall[1]);
+    const double norm = 1.0 / std::sqrt(sall[0]);    // keep |v|_M = 1
+    for (double &vk : v) vk *= norm;
+  }
+
+  for (int i = 0; i < nlocal; i++)
+    for (int k = 0; k < 3; k++) x[i][k] = x0[3 * i + k];
+  comm->forward_comm();
+  for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
+  strain_step = -1;
+  return (lambda > 0.0) ? 2.0 / std::sqrt(lambda) : BIG;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -548,7 +633,7 @@ void PairDLSM::derive_constants()
       const double dt_ij = DLSM::critical_timestep(m / force->ftm2v, kn[i][j], ks[i][j], nbfull);
       dtcrit = MIN(dtcrit, dt_ij);
       summary += fmt::format("  types {} {}: E {:.6g} nu {:.6g} kn {:.6g} ks {:.6g} Un {:.6g} "
-                             "dt_crit {:.6g}\n",
+                             "dt bound {:.6g}\n",
                              i, j, E[i][j], nu[i][j], kn[i][j], ks[i][j], Un[i][j], dt_ij);
     }
 
@@ -572,11 +657,7 @@ void PairDLSM::derive_constants()
   // the shear failure criterion needs the strain pass even where ks = 0 (nu = 1/4)
   if (failure == DLSM::FAIL_NORMAL_SHEAR) shear_active = 1;
   first_setup = 0;
-  if (update->dt > dtcrit)
-    error->all(FLERR,
-               "Pair style dlsm: timestep {} is above the critical time step {:.6g} of the springs; "
-               "reduce it (timestep command)",
-               update->dt, dtcrit);
+  dtcrit_bound = dtcrit;
 }
 
 /* ----------------------------------------------------------------------

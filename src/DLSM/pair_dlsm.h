@@ -86,6 +86,8 @@ class PairDLSM : public Pair {
   bigint cache_ncalls;     // neighbor->ncalls when jlocal was built
   bigint strain_step;      // timestep of the last strain pass
   int first_setup;         // 1 until the set-up summary was printed
+  double dtcrit_bound;     // Gershgorin lower bound of the critical time step (time)
+  double dtcrit_measured;  // critical time step from the highest lattice frequency (time)
 
   void allocate();
   void grow_work();
@@ -93,6 +95,7 @@ class PairDLSM : public Pair {
   void derive_constants();
   double strength_of(const double *, const double *) const;
   void update_cache();
+  double measure_critical_timestep();
   void compute_strain();
   template <int EVFLAG, int SHEAR, int BREAK> void eval();
 };

@@ -1,0 +1,79 @@
+"""The critical time step pair dlsm reports (2 / omega_max, the highest lattice frequency by
+power iteration) against the lattice's dynamical matrix and against runs: below it velocity
+Verlet is stable, above it the run stops with an error before it starts."""
+import math
+
+import numpy as np
+import pytest
+
+from lmp import run
+
+E, N = 2.5, 8
+
+
+def script(nu, dt, steps):
+    return f"""
+units lj
+atom_modify map array
+boundary p p p
+lattice sc 1.0
+region box block 0 {N} 0 {N} 0 {N}
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm 1.5
+pair_coeff * * {E} {nu} none
+velocity all create 1.0e-6 4928 mom yes rot no
+timestep {dt}
+fix 1 all nve
+thermo_style custom step ke pe etotal
+thermo_modify norm no
+run 0
+variable e0 equal $(etotal:%.16e)
+run {steps}
+print "RESULT e0 $(v_e0:%.16e)"
+print "RESULT e1 $(etotal:%.16e)"
+"""
+
+
+def reported_dtcrit(nu):
+    r = run(script(nu, 0.01, 0))
+    import re
+    return float(re.search(r"critical time step (\S+) \(highest", r.output).group(1))
+
+
+def omega_max_sc18(kn, m):
+    """Highest frequency of the 18-neighbour simple cubic lattice with normal springs only, over
+    the wave vectors of an N^3 periodic box: eigenvalues of D(q) = sum_j kn/m (1 - cos q.r_j) n n^T."""
+    bonds = [np.array(b, float) for b in np.ndindex(3, 3, 3)]
+    bonds = [b - 1 for b in bonds if 1 <= np.abs(b - 1).sum() <= 2]
+    w2 = 0.0
+    for idx in np.ndindex(N, N, N):
+        q = 2 * math.pi * np.array(idx) / N
+        D = sum(kn / m * (1 - math.cos(q @ b)) * np.outer(b, b) / (b @ b) for b in bonds)
+        w2 = max(w2, np.linalg.eigvalsh(D).max())
+    return math.sqrt(w2)
+
+
+def test_reported_step_matches_dynamical_matrix():
+    # nu = 1/4: k_s = 0, so K is the pair-spring dynamical matrix; power iteration (100 steps)
+    # approaches omega_max from below: the reported step is within 1 % above 2 / omega_max
+    kn = 3 * E / (15 * (1 - 2 * 0.25))
+    exact = 2 / omega_max_sc18(kn, 1.0)
+    got = reported_dtcrit(0.25)
+    assert exact <= got * 1.0000001 and got < 1.01 * exact, (got, exact)
+
+
+@pytest.mark.parametrize("nu", [0.19, 0.3])
+def test_stable_below_and_refused_above(nu):
+    # below the reported step the energy of a thermal lattice stays bounded over 3000 steps
+    # (velocity Verlet's shadow energy differs from E by O((omega dt)^2), up to ~50 % near the
+    # limit, but does not grow); above it the run is refused before it starts
+    dtc = reported_dtcrit(nu)
+    for f in (0.1, 0.5, 0.9, 0.97):
+        r = run(script(nu, f * dtc, 3000))
+        assert r.rc == 0 and r.error() is None, (f, r.output[-500:])
+        assert math.isfinite(r["e1"]) and abs(r["e1"] - r["e0"]) < r["e0"], (f, r["e0"], r["e1"])
+    for f in (1.02, 1.1, 1.2):
+        r = run(script(nu, f * dtc, 10))
+        assert r.rc != 0 and "above the critical time step" in (r.error() or ""), f
