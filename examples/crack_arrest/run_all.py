@@ -1,0 +1,48 @@
+"""Run in.crack_arrest for the four stage-2 loadings and plot crack length against time.
+
+    /usr/bin/python3 run_all.py [--lmp ../../build/lmp] [--np 1]
+
+Writes crack_arrest.png and prints the final crack half-length of each case.
+"""
+import argparse
+import os
+import subprocess
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+CASES = [("load", "0.5", "(1) keep loading"), ("hold", "0.5", "(2) hold"),
+         ("unload", "0.5", "(3) unload at 0.5 m/s"), ("unload", "2.0", "(3) unload at 2 m/s"),
+         ("unload", "5.0", "(3) unload at 5 m/s")]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--lmp", default=str(HERE / "../../build/lmp"))
+    ap.add_argument("--np", type=int, default=1)
+    args = ap.parse_args()
+    launcher = []
+    if args.np > 1:
+        launcher = ["mpirun", "-np", str(args.np)] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(5.5, 3.8))
+    for mode, vback, label in CASES:
+        subprocess.run(launcher + [args.lmp, "-in", "in.crack_arrest", "-var", "mode", mode,
+                                   "-var", "vback", vback, "-log", f"log.{mode}{vback}",
+                                   "-screen", "none"], cwd=HERE, check=True)
+        t, u, half, broken = np.loadtxt(HERE / f"crack_{mode}{vback}.txt", unpack=True)
+        print(f"{label}: final crack half-length {half[-1] * 1e3:.1f} mm")
+        ax.plot(t * 1e6, half * 1e3, label=label)
+    ax.axhline(50, color="0.6", lw=0.8, ls=":")
+    ax.set_xlabel("time (us)")
+    ax.set_ylabel("crack half-length (mm)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(HERE / "crack_arrest.png", dpi=110)
+
+
+if __name__ == "__main__":
+    main()
