@@ -99,4 +99,5 @@ echo "setup.sh: built $repo/build/lmp, dlsmplugin.so, lmp_plain (LAMMPS from $la
 mpiflags=""
 [ "$(id -u)" -eq 0 ] && mpiflags="--allow-run-as-root"
 cd "$repo/examples/scb"
-mpirun $mpiflags --oversubscribe -np 2 "$repo/build/lmp" -in in.scb
+# the plot needs matplotlib: Debian's python3, which this script installed it for
+mpirun $mpiflags --oversubscribe -np 2 "$repo/build/lmp" -in in.scb -var python /usr/bin/python3
