@@ -65,5 +65,13 @@ def run_ok(script, **kw):
     return r
 
 
+def lame(E, nu, plane_stress=False):
+    """Continuum Lame constants (lambda, mu) of an isotropic solid; in-plane ones for plane
+    stress. Written from the textbook, independently of src/DLSM/dlsm_physics.h."""
+    mu = E / (2 * (1 + nu))
+    lam = E * nu / (1 - nu * nu) if plane_stress else E * nu / ((1 + nu) * (1 - 2 * nu))
+    return lam, mu
+
+
 def cleanup(r):
     shutil.rmtree(r.workdir, ignore_errors=True)

@@ -9,17 +9,11 @@ import math
 
 import pytest
 
-from lmp import run_ok
+from lmp import lame, run_ok
 
 STRAIN = 1.0e-7
 NUS = [0.0, 0.19, 0.25, 0.3]
 E = 2.5
-
-
-def lame(E, nu, plane_stress=False):
-    mu = E / (2 * (1 + nu))
-    lam = E * nu / (1 - nu * nu) if plane_stress else E * nu / ((1 + nu) * (1 - 2 * nu))
-    return lam, mu
 
 
 def thermo_block():

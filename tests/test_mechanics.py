@@ -5,13 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from lmp import run_ok
+from lmp import lame, run_ok
 
 E, NU, RHO = 2.5, 0.19, 1.0
-
-
-def lame(E, nu):
-    return E * nu / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))
 
 
 BLOCK = """

@@ -86,13 +86,6 @@ inline Lame lame_from_elastic(double E, double nu, Model model)
   return {E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)), mu};
 }
 
-// P-wave speed sqrt((lambda + 2 mu) / rho) of the continuum (distance/time)
-
-inline double pwave_speed(const Lame &l, double rho)
-{
-  return std::sqrt((l.lambda + 2.0 * l.mu) / rho);
-}
-
 /* normal spring deformation (paper Eq. 1) from the current bond length r
    and the reference length l0: positive in tension (distance)            */
 
