@@ -48,7 +48,8 @@ CASES = {
                                  "pair_coeff 2 2 1.0 0.2 none\nrun 0\n", "no pair_coeff for types 1 2"),
     "rbond catches no bonds": ("pair_style dlsm 0.5\npair_coeff * * 1.0 0.2 none\nrun 0\n",
                                "rbond = 0.5 creates no bonds"),
-    "timestep too large": (GOOD_PAIR + "timestep 1.0\nrun 0\n", "above the critical time step"),
+    # (the critical step of this lattice is exactly 1.0: the staggered mode has omega = 2)
+    "timestep too large": (GOOD_PAIR + "timestep 1.5\nrun 0\n", "above the critical time step"),
     "damp chi missing": (GOOD_PAIR + "fix 1 all dlsm/damp\n", "expected fix ID group dlsm/damp chi"),
     "damp chi >= 1": (GOOD_PAIR + "fix 1 all dlsm/damp 1.0\n", "chi must satisfy 0 <= chi < 1"),
     "damp chi < 0": (GOOD_PAIR + "fix 1 all dlsm/damp -0.1\n", "chi must satisfy 0 <= chi < 1"),

@@ -49,20 +49,22 @@ print "RESULT fmax $(c_fm:%.16e)"
 
 
 def test_rotation_applies_to_strain_compute():
-    # the per-atom strain of a small rotation vanishes to O(theta^2)
-    theta = 1.0e-5
+    # the per-atom (Euler-Almansi) strain of a rigid rotation vanishes for any angle: 0.5 rad
+    # about an oblique axis leaves only round-off (1e-12), where a small strain would be
+    # 1 - cos(0.5) = 0.12
+    theta = 0.5
     r = run_ok(block() + f"""
 timestep 0.01
 compute eps all dlsm/strain
 variable ea atom abs(c_eps[1])+abs(c_eps[2])+abs(c_eps[3])+abs(c_eps[4])+abs(c_eps[5])+abs(c_eps[6])
 compute em all reduce max v_ea
 run 0
-displace_atoms all rotate 2.5 2.5 2.5 1 1 0 {math.degrees(theta)} units box
+displace_atoms all rotate 2.5 2.5 2.5 1 1 0.3 {math.degrees(theta)} units box
 thermo_style custom step c_em
 run 0
 print "RESULT emax $(c_em:%.16e)"
 """)
-    assert r["emax"] < 10 * theta ** 2
+    assert r["emax"] < 1e-12
 
 
 def test_net_force_and_momentum_conserved():
@@ -94,30 +96,113 @@ print "RESULT pabs $(c_pa:%.16e)"
     assert r["pnet"] < 1e-10 * r["pabs"]
 
 
-@pytest.mark.parametrize("nu", [0.19, 0.3])
-def test_energy_conservation_undamped(nu):
-    # velocity Verlet at a fifth of the critical step conserves a shadow energy: the total energy
-    # fluctuates (here ~1e-3 relative, (omega dt)^2 / 8 for the fastest modes) but must not
-    # drift. The drift is the slope of a straight-line fit of E(t) over 10,000 steps, times
-    # the run length; it must stay below 1e-4 of E (periodic 8^3 lattice, thermal initial state)
-    kn = 3 * E / (15 * (1 - 2 * nu))
+LONG_RUN = 100000
+
+
+@pytest.mark.parametrize("case", ["3d-nu0.19", "3d-nu0.3", "3d-shear-off", "2d-plane-stress"])
+def test_energy_drift_long_undamped(case):
+    # 1e5 undamped steps at a fifth of the critical step: velocity Verlet conserves a shadow
+    # energy, so the total energy fluctuates (~1e-3 relative, (omega dt)^2 / 8 for the fastest
+    # modes) but must not drift. The drift is the slope of a straight-line fit of E(t) over the
+    # whole run, times its length; it must stay below 1e-3 of E per 1e5 steps. Cases: positive
+    # k_s (nu 0.19), negative k_s (nu 0.3, 3D), normal springs only, and a 2D hex lattice.
+    # Periodic lattice (6^3 sc or 12 x 12 hex), thermal initial state.
+    nu = 0.3 if case == "3d-nu0.3" else NU
+    if case.startswith("2d"):
+        kn = 2 * E / ((6 * 0.5 / (math.sqrt(3) / 2)) * (1 - nu))    # alpha = 3 l0^2 / area
+        setup = f"""
+units lj
+dimension 2
+atom_modify map array
+boundary p p p
+lattice hex 1.0
+region box block 0 12 0 7 -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+mass 1 {RHO}
+pair_style dlsm 1.2 plane stress
+pair_coeff * * {E} {nu} none
+thermo_modify norm no
+"""
+        nbond = 6
+    else:
+        kn = 3 * E / (15 * (1 - 2 * nu))
+        setup = block(nx=6, ny=6, nz=6, bnd="p p p", nu=nu, pstyle="shear no" if case == "3d-shear-off" else "")
+        nbond = 18
     ks = abs(3 * E * (1 - 4 * nu) / (15 * (1 + nu) * (1 - 2 * nu)))
-    dtc = math.sqrt(2 * RHO / (18 * max(kn, ks)))
-    nsteps = 10000
-    r = run_ok(block(nx=8, ny=8, nz=8, bnd="p p p", nu=nu) + f"""
-timestep {0.2 * dtc}
+    dt = 0.2 * math.sqrt(2 * RHO / (nbond * max(kn, ks)))    # the Gershgorin bound: below dt_crit
+    r = run_ok(setup + f"""
+timestep {dt:.8g}
 velocity all create 1.0e-4 87287 mom yes rot no
 fix 1 all nve
 thermo_style custom step pe ke etotal
-fix p all print 5 "$(step) $(etotal:%.16e) $(ke:%.16e)" file energy.txt screen no
-run {nsteps}
+thermo 10000
+fix p all print 50 "$(step) $(etotal:%.16e) $(ke:%.16e)" file energy.txt screen no
+run {LONG_RUN}
 """)
     step, etot, ke = np.loadtxt(r.workdir / "energy.txt", skiprows=1).T
     e0 = etot[0]
     assert ke[-1] > 0.1 * e0    # it did move: kinetic and elastic energy exchange
     slope = np.polyfit(step[1:], etot[1:], 1)[0]
-    assert abs(slope * nsteps) < 1e-4 * e0
+    assert abs(slope * LONG_RUN) < 1e-3 * e0
     assert np.max(np.abs(etot - e0)) < 2e-2 * e0    # bounded fluctuation, no blow-up
+
+
+def kabsch_residual(x0, x1):
+    """Largest distance of x1 from the best rigid motion of x0, and that motion's angle."""
+    a = x0 - x0.mean(axis=0)
+    b = x1 - x1.mean(axis=0)
+    u, _, vt = np.linalg.svd(a.T @ b)
+    d = np.sign(np.linalg.det(vt.T @ u.T))
+    rot = vt.T @ np.diag([1.0, 1.0, d]) @ u.T
+    res = np.linalg.norm(b - a @ rot.T, axis=1).max()
+    return res, math.degrees(math.acos(min(1.0, (np.trace(rot) - 1) / 2)))
+
+
+@pytest.mark.parametrize("nu", [0.19, 0.3])
+def test_large_rotation_keeps_shape(nu):
+    # a free intact cube spinning about an oblique axis turns by more than 90 degrees. The
+    # strain is rotation-free (Euler-Almansi), so it only feels the centrifugal load: its
+    # strain and its deviation from a rigid motion stay of the order of the centrifugal strain
+    # rho w^2 R^2 / E (R = half diagonal), and energy is conserved. (A small-strain measure
+    # sees a strain 1 - cos(theta) here and its spurious shear forces tear the cube apart.)
+    w, half = 0.005, 3.0
+    R = half * math.sqrt(3)
+    eps_c = RHO * w * w * R * R / E
+    turns = 1.6 / w    # time for 1.6 rad
+    ax = np.array([1.0, 2.0, 3.0]) / math.sqrt(14)
+    r = run_ok(block(nu=nu) + f"""
+timestep 0.1
+compute eps all dlsm/strain
+variable a1 atom abs(c_eps[1])
+variable a2 atom abs(c_eps[2])
+variable a3 atom abs(c_eps[3])
+variable a4 atom abs(c_eps[4])
+variable a5 atom abs(c_eps[5])
+variable a6 atom abs(c_eps[6])
+compute ec all reduce max v_a1 v_a2 v_a3 v_a4 v_a5 v_a6
+variable vx atom {w}*({ax[1]}*(z-{half})-{ax[2]}*(y-{half}))
+variable vy atom {w}*({ax[2]}*(x-{half})-{ax[0]}*(z-{half}))
+variable vz atom {w}*({ax[0]}*(y-{half})-{ax[1]}*(x-{half}))
+velocity all set v_vx v_vy v_vz
+fix 1 all nve
+fix pe all print 50 "$(c_ec[1]) $(c_ec[2]) $(c_ec[3]) $(c_ec[4]) $(c_ec[5]) $(c_ec[6])" file strain.txt screen no
+thermo_style custom step pe ke etotal c_ec[*]
+thermo 500
+run 0
+print "RESULT e0 $(etotal:%.16e)"
+write_dump all custom x0.txt id x y z modify sort id
+run {int(turns / 0.1)}
+write_dump all custom x1.txt id x y z modify sort id
+print "RESULT e1 $(etotal:%.16e)"
+""")
+    x0 = np.loadtxt(r.workdir / "x0.txt", skiprows=9)[:, 1:]
+    x1 = np.loadtxt(r.workdir / "x1.txt", skiprows=9)[:, 1:]
+    res, angle = kabsch_residual(x0, x1)
+    assert angle > 90.0
+    assert res < eps_c * R, f"deviation {res} from a rigid motion"
+    assert np.loadtxt(r.workdir / "strain.txt", skiprows=1).max() < 2 * eps_c
+    assert abs(r["e1"] / r["e0"] - 1) < 1e-3
 
 
 def test_pwave_speed():

@@ -139,8 +139,14 @@ inline void shear_deformation(const double *eps_i, const double *eps_j, const do
 
 /* least-squares particle strain: accumulate A = sum dX (x) dX and
    B = sum du (x) dX over the intact bonds (dX reference bond vector,
-   du = current minus reference bond vector), then G = B A^-1 and
-   eps = sym(G). The symmetric part makes a small rigid rotation strain-free. */
+   du = current minus reference bond vector); the best-fit deformation
+   gradient is F = I + B A^-1. The strain is the Euler-Almansi strain
+   e = (I - F^-T F^-1) / 2 of the current configuration: to first order it
+   is the small strain sym(B A^-1) of the paper, and it vanishes exactly
+   under a rigid rotation of any size, so a rotating fragment keeps no
+   spurious shear forces (the small strain of a rotation by theta is of
+   size 1 - cos(theta)). It is the strain the current bond direction n
+   sees, as shear_deformation() needs.                                    */
 
 struct StrainFit {
   double A[NVOIGT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // symmetric, Voigt order
@@ -164,10 +170,23 @@ struct StrainFit {
 // relative size of the smallest pivot below which a fit counts as singular
 static constexpr double SINGULAR_TOL = 1.0e-8;
 
+/* Euler-Almansi strain e = (I - (F F^T)^-1) / 2 of a deformation gradient F
+   (2x2 or 3x3); false when det F <= 0 (an inverted neighbourhood has no
+   strain)                                                                */
+
+template <int D> inline bool almansi_strain(const Eigen::Matrix<double, D, D> &F, Eigen::Matrix<double, D, D> &e)
+{
+  using MatD = Eigen::Matrix<double, D, D>;
+  if (!(F.determinant() > 0.0)) return false;
+  const MatD b = F * F.transpose();    // left Cauchy-Green tensor
+  e = 0.5 * (MatD::Identity() - b.inverse());
+  return true;
+}
+
 /* solve the fit; dim = 2 or 3. Returns false (and eps = 0) when the intact
    bonds do not span the space (fewer than 3 non-coplanar bonds in 3D,
-   2 non-collinear in 2D): such a particle has no strain and gives no shear
-   force. eps in Voigt order.                                             */
+   2 non-collinear in 2D) or the fitted neighbourhood is inverted: such a
+   particle has no strain and gives no shear force. eps in Voigt order.  */
 
 inline bool solve_strain(const StrainFit &fit, int dim, double *eps)
 {
@@ -180,17 +199,21 @@ inline bool solve_strain(const StrainFit &fit, int dim, double *eps)
     const double det = A2.determinant();
     const double scale = A2.trace();
     if (!(det > SINGULAR_TOL * scale * scale)) return false;
-    const Eigen::Matrix2d G = B.topLeftCorner<2, 2>() * A2.inverse();
-    eps[0] = G(0, 0);
-    eps[1] = G(1, 1);
-    eps[3] = 0.5 * (G(0, 1) + G(1, 0));
+    const Eigen::Matrix2d F = Eigen::Matrix2d::Identity() + B.topLeftCorner<2, 2>() * A2.inverse();
+    Eigen::Matrix2d e;
+    if (!almansi_strain<2>(F, e)) return false;
+    eps[0] = e(0, 0);
+    eps[1] = e(1, 1);
+    eps[3] = e(0, 1);
     return true;
   }
   const double det = A.determinant();
   const double scale = A.trace();
   if (!(det > SINGULAR_TOL * scale * scale * scale)) return false;
-  const Mat3 G = B * A.inverse();
-  strain_to_voigt(0.5 * (G + G.transpose()), eps);
+  const Mat3 F = Mat3::Identity() + B * A.inverse();
+  Mat3 e;
+  if (!almansi_strain<3>(F, e)) return false;
+  strain_to_voigt(e, eps);
   return true;
 }
 

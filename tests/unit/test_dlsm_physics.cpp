@@ -155,29 +155,56 @@ TEST(CauchyBorn, HexPlaneStressAndStrain)
     }
 }
 
+// Euler-Almansi strain of a homogeneous deformation x = F X, written from its definition
+// e = (I - F^-T F^-1) / 2 (independently of almansi_strain)
+static Mat3 almansi_of(const Mat3 &F)
+{
+  const Mat3 Finv = F.inverse();
+  return 0.5 * (Mat3::Identity() - Finv.transpose() * Finv);
+}
+
+static Mat3 rotation(const Vec3 &axis, double angle)
+{
+  return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+}
+
 TEST(StrainFit, ExactForAffineField)
 {
+  // the fit recovers the deformation gradient of an affine field exactly, so the strain is
+  // the Almansi strain of F to round-off; to first order it is the small strain sym(G)
   Mat3 G;
   G << 1e-3, 2e-4, -3e-4, 5e-4, -1e-3, 7e-4, 1e-4, -2e-4, 4e-4;
+  const Mat3 F = Mat3::Identity() + G;
   StrainFit fit;
   for (const auto &b : sc18(1.0)) add_bond(fit, b, G * b);
   bool ok;
   const Mat3 eps = solved(fit, 3, ok);
   ASSERT_TRUE(ok);
-  EXPECT_LT((eps - 0.5 * (G + G.transpose())).norm(), 1e-15);
+  EXPECT_LT((eps - almansi_of(F)).norm(), 1e-15);
+  // second-order difference: |e - sym(G)| <= |G|^2 (here |G| ~ 2e-3)
+  EXPECT_LT((eps - 0.5 * (G + G.transpose())).norm(), G.squaredNorm());
 }
 
-TEST(StrainFit, SmallRotationIsStrainFree)
+TEST(StrainFit, RotationOfAnyAngleIsStrainFree)
 {
-  Mat3 W;
-  const double w = 1e-4;
-  W << 0, -w, 0.5 * w, w, 0, -0.3 * w, -0.5 * w, 0.3 * w, 0;
-  StrainFit fit;
-  for (const auto &b : sc18(1.0)) add_bond(fit, b, W * b);
-  bool ok;
-  const Mat3 eps = solved(fit, 3, ok);
-  ASSERT_TRUE(ok);
-  EXPECT_LT(eps.norm(), 1e-18);
+  // a rigid rotation by theta has a small strain of size 1 - cos(theta); the Almansi strain
+  // is zero to round-off for every angle, and a rotated strained state gives the rotated strain
+  for (double angle : {1e-4, 0.3, M_PI / 2, 2.5, M_PI}) {
+    const Mat3 R = rotation(Vec3(0.3, -0.5, 0.8), angle);
+    StrainFit fit;
+    for (const auto &b : sc18(1.0)) add_bond(fit, b, R * b - b);
+    bool ok;
+    const Mat3 eps = solved(fit, 3, ok);
+    ASSERT_TRUE(ok);
+    EXPECT_LT(eps.norm(), 1e-14) << "angle " << angle;
+
+    const Mat3 U = Mat3::Identity() + test_strain(3);    // stretch, then rotate
+    StrainFit fit2;
+    for (const auto &b : sc18(1.0)) add_bond(fit2, b, R * U * b - b);
+    const Mat3 e2 = solved(fit2, 3, ok);
+    const Mat3 e_unrotated = almansi_of(U);
+    EXPECT_LT((e2 - R * e_unrotated * R.transpose()).norm(), 1e-14) << "angle " << angle;
+  }
 }
 
 TEST(StrainFit, Exact2D)
@@ -187,9 +214,18 @@ TEST(StrainFit, Exact2D)
   StrainFit fit;
   for (const auto &b : hex6(1.0)) add_bond(fit, b, G * b);
   bool ok;
-  const Mat3 eps = solved(fit, 2, ok);
+  Mat3 eps = solved(fit, 2, ok);
   ASSERT_TRUE(ok);
-  EXPECT_LT((eps - 0.5 * (G + G.transpose())).norm(), 1e-15);
+  Mat3 expect = almansi_of(Mat3::Identity() + G);
+  expect(2, 2) = 0.0;    // out of plane: not fitted
+  EXPECT_LT((eps - expect).norm(), 1e-15);
+  // and an in-plane rotation by 100 degrees
+  const Mat3 R = rotation(Vec3(0, 0, 1), 100.0 * M_PI / 180.0);
+  StrainFit rot;
+  for (const auto &b : hex6(1.0)) add_bond(rot, b, R * b - b);
+  eps = solved(rot, 2, ok);
+  ASSERT_TRUE(ok);
+  EXPECT_LT(eps.norm(), 1e-14);
 }
 
 TEST(StrainFit, SingularCases)
@@ -205,6 +241,10 @@ TEST(StrainFit, SingularCases)
   solved(collinear, 2, ok);
   EXPECT_FALSE(ok);
   solved(StrainFit(), 3, ok);
+  EXPECT_FALSE(ok);
+  StrainFit inverted;    // a neighbourhood mirrored through the particle: det F < 0
+  for (const auto &b : sc18(1.0)) add_bond(inverted, b, -2.0 * b);
+  EXPECT_EQ(solved(inverted, 3, ok).norm(), 0.0);
   EXPECT_FALSE(ok);
 }
 
