@@ -98,6 +98,34 @@ target_link_libraries(dlsmplugin PRIVATE MPI::MPI_CXX)
 set_target_properties(dlsmplugin PROPERTIES PREFIX "" SUFFIX ".so")
 add_dependencies(dlsmplugin lammps)
 
+# test fixture: the same plugin, claiming to be built for another LAMMPS version (it must refuse
+# to load: tests/test_input_errors.py)
+add_library(dlsmplugin_mismatch MODULE ${DLSM_SOURCE_DIR}/dlsmplugin.cpp $<TARGET_OBJECTS:dlsm_objects>)
+target_include_directories(dlsmplugin_mismatch PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC} ${LAMMPS_STYLES})
+target_compile_definitions(dlsmplugin_mismatch PRIVATE ${_lmp_defs} "DLSM_PLUGIN_BUILT_FOR=\"1 Jan 2000\"")
+target_link_libraries(dlsmplugin_mismatch PRIVATE MPI::MPI_CXX)
+set_target_properties(dlsmplugin_mismatch PROPERTIES PREFIX "" SUFFIX ".so")
+add_dependencies(dlsmplugin_mismatch lammps)
+
+# the plugin built with AddressSanitizer and UndefinedBehaviorSanitizer, for the fuzz test and
+# tests/run_sanitized.sh: loaded into lmp_plain with the sanitizer runtimes preloaded
+# (LD_PRELOAD), so only the package is instrumented and LAMMPS needs no second build
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(DLSM_SANITIZE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_library(dlsm_objects_asan OBJECT ${DLSM_SOURCES} ${DLSM_SOURCE_DIR}/dlsmplugin.cpp)
+  set_target_properties(dlsm_objects_asan PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(dlsm_objects_asan PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC} ${LAMMPS_STYLES})
+  target_compile_definitions(dlsm_objects_asan PRIVATE ${_lmp_defs} OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_compile_options(dlsm_objects_asan PRIVATE ${DLSM_SANITIZE} -O1 -g)
+  target_link_libraries(dlsm_objects_asan PRIVATE Eigen3::Eigen MPI::MPI_CXX)
+  target_compile_features(dlsm_objects_asan PRIVATE cxx_std_17)
+  add_dependencies(dlsm_objects_asan lammps)
+  add_library(dlsmplugin_asan MODULE $<TARGET_OBJECTS:dlsm_objects_asan>)
+  target_link_options(dlsmplugin_asan PRIVATE ${DLSM_SANITIZE})
+  target_link_libraries(dlsmplugin_asan PRIVATE MPI::MPI_CXX)
+  set_target_properties(dlsmplugin_asan PROPERTIES PREFIX "" SUFFIX ".so")
+endif()
+
 # the package must also compile with 64-bit atom IDs (-DLAMMPS_BIGBIG); objects only, so a
 # default build checks it without a second LAMMPS build (cmake/setup.sh --bigbig builds one)
 string(TOUPPER "${LAMMPS_SIZES}" _dlsm_sizes)

@@ -9,7 +9,9 @@
 #   --lammps DIR  use your own LAMMPS source tree (top directory) instead of the pinned release;
 #                 same as the CMake variable LAMMPS_SOURCE_DIR
 #
-# Outputs: build/lmp, build/dlsmplugin.so, build/lmp_plain, build/test_dlsm_physics.
+# Outputs: build/lmp, build/dlsmplugin.so, build/lmp_plain, build/test_dlsm_physics, and for the
+# tests build/dlsmplugin_asan.so (sanitizer build) and build/dlsmplugin_mismatch.so (a plugin
+# that claims another LAMMPS version).
 # The tarball and the build tree are cached in $DLSM_CACHE (default ~/.cache/dlsm), so a second
 # set-up, also from another clone, only recompiles the package.
 set -euo pipefail
@@ -87,7 +89,7 @@ cmake --build "$bdir" -j "$(nproc)" -- --no-print-directory > "$bdir/build.log" 
   || { tail -n 60 "$bdir/build.log"; exit 1; }
 
 mkdir -p "$repo/build"
-for f in lmp lmp_plain dlsmplugin.so test_dlsm_physics; do
+for f in lmp lmp_plain dlsmplugin.so test_dlsm_physics dlsmplugin_asan.so dlsmplugin_mismatch.so; do
   # copy, then rename: a running binary (text file busy) is replaced, not overwritten
   cp -p "$bdir/$f" "$repo/build/$f.new" && mv -f "$repo/build/$f.new" "$repo/build/$f"
 done

@@ -2,6 +2,10 @@
 
 A script reports numbers with   print "RESULT name value"   lines; run() returns them
 as a dict of floats, with the whole screen output for error checks.
+
+With DLSM_SANITIZE=1 in the environment (tests/run_sanitized.sh) every run uses lmp_plain with
+the AddressSanitizer/UBSan build of the plugin instead of build/lmp, and a run whose output
+holds a sanitizer report fails.
 """
 import os
 import re
@@ -14,6 +18,28 @@ ROOT = Path(__file__).resolve().parents[1]
 LMP = ROOT / "build" / "lmp"
 LMP_PLAIN = ROOT / "build" / "lmp_plain"
 PLUGIN = ROOT / "build" / "dlsmplugin.so"
+PLUGIN_ASAN = ROOT / "build" / "dlsmplugin_asan.so"
+PLUGIN_MISMATCH = ROOT / "build" / "dlsmplugin_mismatch.so"
+SANITIZE = os.environ.get("DLSM_SANITIZE") == "1"
+# reports of AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer
+SANITIZER_REPORT = re.compile(r"ERROR: (Address|Leak)Sanitizer|runtime error:|SUMMARY: \w+Sanitizer")
+
+
+def sanitizer_env():
+    """Environment that preloads GCC's ASan and UBSan runtimes (for the sanitized plugin)."""
+    libs = []
+    for name in ("libasan.so", "libubsan.so"):
+        path = subprocess.run(["gcc", f"-print-file-name={name}"], capture_output=True,
+                              text=True, check=True).stdout.strip()
+        assert os.path.isabs(path), f"gcc has no {name}"
+        libs.append(path)
+    return {
+        "LD_PRELOAD": " ".join(libs),
+        # LAMMPS exits without freeing on errors, and Open MPI keeps its allocations to exit:
+        # leaks are not what these runs look for
+        "ASAN_OPTIONS": "detect_leaks=0:halt_on_error=1:abort_on_error=0",
+        "UBSAN_OPTIONS": "print_stacktrace=1:halt_on_error=1",
+    }
 
 
 class Run:
@@ -39,8 +65,16 @@ def mpi_command(np):
     return cmd
 
 
-def run(script, np=1, binary=LMP, workdir=None, timeout=900, files=None):
-    """Run script (text) on np MPI ranks; returns a Run."""
+def run(script, np=1, binary=LMP, workdir=None, timeout=900, files=None, sanitize=None):
+    """Run script (text) on np MPI ranks; returns a Run. sanitize (default: DLSM_SANITIZE)
+    runs it in lmp_plain with the sanitizer build of the plugin."""
+    sanitize = SANITIZE if sanitize is None else sanitize
+    extra_env = {}
+    if sanitize:
+        extra_env = sanitizer_env()
+        if binary == LMP:
+            binary = LMP_PLAIN
+            script = f"plugin load {PLUGIN_ASAN}\n" + script
     workdir = Path(workdir or tempfile.mkdtemp(prefix="dlsm_test_"))
     workdir.mkdir(parents=True, exist_ok=True)
     for name, text in (files or {}).items():
@@ -50,9 +84,12 @@ def run(script, np=1, binary=LMP, workdir=None, timeout=900, files=None):
     # two-second wait after an error exit
     launcher = mpi_command(np) if np > 1 else []
     cmd = launcher + [str(binary), "-in", "in.test", "-log", "log.lammps", "-nocite"]
-    env = dict(os.environ, OMPI_MCA_rmaps_base_oversubscribe="1")
+    env = dict(os.environ, OMPI_MCA_rmaps_base_oversubscribe="1", **extra_env)
     p = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout, env=env)
     out = p.stdout + p.stderr
+    if sanitize:
+        m = SANITIZER_REPORT.search(out)
+        assert m is None, f"sanitizer report:\n{out[max(0, m.start() - 2000):m.start() + 4000]}"
     results = {}
     for m in re.finditer(r"^RESULT (\S+) (\S+)\s*$", p.stdout, re.M):
         results[m.group(1)] = float(m.group(2))

@@ -1,7 +1,7 @@
 """Bad input stops with a LAMMPS error that names the keyword or value at fault."""
 import pytest
 
-from lmp import ROOT, run
+from lmp import LMP_PLAIN, PLUGIN, PLUGIN_MISMATCH, ROOT, run
 
 BASE = """
 units lj
@@ -19,6 +19,10 @@ GOOD_PAIR = "pair_style dlsm 1.5\npair_coeff * * 1.0 0.2 none\n"
 CASES = {
     "missing rbond": ("pair_style dlsm\n", "Illegal pair_style dlsm command: missing argument"),
     "negative rbond": ("pair_style dlsm -1.0\n", "rbond must be > 0"),
+    "rbond out of range": ("pair_style dlsm 1e400\n", "Floating point number 1e400 in input script or data file is out of range"),
+    "weibull m <= 0": ("pair_style dlsm 1.5 weibull 0 5\n", "weibull shape m must be > 0"),
+    "weibull seed <= 0": ("pair_style dlsm 1.5 weibull 6 0\n", "weibull seed must be > 0"),
+    "weibull without seed": ("pair_style dlsm 1.5 weibull 6\n", "missing argument"),
     "unknown keyword": ("pair_style dlsm 1.5 bogus 1\n", "unknown keyword bogus"),
     "keyword without value": ("pair_style dlsm 1.5 shear\n", "missing argument"),
     "bad shear value": ("pair_style dlsm 1.5 shear maybe\n", "Expected boolean"),
@@ -30,6 +34,10 @@ CASES = {
     "too many coeffs": ("pair_style dlsm 1.5\npair_coeff * * 1.0 0.2 0.1 0.1 0.1\n",
                         "expected I J E nu Un [Us]"),
     "E <= 0": ("pair_style dlsm 1.5\npair_coeff * * -1.0 0.2 none\n", "E must be > 0"),
+    "malformed type range": ("pair_style dlsm 1.5\npair_coeff * - 1.0 0.2 none\n",
+                             "invalid atom type range - (allowed: N, *, N*, *M, N*M)"),
+    "types name no pair": ("pair_style dlsm 1.5\npair_coeff 2 *1 1.0 0.2 none\n",
+                           "types 2 *1 name no pair I <= J"),
     "nu = 0.5": ("pair_style dlsm 1.5\npair_coeff * * 1.0 0.5 none\n", "nu must lie in (-1, 0.5)"),
     "nu = -1": ("pair_style dlsm 1.5\npair_coeff * * 1.0 -1.0 none\n", "nu must lie in (-1, 0.5)"),
     "Un <= 0": ("pair_style dlsm 1.5\npair_coeff * * 1.0 0.2 0\n", "Un must be > 0 or none"),
@@ -61,15 +69,35 @@ CASES = {
                         "delete_atoms group g compress no\nrun 0\n", "intact bond partner 10 of atom"),
     "non-finite force": (GOOD_PAIR + "timestep 0.01\nrun 0\nset atom 2 x 0 y 0 z 0\nrun 0\n",
                          "non-finite force on atom"),
+    "bond store fix taken": ("fix DLSM_BONDS all nve\n" + GOOD_PAIR + "run 0\n",
+                             "fix ID DLSM_BONDS is taken by a fix of style nve"),
+    "bond store fix with arguments": ("fix store all DLSM/BONDS 3\n",
+                                      "Illegal fix DLSM/BONDS command: takes no arguments"),
+    "damage compute with args": (GOOD_PAIR + "compute 1 all dlsm/damage 3\n",
+                                 "Illegal compute dlsm/damage command: takes no arguments"),
+    "damage compute without pair": ("pair_style zero 1.5\npair_coeff * *\ncompute 1 all dlsm/damage\n"
+                                    "dump 1 all custom 1 d.txt c_1\nrun 0\n",
+                                    "Compute dlsm/damage requires pair_style dlsm"),
+    "periodic box shorter than 2 rbond": ("change_box all x final 0 2 remap\n" + GOOD_PAIR + "run 0\n",
+                                          "the periodic box must be longer than 2 rbond"),
+    "all atoms deleted": (GOOD_PAIR + "timestep 0.01\nrun 0\ndelete_atoms group all compress no\n"
+                          "run 0\n", "the model has no bonds"),
+    "rect crack in 2D": None,    # filled in below (needs a 2D box)
     "atom IDs renumbered": (GOOD_PAIR + "timestep 0.01\nrun 0\ngroup g id 10\n"
                             "delete_atoms group g\nrun 0\n", "atom IDs changed after the bonds were made"),
 }
 
 
+BASE2D = BASE.replace("units lj", "units lj\ndimension 2").replace(
+    "region box block 0 4 0 4 0 4", "region box block 0 4 0 4 -0.5 0.5").replace("lattice sc", "lattice sq")
+CASES["rect crack in 2D"] = (GOOD_PAIR + "timestep 0.01\nrun 0\ndlsm_crack rect 1 1 0 1 0 0 0 1 0\n",
+                             "dlsm_crack rect requires dimension 3", BASE2D)
+
+
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_error(name):
-    script, message = CASES[name]
-    r = run(BASE + script)
+    script, message, *base = CASES[name]
+    r = run((base[0] if base else BASE) + script)
     assert r.rc != 0, f"{name}: LAMMPS accepted it"
     err = r.error()
     assert err is not None, r.output[-2000:]
@@ -105,9 +133,85 @@ def test_partner_error_names_the_fix():
 
 
 def test_two_dimensional_keywords():
-    base2d = BASE.replace("units lj", "units lj\ndimension 2").replace(
-        "region box block 0 4 0 4 0 4", "region box block 0 4 0 4 -0.5 0.5").replace("lattice sc", "lattice sq")
+    base2d = BASE2D
     r = run(base2d + "pair_style dlsm 1.5 plane membrane\n")
     assert "unknown plane value membrane (allowed: stress, strain)" in r.error()
     r = run(base2d + "pair_style dlsm 1.5 thickness -2\n")
     assert "thickness must be > 0" in r.error()
+
+
+def test_atom_requirements():
+    # the bonds are stored by atom ID and looked up through the atom map
+    r = run(BASE.replace("atom_modify map array\n", "") + GOOD_PAIR + "run 0\n")
+    assert "Pair style dlsm requires an atom map (atom_modify map array or hash)" in r.error()
+    r = run(BASE.replace("atom_modify map array", "atom_modify id no") + GOOD_PAIR + "run 0\n")
+    assert r.rc != 0 and "IDs" in r.error(), r.output[-1000:]
+
+
+MIXED_STRENGTHS = """# DATE: 2026-12-14 UNITS: si CONTRIBUTOR: test
+scaled    1.0e9  0.2  2.0e3  1.0e-6  1.0e-3
+absolute  1.0e9  0.2  2.0e3  1.0e-6  0.0
+"""
+
+
+def test_potential_file_mixing_rules():
+    # a size-scaled and an absolute strength cannot share a cross-type bond; a potential file
+    # has no Us, so the shear failure criterion needs numeric coefficients
+    si = BASE.replace("units lj", "units si")
+    r = run(si + "pair_style dlsm 1.5\npair_coeff * * mixed.dlsm scaled absolute\n",
+            files={"mixed.dlsm": MIXED_STRENGTHS})
+    assert "materials of types 1 and 2 mix absolute and size-scaled" in r.error()
+    r = run(si + "pair_style dlsm 1.5 failure normal/shear\npair_coeff * * mixed.dlsm scaled scaled\n",
+            files={"mixed.dlsm": MIXED_STRENGTHS})
+    assert "failure normal/shear needs Us: use numeric pair_coeff" in r.error()
+
+
+def test_mass_density_warning():
+    # masses that are not density * volume per particle are allowed (mass scaling) but warned of
+    si = BASE.replace("units lj", "units si").replace("mass * 1.0", "mass * 1.1")
+    r = run(si + f"pair_style dlsm 1.5\npair_coeff * * {ROOT}/potentials/rock.dlsm johnstone johnstone\n"
+            "timestep 1e-9\nrun 0\n")
+    assert r.rc == 0
+    assert "WARNING: Pair style dlsm: mass 1.1 of type 1 differs from density * volume per particle = 1900" \
+        in r.output
+
+
+def test_plugin_for_another_lammps_version_refuses_to_load():
+    # LAMMPS itself only logs a version mismatch of a plugin; the DLSM plugin stops instead
+    # (its classes are compiled against one LAMMPS's headers). The fixture is the real plugin
+    # built claiming LAMMPS 1 Jan 2000.
+    r = run(f"plugin load {PLUGIN_MISMATCH}\n" + BASE, binary=LMP_PLAIN, sanitize=False)
+    assert r.rc != 0
+    assert "DLSM plugin was compiled for LAMMPS version 1 Jan 2000 (20000101) but loaded into LAMMPS " \
+        "version 20250204" in r.error()
+    r = run(f"plugin load {PLUGIN}\n" + BASE + GOOD_PAIR + "run 0\n", binary=LMP_PLAIN, sanitize=False)
+    assert r.rc == 0 and r.error() is None
+
+
+def test_restart_without_the_package():
+    # a restart file of a DLSM run read by a LAMMPS without the package names the missing style
+    r = run(BASE + GOOD_PAIR + "timestep 0.01\nrun 0\nwrite_restart dlsm.restart\n")
+    assert r.rc == 0
+    r2 = run("read_restart dlsm.restart\n", binary=LMP_PLAIN, workdir=r.workdir, sanitize=False)
+    assert r2.rc != 0 and "Unrecognized pair style 'dlsm'" in r2.error(), r2.output[-1500:]
+
+
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_newton_settings(newton):
+    # bonds to ghosts are computed on both ranks and act on owned atoms only, so the pair style
+    # supports newton on and off alike: same forces to round-off on 2 ranks
+    script = BASE.replace("units lj", f"units lj\nnewton {newton}") + GOOD_PAIR + """
+timestep 0.01
+run 0
+displace_atoms all random 0.01 0.01 0.01 4928 units box
+variable fx2 atom fx*fx+fy*fy+fz*fz
+compute fs all reduce sum v_fx2
+thermo_style custom step pe c_fs
+run 0
+print "RESULT pe $(pe:%.16e)"
+print "RESULT f2 $(c_fs:%.16e)"
+"""
+    r = run(script, np=2)
+    ref = run(script.replace(f"newton {newton}", "newton on"), np=1)
+    assert r.rc == 0 and ref.rc == 0
+    assert abs(r["pe"] / ref["pe"] - 1) < 1e-12 and abs(r["f2"] / ref["f2"] - 1) < 1e-12

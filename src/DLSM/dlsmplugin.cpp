@@ -12,6 +12,9 @@
 
 #include "lammpsplugin.h"
 
+#include "error.h"
+#include "lammps.h"
+#include "library.h"
 #include "version.h"
 
 #include "compute_dlsm_damage.h"
@@ -21,7 +24,29 @@
 #include "fix_dlsm_damp.h"
 #include "pair_dlsm.h"
 
+#include <cstdio>
+#include <cstring>
+
 using namespace LAMMPS_NS;
+
+// the LAMMPS version the plugin is compiled against; the build of the version-mismatch test
+// fixture overrides it
+#ifndef DLSM_PLUGIN_BUILT_FOR
+#define DLSM_PLUGIN_BUILT_FOR LAMMPS_VERSION
+#endif
+
+// a LAMMPS release date "4 Feb 2025" as the number 20250204 (lammps_version()'s form)
+static int version_number(const char *date)
+{
+  static const char *months[] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
+                                 "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
+  int day = 0, year = 0;
+  char month[4] = "";
+  if (std::sscanf(date, "%d %3s %d", &day, month, &year) != 3) return -1;
+  for (int m = 0; m < 12; m++)
+    if (std::strcmp(month, months[m]) == 0) return 10000 * year + 100 * (m + 1) + day;
+  return -1;
+}
 
 static Pair *pair_dlsm_creator(LAMMPS *lmp)
 {
@@ -45,6 +70,19 @@ static Command *dlsm_crack_creator(LAMMPS *lmp)
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
+  // the styles use LAMMPS's classes directly, whose layout changes between versions: refuse
+  // any LAMMPS but the one the plugin was compiled against (LAMMPS itself only logs a
+  // mismatch). The version comes through the C library interface; the error through the
+  // LAMMPS class's leading members, which have kept their place across versions.
+  const int built = version_number(DLSM_PLUGIN_BUILT_FOR);
+  const int host = lammps_version(lmp);
+  if (built != host)
+    ((LAMMPS *) lmp)
+        ->error->all(FLERR,
+                     "DLSM plugin was compiled for LAMMPS version {} ({}) but loaded into LAMMPS "
+                     "version {}: rebuild it against this LAMMPS (cmake/setup.sh --lammps DIR)",
+                     DLSM_PLUGIN_BUILT_FOR, built, host);
+
   lammpsplugin_t plugin;
   auto register_plugin = (lammpsplugin_regfunc) regfunc;
   plugin.version = LAMMPS_VERSION;

@@ -32,7 +32,7 @@ FixDLSMDamp::FixDLSMDamp(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg != 4) error->all(FLERR, "Illegal fix dlsm/damp command: expected fix ID group dlsm/damp chi");
   chi = utils::numeric(FLERR, arg[3], false, lmp);
-  if (chi < 0.0 || chi >= 1.0)
+  if (!(chi >= 0.0 && chi < 1.0))
     error->all(FLERR, "Fix dlsm/damp: chi must satisfy 0 <= chi < 1, got {}", arg[3]);
 
   scalar_flag = 1;

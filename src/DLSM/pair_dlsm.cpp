@@ -36,6 +36,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -116,11 +117,19 @@ void PairDLSM::allocate()
    pair_style dlsm rbond keyword value ...
 ------------------------------------------------------------------------- */
 
+// a pair_style value that must be > 0 (utils::numeric() refuses values out of range)
+static double positive_value(const char *file, int line, const char *what, const std::string &s,
+                             LAMMPS *lmp)
+{
+  const double v = utils::numeric(file, line, s, false, lmp);
+  if (v <= 0.0) lmp->error->all(file, line, "Pair style dlsm: {} must be > 0, got {}", what, s);
+  return v;
+}
+
 void PairDLSM::settings(int narg, char **arg)
 {
   if (narg < 1) utils::missing_cmd_args(FLERR, "pair_style dlsm", error);
-  rbond = utils::numeric(FLERR, arg[0], false, lmp);
-  if (rbond <= 0.0) error->all(FLERR, "Pair style dlsm: rbond must be > 0, got {}", arg[0]);
+  rbond = positive_value(FLERR, "rbond", arg[0], lmp);
 
   const int dim = domain->dimension;
   shearflag = 1;
@@ -156,19 +165,16 @@ void PairDLSM::settings(int narg, char **arg)
         error->all(FLERR, "Pair style dlsm: unknown plane value {} (allowed: stress, strain)", val);
     } else if (key == "thickness") {
       if (dim != 2) error->all(FLERR, "Pair style dlsm: keyword thickness requires dimension 2");
-      thick = utils::numeric(FLERR, val, false, lmp);
-      if (thick <= 0.0) error->all(FLERR, "Pair style dlsm: thickness must be > 0, got {}", val);
+      thick = positive_value(FLERR, "thickness", val, lmp);
     } else if (key == "weibull") {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "pair_style dlsm weibull", error);
-      weibull_m = utils::numeric(FLERR, val, false, lmp);
+      weibull_m = positive_value(FLERR, "weibull shape m", val, lmp);
       weibull_seed = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
-      if (weibull_m <= 0.0) error->all(FLERR, "Pair style dlsm: weibull shape m must be > 0, got {}", val);
       if (weibull_seed <= 0)
         error->all(FLERR, "Pair style dlsm: weibull seed must be > 0, got {}", arg[iarg + 2]);
       iarg++;
     } else if (key == "volume") {
-      vuser = utils::numeric(FLERR, val, false, lmp);
-      if (vuser <= 0.0) error->all(FLERR, "Pair style dlsm: volume must be > 0, got {}", val);
+      vuser = positive_value(FLERR, "volume", val, lmp);
     } else {
       error->all(FLERR,
                  "Pair style dlsm: unknown keyword {} (allowed: shear, failure, plane, thickness, "
@@ -192,8 +198,7 @@ static double parse_ultimate(const char *file, int line, const std::string &s, c
 {
   if (s == "none") return DLSM::UNBREAKABLE;
   const double v = utils::numeric(file, line, s, false, lmp);
-  if (v <= 0.0)
-    lmp->error->all(file, line, "Pair coeff dlsm: {} must be > 0 or none, got {}", what, s);
+  if (v <= 0.0) lmp->error->all(file, line, "Pair coeff dlsm: {} must be > 0 or none, got {}", what, s);
   return v;
 }
 
@@ -206,14 +211,28 @@ static void check_elastic(double E, double nu, const std::string &what, Error *e
     error->all(FLERR, "Pair coeff dlsm: nu must lie in (-1, 0.5), got {} ({})", nu, what);
 }
 
+/* a type range of pair_coeff; utils::bounds() of LAMMPS 4 Feb 2025 lets std::stol throw on
+   some malformed ranges (such as "-"), which would abort the run without a message          */
+
+static void type_range(const char *file, int line, const char *str, int ntypes, int &lo, int &hi,
+                       Error *error)
+{
+  try {
+    utils::bounds(file, line, str, 1, ntypes, lo, hi, error);
+  } catch (std::logic_error &) {
+    error->all(file, line, "Pair coeff dlsm: invalid atom type range {} (allowed: N, *, N*, *M, N*M)",
+               str);
+  }
+}
+
 void PairDLSM::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
   if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff dlsm", error);
 
   int ilo, ihi, jlo, jhi;
-  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
-  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  type_range(FLERR, arg[0], atom->ntypes, ilo, ihi, error);
+  type_range(FLERR, arg[1], atom->ntypes, jlo, jhi, error);
 
   const bool numeric = utils::is_double(arg[2]);
   int count = 0;
@@ -315,7 +334,9 @@ void PairDLSM::coeff(int narg, char **arg)
       }
   }
 
-  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients" + utils::errorurl(21));
+  if (count == 0)
+    error->all(FLERR, "Pair coeff dlsm: types {} {} name no pair I <= J (give the lower type first)",
+               arg[0], arg[1]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -332,9 +353,12 @@ void PairDLSM::init_style()
 
   // the bond store, created once and kept across runs
 
-  fix = dynamic_cast<FixDLSMBonds *>(modify->get_fix_by_id(FIX_ID));
-  if (!fix) fix = dynamic_cast<FixDLSMBonds *>(modify->add_fix(fmt::format("{} all DLSM/BONDS", FIX_ID)));
-  if (!fix) error->all(FLERR, "Pair style dlsm: fix {} exists but is not of style DLSM/BONDS", FIX_ID);
+  Fix *store = modify->get_fix_by_id(FIX_ID);
+  if (!store) store = modify->add_fix(fmt::format("{} all DLSM/BONDS", FIX_ID));
+  fix = dynamic_cast<FixDLSMBonds *>(store);
+  if (!fix)
+    error->all(FLERR, "Pair style dlsm: fix ID {} is taken by a fix of style {}; the pair style "
+               "keeps its bonds in a fix of that ID: rename the other fix", FIX_ID, store->style);
 
   // full list, built only once, when the bonds are made
 
