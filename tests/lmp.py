@@ -25,6 +25,19 @@ SANITIZE = os.environ.get("DLSM_SANITIZE") == "1"
 SANITIZER_REPORT = re.compile(r"ERROR: (Address|Leak)Sanitizer|runtime error:|SUMMARY: \w+Sanitizer")
 
 
+def package_sanitizer_report(out):
+    """The first sanitizer report in a run's output that involves the package (a frame in
+    src/DLSM or the plugin), or None. Only the package is instrumented for UBSan; ASan also
+    sees Open MPI, whose PMIx thread reads freed memory while MPI_Abort ends a run after an
+    error on one rank: such reports without a package frame are not the package's."""
+    for m in SANITIZER_REPORT.finditer(out):
+        end = out.find("ABORTING", m.start())
+        block = out[m.start():end if end >= 0 else m.start() + 20000]
+        if "src/DLSM" in block or "dlsmplugin" in block:
+            return out[max(0, m.start() - 2000):m.start() + 6000]
+    return None
+
+
 def sanitizer_env():
     """Environment that preloads GCC's ASan and UBSan runtimes (for the sanitized plugin)."""
     libs = []
@@ -88,8 +101,8 @@ def run(script, np=1, binary=LMP, workdir=None, timeout=900, files=None, sanitiz
     p = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout, env=env)
     out = p.stdout + p.stderr
     if sanitize:
-        m = SANITIZER_REPORT.search(out)
-        assert m is None, f"sanitizer report:\n{out[max(0, m.start() - 2000):m.start() + 4000]}"
+        report = package_sanitizer_report(out)
+        assert report is None, f"sanitizer report:\n{report}"
     results = {}
     for m in re.finditer(r"^RESULT (\S+) (\S+)\s*$", p.stdout, re.M):
         results[m.group(1)] = float(m.group(2))

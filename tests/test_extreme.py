@@ -57,3 +57,50 @@ def test_particles_leaving_the_box():
     assert r["atoms"] < 216
     assert r["intact"] == 0
     assert math.isfinite(r["pe"]) and math.isfinite(r["ke"])
+
+
+IMPACT = """
+units lj
+atom_modify map array
+boundary s s s
+lattice sc 1.0
+region box block -2 12 -2 12 -2 12
+create_box 1 box
+region body block 2 8 2 8 2 8
+create_atoms 1 region body
+mass 1 1.0
+pair_style dlsm 1.5
+pair_coeff * * 2.5 0.19 0.01
+compute b all pair dlsm
+thermo_style custom step atoms pe ke c_b[1] c_b[2] c_b[3]
+thermo_modify norm no
+timestep 0.01
+run 0
+print "RESULT bonds $(c_b[1]:%.1f)"
+# a cube thrown at a rigid wall at 0.3 times the P-wave speed (about 30 times the particle
+# speed at which a bond's strain reaches Un)
+velocity all set -0.5 0 0
+fix w all wall/reflect xlo EDGE
+fix 1 all nve
+run 3000
+print "RESULT atoms $(atoms)"
+print "RESULT intact $(c_b[1]:%.1f)"
+print "RESULT broken $(c_b[2]:%.1f)"
+print "RESULT singular $(c_b[3]:%.1f)"
+print "RESULT ke $(ke:%.16e)"
+print "RESULT released $(c_b[4]:%.16e)"
+"""
+
+
+def test_high_velocity_impact_fragments_completely():
+    # the compressive wave from the wall reflects from the free end as tension and breaks every
+    # bond: 343 particles, 2394 bonds, all broken, none lost; each particle is left without
+    # bonds (singular fit, counted); kinetic energy stays below the impact energy and the
+    # released spring energy is positive
+    r = run_ok(IMPACT)
+    assert r["bonds"] == 3 * 49 * 6 + 6 * 42 * 6
+    assert r["atoms"] == 343
+    assert r["intact"] == 0 and r["broken"] == r["bonds"]
+    assert r["singular"] == 343
+    e_impact = 0.5 * 343 * 0.5 ** 2
+    assert 0 < r["ke"] < e_impact and r["released"] > 0

@@ -140,12 +140,30 @@ def test_two_dimensional_keywords():
     assert "thickness must be > 0" in r.error()
 
 
+def test_volume_needed_without_lattice():
+    # particles placed one by one have no lattice to take the volume per particle from
+    r = run("""
+units lj
+atom_modify map array
+boundary f f f
+region box block -2 3 -2 2 -2 2
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1 0 0
+mass 1 1.0
+""" + GOOD_PAIR + "run 0\n")
+    assert "Pair style dlsm needs the volume per particle: define a lattice or use pair_style dlsm " \
+        "keyword volume" in r.error()
+
+
 def test_atom_requirements():
     # the bonds are stored by atom ID and looked up through the atom map
     r = run(BASE.replace("atom_modify map array\n", "") + GOOD_PAIR + "run 0\n")
     assert "Pair style dlsm requires an atom map (atom_modify map array or hash)" in r.error()
     r = run(BASE.replace("atom_modify map array", "atom_modify id no") + GOOD_PAIR + "run 0\n")
-    assert r.rc != 0 and "IDs" in r.error(), r.output[-1000:]
+    assert "Pair style dlsm requires atom IDs" in r.error()
+    r = run(BASE.replace("atom_modify map array", "atom_modify map array id no") + GOOD_PAIR + "run 0\n")
+    assert "Cannot create an atom map unless atoms have IDs" in r.error()
 
 
 MIXED_STRENGTHS = """# DATE: 2026-12-14 UNITS: si CONTRIBUTOR: test

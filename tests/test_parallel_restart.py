@@ -99,6 +99,81 @@ def test_restart_equals_straight_run(serial, np_write, np_read):
     assert_same(serial, r)
 
 
+# a crack that grows over many steps: an edge crack (dlsm_crack) in a slab whose top and
+# bottom rows are pulled apart; it starts near step 450 and crosses the slab by step 1300
+GROWING_CRACK = """
+units lj
+atom_modify map array
+boundary s s p
+lattice sc 1.0
+region box block 0 24 0 12 0 3
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm 1.5
+pair_coeff * * 2.5 0.19 0.015
+region top block INF INF 11.5 INF INF INF
+region bot block INF INF INF 0.5 INF INF
+group top region top
+group bot region bot
+group edges union top bot
+group mobile subtract all edges
+timestep 0.05
+run 0
+dlsm_crack segment -1 6.5 6 6.5
+"""
+
+GROW = """
+compute b all pair dlsm
+neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+fix 1 mobile nve
+fix 2 top move linear 0 0.002 0
+fix 3 bot move linear 0 -0.002 0
+thermo_style custom step pe ke c_b[1] c_b[2]
+thermo_modify norm no
+thermo 200
+"""
+
+GROW_STEPS = 1400
+RESTART_EVERY = 200
+
+
+@pytest.fixture(scope="module")
+def growing_serial():
+    return run_ok(GROWING_CRACK + GROW + f"run {GROW_STEPS}\n" + REPORT)
+
+
+@pytest.fixture(scope="module")
+def restart_files():
+    """The same run on 2 ranks, writing restart files every 200 steps, and the broken-bond
+    count at each of them."""
+    r = run_ok(GROWING_CRACK + GROW + f"restart {RESTART_EVERY} crack.*.restart\n"
+               f'fix pb all print {RESTART_EVERY} "$(step) $(c_b[2])" file broken.txt screen no\n'
+               f"run {GROW_STEPS}\n" + REPORT, np=2)
+    step, broken = np.loadtxt(r.workdir / "broken.txt", skiprows=1, ndmin=2).T
+    return r, dict(zip(step.astype(int), broken))
+
+
+def test_restarts_are_mid_crack(growing_serial, restart_files):
+    # the chosen restart points lie while the crack grows: more bonds break after each
+    _, broken = restart_files
+    assert broken[400] < broken[600] < broken[800] < broken[1000] < growing_serial["broken"]
+
+
+@pytest.mark.parametrize("step", [600, 800, 1000])
+@pytest.mark.parametrize("np_read", [1, 4])
+def test_resume_mid_crack(growing_serial, restart_files, step, np_read):
+    # stopped at any point of the growing crack (written on 2 ranks) and resumed on 1 or 4
+    # ranks (the fixes defined again, as a user does; fix move resumes its motion from the
+    # restart file), the run ends as the straight serial run does, and no bond is lost or made
+    first, _ = restart_files
+    r = run_ok(f"read_restart crack.{step}.restart\n" + GROW + f"run {GROW_STEPS - step}\n" + REPORT,
+               np=np_read, workdir=first.workdir)
+    assert r["intact"] + r["broken"] == growing_serial["intact"] + growing_serial["broken"]
+    assert_same(growing_serial, r)
+
+
 def test_plugin_matches_builtin(serial):
     r = run_ok(f"plugin load {PLUGIN}\n" + SETUP + RUN.format(n=NSTEPS) + REPORT, binary=LMP_PLAIN)
     assert_same(serial, r, tol=1e-13)

@@ -32,7 +32,12 @@ namespace LAMMPS_NS {
 
 class FixDLSMBonds : public Fix {
  public:
-  enum { INTACT = 0, BROKEN = 1 };
+  /* JUST_BROKEN: broke in the last force computation. It acts as broken, but the strain
+     fit of a set-up force computation (the first of a run, or after read_restart, at the
+     step the bond broke) still counts it, as the force computation of that step did: so a
+     run resumed at any step recomputes the forces the uninterrupted run had. The next
+     step's strain pass turns it into BROKEN. */
+  enum { INTACT = 0, BROKEN = 1, JUST_BROKEN = 2 };
   static constexpr int VALUES_PER_BOND = 6;    // tag, reference vector (3), state, strength
   static constexpr int PER_ATOM = 3;           // npartner, selftag, erel
 
@@ -63,7 +68,7 @@ class FixDLSMBonds : public Fix {
   double *erel;      // energy released by the atom's broken bonds (half of each, energy units)
   tagint **partner;  // partner tags
   double **ref;      // reference bond vectors, 3 per partner (distance)
-  int **state;       // INTACT or BROKEN
+  int **state;       // INTACT, BROKEN or JUST_BROKEN
   double **strength; // factor on the ultimate deformations of each bond (heterogeneity), 1 if none
 
   // index of tag in the partner list of local atom i, -1 if absent

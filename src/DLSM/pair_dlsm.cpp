@@ -392,6 +392,11 @@ void PairDLSM::setup()
 {
   if (!fix->created) build_bonds();
   derive_constants();
+  // a model without the strain pass (shear off now) never turns JUST_BROKEN into BROKEN
+  if (!shear_active)
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int m = 0; m < fix->npartner[i]; m++)
+        if (fix->state[i][m] == FixDLSMBonds::JUST_BROKEN) fix->state[i][m] = FixDLSMBonds::BROKEN;
   cache_ncalls = -1;
   update_cache();
 
@@ -747,13 +752,18 @@ void PairDLSM::compute_strain()
   int **state = fix->state;
   double **ref = fix->ref;
   bigint nsing = 0;
+  // bonds that broke in the last force computation still count in a set-up fit (at the step
+  // they broke: see FixDLSMBonds::JUST_BROKEN); any other fit drops them for good
+  const bool keep_just_broken = update->setupflag;
 
   for (int i = 0; i < nlocal; i++) {
     DLSM::StrainFit fit;
     const double *xi = x[i];
     const double *refi = ref[i];
     for (int m = 0; m < npartner[i]; m++) {
-      if (state[i][m] != FixDLSMBonds::INTACT) continue;
+      int &s = state[i][m];
+      if (s == FixDLSMBonds::JUST_BROKEN && !keep_just_broken) s = FixDLSMBonds::BROKEN;
+      if (s == FixDLSMBonds::BROKEN) continue;
       const double *xj = x[jlocal[i][m]];
       const double *dX = &refi[3 * m];
       const double du[3] = {xj[0] - xi[0] - dX[0], xj[1] - xi[1] - dX[1], xj[2] - xi[2] - dX[2]};
@@ -860,8 +870,11 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
         if (DLSM::bond_fails(un, SHEAR ? std::sqrt(us2) : 0.0, lambda * Un[itype][jtype],
                              lambda * Us[itype][jtype], (DLSM::Failure) failure)) {
           intact = false;
-          state[i][m] = FixDLSMBonds::BROKEN;
-          if (jowned) state[j][fix->find_partner(j, tag[i])] = FixDLSMBonds::BROKEN;
+          // with shear springs the strain fit of this step counted the bond (JUST_BROKEN);
+          // without, no force depends on a fit
+          const int broken = SHEAR ? FixDLSMBonds::JUST_BROKEN : FixDLSMBonds::BROKEN;
+          state[i][m] = broken;
+          if (jowned) state[j][fix->find_partner(j, tag[i])] = broken;
           // the spring energy beyond what the contact keeps is released; half of it is
           // booked on each atom (the other half of a bond to a ghost on the other rank)
           const double c = DLSM::contact_deformation(un);
