@@ -1,0 +1,304 @@
+#!/usr/bin/python3
+"""Benchmark suite of pair_style dlsm against LAMMPS's own bonded styles, side by side in one
+run on one machine (issue 4). One command:
+
+    /usr/bin/python3 bench/run_bench.py [--sizes 1e3,1e4,1e5,1e6] [--ranks 1,2] [--out DIR]
+
+Models, all on the same periodic lattice with the same bonds (simple cubic, bond distance
+1.5 a: the 18 first and second neighbours, 9 unique bonds per particle), undamped, thermal
+initial state, nothing breaks:
+
+  dlsm           pair_style dlsm, shear springs on (build/lmp)
+  dlsm-noshear   pair_style dlsm shear no
+  dlsm-hex2d     pair_style dlsm on a 2D triangular lattice (6 bonds, 3 unique per particle)
+  peri/pmb       pair_style peri/pmb, horizon 1.5 a (build/lmp_plain, PERI package)
+  bond/harmonic  bond_style harmonic on the same bonds (create_bonds), pair_style zero
+  bpm/spring     bond_style bpm/spring on the same bonds, pair_style zero
+  lj/cut         pair_style lj/cut 2.5 sigma, fcc at reduced density 0.8442: a machine
+                 reference (its "bonds" are its neighbour pairs within the cutoff)
+
+For each model and size: particle-steps per second and unique bond-updates per second (per
+core: the loop time of the run, times the number of ranks), the share of the loop spent in
+communication (LAMMPS's timing breakdown), and the memory per particle as the growth of the
+process's peak resident memory between the two largest sizes (so the binary and fixed
+buffers drop out). Results go to DIR/bench.json, DIR/bench.md (tables, ratios to dlsm) and
+DIR/throughput.png.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+LMP = ROOT / "build" / "lmp"
+LMP_PLAIN = ROOT / "build" / "lmp_plain"
+
+# the same material everywhere: E 2.5, nu 0.19 (DLSM), stiffnesses of the same order for peers
+SC_BOX = """
+units lj
+boundary p p p
+lattice sc 1.0
+region box block 0 {n} 0 {n} 0 {n}
+"""
+
+MODELS = {
+    "dlsm": dict(binary=LMP, dim=3, unique_bonds=9, script=SC_BOX + """
+atom_modify map array
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm 1.5
+pair_coeff * * 2.5 0.19 none
+"""),
+    "dlsm-noshear": dict(binary=LMP, dim=3, unique_bonds=9, script=SC_BOX + """
+atom_modify map array
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm 1.5 shear no
+pair_coeff * * 2.5 0.19 none
+"""),
+    "dlsm-hex2d": dict(binary=LMP, dim=2, unique_bonds=3, script="""
+units lj
+dimension 2
+atom_modify map array
+boundary p p p
+lattice hex 1.0
+region box block 0 {n} 0 {m} -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm 1.2 plane stress
+pair_coeff * * 2.5 0.19 none
+"""),
+    "peri/pmb": dict(binary=LMP_PLAIN, dim=3, unique_bonds=9, script=SC_BOX + """
+atom_style peri
+atom_modify map array
+create_box 1 box
+create_atoms 1 box
+set group all volume 1.0
+set group all density 1.0
+pair_style peri/pmb
+pair_coeff * * 1.0 1.5 10.0 0.0
+"""),
+    "bond/harmonic": dict(binary=LMP_PLAIN, dim=3, unique_bonds=9, script=SC_BOX + """
+atom_style bond
+special_bonds lj 0.0 1.0 1.0 coul 0.0 1.0 1.0
+create_box 1 box bond/types 2 extra/bond/per/atom 18 extra/special/per/atom 20
+create_atoms 1 box
+mass 1 1.0
+pair_style zero 1.5
+pair_coeff * *
+bond_style harmonic
+bond_coeff 1 0.4 1.0
+bond_coeff 2 0.4 1.4142135623730951
+create_bonds many all all 1 0.99 1.01
+create_bonds many all all 2 1.40 1.43
+"""),
+    "bpm/spring": dict(binary=LMP_PLAIN, dim=3, unique_bonds=9, script=SC_BOX + """
+atom_style bond
+newton on off
+comm_modify vel yes
+special_bonds lj 0.0 1.0 1.0 coul 0.0 1.0 1.0
+create_box 1 box bond/types 1 extra/bond/per/atom 18 extra/special/per/atom 20
+create_atoms 1 box
+mass 1 1.0
+pair_style zero 1.5
+pair_coeff * *
+create_bonds many all all 1 0.5 1.5
+special_bonds lj 0.0 1.0 1.0 coul 1.0 1.0 1.0
+bond_style bpm/spring
+bond_coeff 1 0.4 10.0 0.0
+"""),
+    "lj/cut": dict(binary=LMP_PLAIN, dim=3, unique_bonds=None, script="""
+units lj
+boundary p p p
+lattice fcc 0.8442
+region box block 0 {n4} 0 {n4} 0 {n4}
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style lj/cut 2.5
+pair_coeff 1 1 1.0 1.0 2.5
+"""),
+}
+
+RUN = """
+neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+velocity all create 1.0e-4 12345 mom yes rot no
+timestep {dt}
+fix 1 all nve
+thermo_modify norm no
+thermo {steps}
+run 0
+run {steps}
+"""
+
+
+def lattice_counts(model, N):
+    """Lattice repetitions giving about N particles."""
+    if model == "dlsm-hex2d":    # 2 particles per a x sqrt(3) a cell
+        n = max(4, round((N / 2 / 1.732) ** 0.5 * 1.0))
+        m = max(4, round(N / 2 / n))
+        return dict(n=n, m=m)
+    if model == "lj/cut":        # 4 per fcc cell
+        return dict(n4=max(3, round((N / 4) ** (1 / 3))))
+    return dict(n=max(4, round(N ** (1 / 3))))
+
+
+def parse_log(text):
+    loop = re.findall(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)
+    t, procs, steps, atoms = loop[-1]
+    comm = re.findall(r"^Comm\s*\|.*\|\s*(\S+)\s*$", text, re.M)
+    pairs = re.findall(r"Total # of neighbors = (\d+)", text)
+    return dict(loop=float(t), procs=int(procs), steps=int(steps), atoms=int(atoms),
+                comm_pct=float(comm[-1]) if comm else None,
+                neighbors=int(pairs[-1]) if pairs else None)
+
+
+def run_one(model, N, ranks, steps):
+    spec = MODELS[model]
+    script = spec["script"].format(**lattice_counts(model, N))
+    # a time step well below the critical one of each model (lattice spacing 1, mass 1)
+    script += RUN.format(dt=0.005 if model == "lj/cut" else 0.05, steps=steps)
+    work = Path(tempfile.mkdtemp(prefix="dlsm_bench_"))
+    (work / "in.bench").write_text(script)
+    cmd = [str(spec["binary"]), "-in", "in.bench", "-log", "log.lammps", "-screen", "none", "-nocite"]
+    if ranks > 1:
+        cmd = ["mpirun", "--oversubscribe", "-np", str(ranks)] + \
+            (["--allow-run-as-root"] if os.geteuid() == 0 else []) + cmd
+    # peak resident memory of this run's processes alone: a fresh Python process runs it and
+    # reports the largest resident size among its waited-for descendants (kB)
+    wrapper = ("import resource, subprocess, sys; rc = subprocess.call(sys.argv[1:]); "
+               "print('MAXRSS', resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss, file=sys.stderr); "
+               "sys.exit(rc)")
+    p = subprocess.run([sys.executable, "-c", wrapper] + cmd, cwd=work, capture_output=True, text=True)
+    text = (work / "log.lammps").read_text() if (work / "log.lammps").exists() else ""
+    if p.returncode != 0:
+        sys.exit(f"{model} N={N} np={ranks} failed:\n{p.stdout[-2000:]}{p.stderr[-2000:]}{text[-2000:]}")
+    r = parse_log(text)
+    r["maxrss_kb"] = int(re.findall(r"MAXRSS (\d+)", p.stderr)[-1])
+    r.update(model=model, N_target=N, ranks=ranks)
+    ps = r["atoms"] * r["steps"] / r["loop"]
+    r["particle_steps_per_s_per_core"] = ps / ranks
+    ub = spec["unique_bonds"]
+    if ub is None:    # lj/cut: pairs within the cutoff (half list: each pair once)
+        ub = r["neighbors"] / r["atoms"] if r["neighbors"] else None
+    r["bond_updates_per_s_per_core"] = ps * ub / ranks if ub else None
+    return r
+
+
+def steps_for(N):
+    # about 2e7 particle-steps per run (1-10 s), at least 20 steps
+    return max(20, int(2e7 / N))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--sizes", default="1e3,1e4,1e5,1e6")
+    ap.add_argument("--ranks", default="1,2")
+    ap.add_argument("--models", default=",".join(MODELS))
+    ap.add_argument("--out", default=str(ROOT / "bench" / "results"))
+    args = ap.parse_args()
+    sizes = [int(float(s)) for s in args.sizes.split(",")]
+    ranks = [int(r) for r in args.ranks.split(",")]
+    models = args.models.split(",")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+
+    results = []
+    for model in models:
+        for N in sizes:
+            r = run_one(model, N, 1, steps_for(N))
+            results.append(r)
+            print(f"{model:14s} N={r['atoms']:8d} np=1 {r['particle_steps_per_s_per_core']:.3g} p-s/s "
+                  f"{(r['bond_updates_per_s_per_core'] or 0):.3g} bonds/s maxrss {r['maxrss_kb']} kB", flush=True)
+        # parallel: strong scaling at the largest size up to 1e5, weak scaling at N per rank
+        Np = min(max(sizes), 100000)
+        for nr in ranks:
+            if nr == 1:
+                continue
+            for kind, N in (("strong", Np), ("weak", Np * nr)):
+                r = run_one(model, N, nr, steps_for(Np))
+                r["scaling"] = kind
+                results.append(r)
+                print(f"{model:14s} N={r['atoms']:8d} np={nr} ({kind}) "
+                      f"{r['particle_steps_per_s_per_core']:.3g} p-s/s/core comm {r['comm_pct']} %", flush=True)
+
+    meta = dict(date=time.strftime("%Y-%m-%d %H:%M"), host=os.uname().nodename, cpus=os.cpu_count(),
+                lammps="4 Feb 2025", sizes=sizes, ranks=ranks)
+    (out / "bench.json").write_text(json.dumps(dict(meta=meta, results=results), indent=1))
+    write_report(out, meta, results)
+
+
+def memory_per_particle(results, model):
+    serial = sorted((r for r in results if r["model"] == model and r["ranks"] == 1), key=lambda r: r["atoms"])
+    if len(serial) < 2:
+        return None
+    a, b = serial[-2], serial[-1]
+    return (b["maxrss_kb"] - a["maxrss_kb"]) * 1024 / (b["atoms"] - a["atoms"])
+
+
+def write_report(out, meta, results):
+    lines = [f"# Benchmark results ({meta['date']}, {meta['cpus']} cores, LAMMPS {meta['lammps']})", "",
+             "Per core, serial runs. Ratios are per unique bond-update, relative to dlsm (shear on).", "",
+             "| model | N | particle-steps/s | bond-updates/s | dlsm speed / model speed |",
+             "|---|---|---|---|---|"]
+    serial = [r for r in results if r["ranks"] == 1]
+    ref = {r["N_target"]: r["bond_updates_per_s_per_core"] for r in serial if r["model"] == "dlsm"}
+    for r in serial:
+        b = r["bond_updates_per_s_per_core"]
+        ratio = f"{ref[r['N_target']] / b:.2f}" if b and r["N_target"] in ref else "-"
+        lines.append(f"| {r['model']} | {r['atoms']} | {r['particle_steps_per_s_per_core']:.3g} | "
+                     f"{b:.3g} | {ratio} |" if b else
+                     f"| {r['model']} | {r['atoms']} | {r['particle_steps_per_s_per_core']:.3g} | - | - |")
+    lines += ["", "Memory per particle (growth of peak resident memory between the two largest sizes):", "",
+              "| model | bytes/particle |", "|---|---|"]
+    for model in dict.fromkeys(r["model"] for r in results):
+        m = memory_per_particle(results, model)
+        lines.append(f"| {model} | {m:.0f} |" if m else f"| {model} | - |")
+    par = [r for r in results if r["ranks"] > 1]
+    if par:
+        lines += ["", "Parallel (per core; efficiency = per-core throughput / serial throughput at the same "
+                  "N per rank):", "", "| model | scaling | ranks | N | particle-steps/s/core | efficiency | comm % |",
+                  "|---|---|---|---|---|---|---|"]
+        for r in par:
+            Nrank = r["atoms"] // r["ranks"] if r["scaling"] == "weak" else r["atoms"]
+            base = [s for s in serial if s["model"] == r["model"] and abs(s["atoms"] - Nrank) < 0.2 * Nrank]
+            eff = r["particle_steps_per_s_per_core"] / base[0]["particle_steps_per_s_per_core"] \
+                if base and r["scaling"] == "weak" else None
+            if r["scaling"] == "strong":
+                base = [s for s in serial if s["model"] == r["model"] and s["atoms"] == r["atoms"]]
+                eff = r["particle_steps_per_s_per_core"] / base[0]["particle_steps_per_s_per_core"] if base else None
+            lines.append(f"| {r['model']} | {r['scaling']} | {r['ranks']} | {r['atoms']} | "
+                         f"{r['particle_steps_per_s_per_core']:.3g} | {eff:.2f} | {r['comm_pct']} |"
+                         if eff else f"| {r['model']} | {r['scaling']} | {r['ranks']} | {r['atoms']} | "
+                         f"{r['particle_steps_per_s_per_core']:.3g} | - | {r['comm_pct']} |")
+    (out / "bench.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for model in dict.fromkeys(r["model"] for r in serial):
+        rs = sorted((r for r in serial if r["model"] == model), key=lambda r: r["atoms"])
+        ax.loglog([r["atoms"] for r in rs], [r["particle_steps_per_s_per_core"] for r in rs], "o-", label=model)
+    ax.set_xlabel("particles N")
+    ax.set_ylabel("particle-steps / s / core")
+    ax.set_title("Throughput (flat = cost linear in N)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out / "throughput.png", dpi=120)
+
+
+if __name__ == "__main__":
+    main()
