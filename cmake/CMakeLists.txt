@@ -73,9 +73,10 @@ target_include_directories(dlsm_objects PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC}
 target_compile_definitions(dlsm_objects PRIVATE ${_lmp_defs})
 target_link_libraries(dlsm_objects PRIVATE Eigen3::Eigen MPI::MPI_CXX)
 target_compile_definitions(dlsm_objects PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
-# the bond loops are short fixed-size loops: -O3 unrolls and vectorises them (GCC 12)
+# the bond loops are short fixed-size loops: -O3 unrolls and vectorises them (GCC 12);
+# -fno-math-errno lets sqrt be one instruction (the package never reads errno)
 if(CMAKE_BUILD_TYPE MATCHES "Rel" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(dlsm_objects PRIVATE -O3)
+  target_compile_options(dlsm_objects PRIVATE -O3 -fno-math-errno)
 endif()
 target_compile_features(dlsm_objects PRIVATE cxx_std_17)
 add_dependencies(dlsm_objects lammps)

@@ -174,6 +174,17 @@ def test_resume_mid_crack(growing_serial, restart_files, step, np_read):
     assert_same(growing_serial, r)
 
 
+def test_step_by_step_runs_equal_one_run(growing_serial):
+    # every run command starts from a fresh set-up: the strain fits' kept reference part
+    # (A^-1, refreshed only when a bond of the atom breaks) and the bonds that just broke are
+    # rebuilt from scratch. 400 one-step runs through the crack growth must end where one run
+    # does, which checks the kept fits against fits made anew at every step.
+    r = run_ok(GROWING_CRACK + GROW + "run 500\nvariable k loop 400\nlabel again\nrun 1 post no\n"
+               "next k\njump SELF again\n" f"run {GROW_STEPS - 900}\n" + REPORT)
+    assert r["broken"] > 500
+    assert_same(growing_serial, r)
+
+
 def test_plugin_matches_builtin(serial):
     r = run_ok(f"plugin load {PLUGIN}\n" + SETUP + RUN.format(n=NSTEPS) + REPORT, binary=LMP_PLAIN)
     assert_same(serial, r, tol=1e-13)

@@ -121,6 +121,7 @@ void DLSMCrack::command(int narg, char **arg)
                                           MAX(tag[i], fix->partner[i][m]));
       if (std::binary_search(pairs.begin(), pairs.end(), key)) fix->state[i][m] = FixDLSMBonds::BROKEN;
     }
+  fix->epoch++;    // the pair style's cached strain fits are stale
 
   if (comm->me == 0)
     utils::logmesg(lmp, "dlsm_crack {}: {} bonds cut\n", shape, pairs.size());

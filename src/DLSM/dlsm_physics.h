@@ -183,23 +183,50 @@ template <int D> inline bool almansi_strain(const Eigen::Matrix<double, D, D> &F
   return true;
 }
 
-/* solve the fit; dim = 2 or 3. Returns false (and eps = 0) when the intact
-   bonds do not span the space (fewer than 3 non-coplanar bonds in 3D,
-   2 non-collinear in 2D) or the fitted neighbourhood is inverted: such a
-   particle has no strain and gives no shear force. eps in Voigt order.  */
+/* the reference part of the fit, A^-1 (symmetric, Voigt order; zero out of plane in 2D): A
+   depends only on the reference vectors of the intact bonds, so it can be kept until a bond of
+   the particle breaks. false when the bonds do not span the space (fewer than 3 non-coplanar
+   bonds in 3D, 2 non-collinear in 2D, relative pivot below SINGULAR_TOL).            */
 
-inline bool solve_strain(const StrainFit &fit, int dim, double *eps)
+inline bool invert_fit_matrix(const double *A, int nbond, int dim, double *Ainv)
+{
+  for (int k = 0; k < NVOIGT; k++) Ainv[k] = 0.0;
+  if (nbond < dim) return false;
+  if (dim == 2) {
+    const double det = A[0] * A[1] - A[3] * A[3];
+    const double scale = A[0] + A[1];
+    if (!(det > SINGULAR_TOL * scale * scale)) return false;
+    Ainv[0] = A[1] / det;
+    Ainv[1] = A[0] / det;
+    Ainv[3] = -A[3] / det;
+    return true;
+  }
+  // cofactors of the symmetric matrix [[a d e] [d b f] [e f c]]
+  const double a = A[0], b = A[1], c = A[2], d = A[3], e = A[4], f = A[5];
+  const double c00 = b * c - f * f, c01 = e * f - d * c, c02 = d * f - b * e;
+  const double det = a * c00 + d * c01 + e * c02;
+  const double scale = a + b + c;
+  if (!(det > SINGULAR_TOL * scale * scale * scale)) return false;
+  const double r = 1.0 / det;
+  Ainv[0] = c00 * r;
+  Ainv[1] = (a * c - e * e) * r;
+  Ainv[2] = (a * b - d * d) * r;
+  Ainv[3] = c01 * r;
+  Ainv[4] = c02 * r;
+  Ainv[5] = (d * e - a * f) * r;
+  return true;
+}
+
+/* the strain from A^-1 and B (row-major 3x3, sum du (x) dX): F = I + B A^-1 and its
+   Euler-Almansi strain. false (eps = 0) when the fitted neighbourhood is inverted. */
+
+inline bool strain_from_fit(const double *Ainv, const double *B, int dim, double *eps)
 {
   for (int k = 0; k < NVOIGT; k++) eps[k] = 0.0;
-  if (fit.nbond < dim) return false;
-  const Mat3 A = voigt_to_strain(fit.A);
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> B(fit.B);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Bm(B);
+  const Mat3 Ai = voigt_to_strain(Ainv);
   if (dim == 2) {
-    const Eigen::Matrix2d A2 = A.topLeftCorner<2, 2>();
-    const double det = A2.determinant();
-    const double scale = A2.trace();
-    if (!(det > SINGULAR_TOL * scale * scale)) return false;
-    const Eigen::Matrix2d F = Eigen::Matrix2d::Identity() + B.topLeftCorner<2, 2>() * A2.inverse();
+    const Eigen::Matrix2d F = Eigen::Matrix2d::Identity() + Bm.topLeftCorner<2, 2>() * Ai.topLeftCorner<2, 2>();
     Eigen::Matrix2d e;
     if (!almansi_strain<2>(F, e)) return false;
     eps[0] = e(0, 0);
@@ -207,14 +234,23 @@ inline bool solve_strain(const StrainFit &fit, int dim, double *eps)
     eps[3] = e(0, 1);
     return true;
   }
-  const double det = A.determinant();
-  const double scale = A.trace();
-  if (!(det > SINGULAR_TOL * scale * scale * scale)) return false;
-  const Mat3 F = Mat3::Identity() + B * A.inverse();
+  const Mat3 F = Mat3::Identity() + Bm * Ai;
   Mat3 e;
   if (!almansi_strain<3>(F, e)) return false;
   strain_to_voigt(e, eps);
   return true;
+}
+
+/* solve a whole fit; dim = 2 or 3. Returns false (and eps = 0) when the intact bonds do not
+   span the space or the fitted neighbourhood is inverted: such a particle has no strain and
+   gives no shear force. eps in Voigt order.                                             */
+
+inline bool solve_strain(const StrainFit &fit, int dim, double *eps)
+{
+  double Ainv[NVOIGT];
+  for (int k = 0; k < NVOIGT; k++) eps[k] = 0.0;
+  if (!invert_fit_matrix(fit.A, fit.nbond, dim, Ainv)) return false;
+  return strain_from_fit(Ainv, fit.B, dim, eps);
 }
 
 /* failure law: a bond breaks when its normal deformation exceeds Un

@@ -20,7 +20,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), created(0), maxpartner(1), npartner(nullptr), selftag(nullptr), erel(nullptr), partner(nullptr),
+    Fix(lmp, narg, arg), created(0), epoch(0), maxpartner(1), npartner(nullptr), selftag(nullptr), erel(nullptr), partner(nullptr),
     ref(nullptr), state(nullptr), strength(nullptr), nmax(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: takes no arguments", style);

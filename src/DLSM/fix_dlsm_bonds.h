@@ -62,6 +62,7 @@ class FixDLSMBonds : public Fix {
   void set_maxpartner(int);
   // bond store state
   int created;       // 1 once the bonds of this simulation have been made
+  int epoch;         // incremented by commands that change bond states between runs
   int maxpartner;    // capacity of the per-atom partner lists
   int *npartner;     // # of partners of each owned atom
   tagint *selftag;   // the atom's own tag when its bonds were made (detects renumbering)

@@ -52,7 +52,7 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
     thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
     Unstrain(nullptr), kn(nullptr), ks(nullptr), density(nullptr), alpha(0.0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
-    strain(nullptr), jlocal(nullptr), maxpartner_cache(0), cache_ncalls(-1), strain_step(-1),
+    strain(nullptr), jlocal(nullptr), ainv(nullptr), fitstate(nullptr), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
     first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0)
 {
   single_enable = 0;
@@ -76,6 +76,8 @@ PairDLSM::~PairDLSM()
   delete[] pvector;
   memory->destroy(strain);
   memory->destroy(jlocal);
+  memory->destroy(ainv);
+  memory->destroy(fitstate);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -701,8 +703,12 @@ void PairDLSM::grow_work()
     maxpartner_cache = fix->maxpartner;
     memory->destroy(strain);
     memory->destroy(jlocal);
+    memory->destroy(ainv);
+    memory->destroy(fitstate);
     memory->create(strain, nmax, NSTRAIN, "pair:strain");
     memory->create(jlocal, nmax, maxpartner_cache, "pair:jlocal");
+    memory->create(ainv, nmax, NSTRAIN, "pair:ainv");
+    memory->create(fitstate, nmax, "pair:fitstate");
     cache_ncalls = -1;
     strain_step = -1;
   }
@@ -711,7 +717,7 @@ void PairDLSM::grow_work()
 void PairDLSM::update_cache()
 {
   grow_work();
-  if (cache_ncalls == neighbor->ncalls) return;
+  if (cache_ncalls == neighbor->ncalls && cache_epoch == fix->epoch) return;
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
   for (int i = 0; i < nlocal; i++) {
@@ -732,7 +738,10 @@ void PairDLSM::update_cache()
     }
   }
   cache_ncalls = neighbor->ncalls;
+  cache_epoch = fix->epoch;
   strain_step = -1;
+  // atoms were reordered, or bonds cut by a command: the kept fits are stale
+  for (int i = 0; i < nlocal; i++) fitstate[i] = FIT_STALE;
 
   // the released energy of the atoms this rank owns now
   ereleased = 0.0;
@@ -757,19 +766,64 @@ void PairDLSM::compute_strain()
   const bool keep_just_broken = update->setupflag;
 
   for (int i = 0; i < nlocal; i++) {
-    DLSM::StrainFit fit;
     const double *xi = x[i];
     const double *refi = ref[i];
+    const int *jl = jlocal[i];
+    int *st = state[i];
+    // A = sum dX (x) dX changes only when a bond breaks: accumulated only when stale
+    bool stale = fitstate[i] == FIT_STALE;
+    double A[NSTRAIN] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    // B = sum du (x) dX in scalars, so that the compiler keeps them in registers
+    double b00 = 0.0, b01 = 0.0, b02 = 0.0, b10 = 0.0, b11 = 0.0, b12 = 0.0, b20 = 0.0, b21 = 0.0,
+           b22 = 0.0;
+    int nbond = 0;
     for (int m = 0; m < npartner[i]; m++) {
-      int &s = state[i][m];
-      if (s == FixDLSMBonds::JUST_BROKEN && !keep_just_broken) s = FixDLSMBonds::BROKEN;
-      if (s == FixDLSMBonds::BROKEN) continue;
-      const double *xj = x[jlocal[i][m]];
+      const int s = st[m];
+      if (s != FixDLSMBonds::INTACT) {
+        if (s == FixDLSMBonds::BROKEN) continue;
+        if (!keep_just_broken) {    // JUST_BROKEN, a step ago: now BROKEN
+          st[m] = FixDLSMBonds::BROKEN;
+          if (!stale) {    // the kept A still holds this bond: start the atom again
+            stale = true;
+            for (double &v : A) v = 0.0;
+            b00 = b01 = b02 = b10 = b11 = b12 = b20 = b21 = b22 = 0.0;
+            nbond = 0;
+            m = -1;
+          }
+          continue;
+        }
+      }
+      const double *xj = x[jl[m]];
       const double *dX = &refi[3 * m];
-      const double du[3] = {xj[0] - xi[0] - dX[0], xj[1] - xi[1] - dX[1], xj[2] - xi[2] - dX[2]};
-      fit.add(dX, du);
+      const double u0 = xj[0] - xi[0] - dX[0], u1 = xj[1] - xi[1] - dX[1], u2 = xj[2] - xi[2] - dX[2];
+      b00 += u0 * dX[0];
+      b01 += u0 * dX[1];
+      b02 += u0 * dX[2];
+      b10 += u1 * dX[0];
+      b11 += u1 * dX[1];
+      b12 += u1 * dX[2];
+      b20 += u2 * dX[0];
+      b21 += u2 * dX[1];
+      b22 += u2 * dX[2];
+      if (stale) {
+        A[0] += dX[0] * dX[0];
+        A[1] += dX[1] * dX[1];
+        A[2] += dX[2] * dX[2];
+        A[3] += dX[0] * dX[1];
+        A[4] += dX[0] * dX[2];
+        A[5] += dX[1] * dX[2];
+        nbond++;
+      }
     }
-    if (!DLSM::solve_strain(fit, dim, strain[i]) && npartner[i] > 0) nsing++;
+    if (stale) fitstate[i] = DLSM::invert_fit_matrix(A, nbond, dim, ainv[i]) ? FIT_VALID : FIT_SINGULAR;
+    bool ok = false;
+    if (fitstate[i] == FIT_VALID) {
+      const double B[9] = {b00, b01, b02, b10, b11, b12, b20, b21, b22};
+      ok = DLSM::strain_from_fit(ainv[i], B, dim, strain[i]);
+    }
+    else
+      for (int k = 0; k < NSTRAIN; k++) strain[i][k] = 0.0;
+    if (!ok && npartner[i] > 0) nsing++;
   }
   nsingular = nsing;
   strain_step = update->ntimestep;
@@ -815,7 +869,7 @@ void PairDLSM::compute(int eflag, int vflag)
 
 /* ----------------------------------------------------------------------
    pass 2: spring forces. A bond between two owned atoms is computed once
-   (from the lower tag) and acts on both; a bond to a ghost acts on the
+   (from the end with the lower local index) and acts on both; a bond to a ghost acts on the
    owned atom only and is computed on both ranks, so no reverse
    communication is needed. Broken pairs keep a compression-only contact.
 ------------------------------------------------------------------------- */
@@ -846,7 +900,7 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
         continue;
       }
       const bool jowned = j < nlocal;
-      if (jowned && tag[j] < tag[i]) continue;
+      if (jowned && j < i) continue;    // a bond of two owned atoms: computed from one end
       const double w = jowned ? 1.0 : 0.5;    // share of this bond owned here
 
       const double dx[3] = {x[j][0] - xi[0], x[j][1] - xi[1], x[j][2] - xi[2]};
@@ -874,7 +928,11 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
           // without, no force depends on a fit
           const int broken = SHEAR ? FixDLSMBonds::JUST_BROKEN : FixDLSMBonds::BROKEN;
           state[i][m] = broken;
-          if (jowned) state[j][fix->find_partner(j, tag[i])] = broken;
+          fitstate[i] = FIT_STALE;
+          if (jowned) {
+            state[j][fix->find_partner(j, tag[i])] = broken;
+            fitstate[j] = FIT_STALE;
+          }
           // the spring energy beyond what the contact keeps is released; half of it is
           // booked on each atom (the other half of a bond to a ghost on the other rank)
           const double c = DLSM::contact_deformation(un);
@@ -1045,5 +1103,6 @@ double PairDLSM::memory_usage()
 {
   double bytes = (double) nmax * NSTRAIN * sizeof(double);
   bytes += (double) nmax * maxpartner_cache * sizeof(int);
+  bytes += (double) nmax * (NSTRAIN * sizeof(double) + sizeof(int));
   return bytes;
 }

@@ -82,8 +82,14 @@ class PairDLSM : public Pair {
   int nmax;
   double **strain;         // 6 components per atom, owned and ghost
   int **jlocal;            // local index of each partner, -1 if absent (broken only)
+  // the reference part A^-1 of each owned atom's strain fit, kept until one of its bonds
+  // breaks or atoms are reordered (fitstate FIT_STALE: recompute; FIT_SINGULAR: no strain)
+  double **ainv;
+  int *fitstate;
+  enum { FIT_STALE = 0, FIT_VALID = 1, FIT_SINGULAR = 2 };
   int maxpartner_cache;
   bigint cache_ncalls;     // neighbor->ncalls when jlocal was built
+  int cache_epoch;         // fix->epoch then
   bigint strain_step;      // timestep of the last strain pass
   int first_setup;         // 1 until the set-up summary was printed
   double dtcrit_bound;     // Gershgorin lower bound of the critical time step (time)

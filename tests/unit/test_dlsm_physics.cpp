@@ -228,6 +228,21 @@ TEST(StrainFit, Exact2D)
   EXPECT_LT(eps.norm(), 1e-14);
 }
 
+TEST(StrainFit, KeptInverseIsTheInverse)
+{
+  // the reference part of the fit kept between steps: A * A^-1 = I (3D and 2D, to round-off)
+  StrainFit fit;
+  for (const auto &b : sc18(1.0)) add_bond(fit, Vec3(b.x() * 1.1, b.y() - 0.05 * b.z(), b.z()), Vec3::Zero());
+  double Ainv[NVOIGT];
+  ASSERT_TRUE(invert_fit_matrix(fit.A, fit.nbond, 3, Ainv));
+  EXPECT_LT((voigt_to_strain(fit.A) * voigt_to_strain(Ainv) - Mat3::Identity()).norm(), 1e-14);
+  StrainFit fit2;
+  for (const auto &b : hex6(1.0)) add_bond(fit2, Vec3(b.x(), 0.9 * b.y() + 0.1 * b.x(), 0.0), Vec3::Zero());
+  ASSERT_TRUE(invert_fit_matrix(fit2.A, fit2.nbond, 2, Ainv));
+  const Mat3 P = voigt_to_strain(fit2.A) * voigt_to_strain(Ainv);
+  EXPECT_LT((P.topLeftCorner<2, 2>() - Eigen::Matrix2d::Identity()).norm(), 1e-14);
+}
+
 TEST(StrainFit, SingularCases)
 {
   bool ok;
