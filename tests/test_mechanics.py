@@ -144,6 +144,8 @@ run {LONG_RUN}
     e0 = etot[0]
     assert ke[-1] > 0.1 * e0    # it did move: kinetic and elastic energy exchange
     slope = np.polyfit(step[1:], etot[1:], 1)[0]
+    print(f"{case}: drift {slope * LONG_RUN / e0:.2e} per 1e5 steps, fluctuation "
+          f"{np.max(np.abs(etot - e0)) / e0:.2e}")
     assert abs(slope * LONG_RUN) < 1e-3 * e0
     assert np.max(np.abs(etot - e0)) < 2e-2 * e0    # bounded fluctuation, no blow-up
 
@@ -199,6 +201,8 @@ print "RESULT e1 $(etotal:%.16e)"
     x0 = np.loadtxt(r.workdir / "x0.txt", skiprows=9)[:, 1:]
     x1 = np.loadtxt(r.workdir / "x1.txt", skiprows=9)[:, 1:]
     res, angle = kabsch_residual(x0, x1)
+    print(f"nu {nu}: turned {angle:.1f} deg, deviation {res:.2e} (limit {eps_c * R:.2e}), "
+          f"energy change {r['e1'] / r['e0'] - 1:.1e}")
     assert angle > 90.0
     assert res < eps_c * R, f"deviation {res} from a rigid motion"
     assert np.loadtxt(r.workdir / "strain.txt", skiprows=1).max() < 2 * eps_c
