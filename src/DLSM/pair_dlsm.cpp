@@ -869,7 +869,7 @@ void PairDLSM::compute(int eflag, int vflag)
 
 /* ----------------------------------------------------------------------
    pass 2: spring forces. A bond between two owned atoms is computed once
-   (from the end with the lower local index) and acts on both; a bond to a ghost acts on the
+   (from the lower tag) and acts on both; a bond to a ghost acts on the
    owned atom only and is computed on both ranks, so no reverse
    communication is needed. Broken pairs keep a compression-only contact.
 ------------------------------------------------------------------------- */
@@ -900,7 +900,7 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
         continue;
       }
       const bool jowned = j < nlocal;
-      if (jowned && j < i) continue;    // a bond of two owned atoms: computed from one end
+      if (jowned && tag[j] < tag[i]) continue;    // a bond of two owned atoms: computed once
       const double w = jowned ? 1.0 : 0.5;    // share of this bond owned here
 
       const double dx[3] = {x[j][0] - xi[0], x[j][1] - xi[1], x[j][2] - xi[2]};
