@@ -1,5 +1,7 @@
 """Pre-existing cracks (dlsm_crack): exactly the bonds whose reference segment crosses the crack
 are cut, independently of the number of ranks."""
+import math
+
 import numpy as np
 import pytest
 
@@ -93,8 +95,71 @@ def test_crack_errors():
     r = run(SC.replace("run 0\n", "") + "dlsm_crack segment 0 0 1 1\n")
     assert "issue run 0 before it" in (r.error() or "")
     r = run(SC + "dlsm_crack circle 0 0 1\n")
-    assert "unknown crack shape circle (allowed: segment, rect)" in (r.error() or "")
+    assert "unknown crack shape circle (allowed: segment, rect, polygon)" in (r.error() or "")
     r = run(SC + "dlsm_crack segment 0 0 1\n")
     assert "needs 4 coordinates, got 3" in (r.error() or "")
     r = run(SC + "dlsm_crack segment 0 0 1 1 units furlongs\n")
     assert "unknown units value furlongs" in (r.error() or "")
+
+
+def test_square_polygon_cuts_as_the_rect():
+    # a square given as a polygon is the same crack as the rect with the same corners
+    rect = run_ok(SC + 'dlsm_crack rect 2.5 -1 -1 0 3.2 0 0 0 9\nrun 0\nprint "RESULT broken $(c_b[2]:%.1f)"\n')
+    poly = run_ok(SC + 'dlsm_crack polygon 4 2.5 -1 -1 2.5 2.2 -1 2.5 2.2 8 2.5 -1 8\nrun 0\n'
+                  'print "RESULT broken $(c_b[2]:%.1f)"\n')
+    assert "dlsm_crack polygon: " in poly.output
+    assert rect["broken"] > 0 and poly["broken"] == rect["broken"]
+
+
+def crosses_polygon_count(pos, rbond, verts):
+    """Independent count for a planar polygon: pairs closer than rbond whose segment crosses
+    the polygon's plane strictly inside it (winding number in the plane's own 2D frame)."""
+    verts = np.asarray(verts, float)
+    c = verts[0]
+    e1 = verts[1] - c
+    nrm = np.cross(e1, verts[2] - c)
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(nrm / np.linalg.norm(nrm), e1)
+    poly2 = np.c_[(verts - c) @ e1, (verts - c) @ e2]
+
+    def inside(pt):
+        angle = 0.0
+        for k in range(len(poly2)):
+            a, b = poly2[k] - pt, poly2[(k + 1) % len(poly2)] - pt
+            angle += math.atan2(a[0] * b[1] - a[1] * b[0], a @ b)
+        return abs(angle) > math.pi
+
+    n = 0
+    for i in range(len(pos)):
+        d = np.linalg.norm(pos - pos[i], axis=1)
+        for j in np.nonzero((d < rbond) & (np.arange(len(pos)) > i))[0]:
+            sp, sq = (pos[i] - c) @ nrm, (pos[j] - c) @ nrm
+            if sp * sq < 0:
+                x = pos[i] + sp / (sp - sq) * (pos[j] - pos[i])
+                if inside(np.array([(x - c) @ e1, (x - c) @ e2])):
+                    n += 1
+    return n
+
+
+@pytest.mark.parametrize("np_", [1, 4])
+def test_inclined_triangle_matches_independent_count(np_):
+    # a tilted triangle inside the block cuts the bonds through it, the same on 1 and 4 ranks
+    tri = [(1.3, 0.7, 0.6), (5.6, 1.4, 1.9), (2.2, 5.5, 3.3)]
+    r = run_ok(SC + "write_dump all custom atoms.dump id x y z modify sort id format float %.16e\n"
+               "dlsm_crack polygon 3 " + " ".join(f"{c}" for v in tri for c in v) + "\nrun 0\n"
+               'print "RESULT broken $(c_b[2]:%.1f)"\n', np=np_)
+    pos = np.loadtxt(r.workdir / "atoms.dump", skiprows=9)[:, 1:4]
+    want = crosses_polygon_count(pos, 1.5, tri)
+    assert want > 20
+    assert r["broken"] == want
+
+
+def test_polygon_errors():
+    r = run(SC + "dlsm_crack polygon 2 0 0 0 1 1 1\n")
+    assert "dlsm_crack polygon needs at least 3 vertices, got 2" in (r.error() or "")
+    r = run(SC + "dlsm_crack polygon 4 0 0 0 1 0 0 1 1 0 0 1 0.5\n")
+    assert "dlsm_crack polygon: the vertices are not in one plane (vertex" in (r.error() or "")
+    r = run(SC + "dlsm_crack polygon 3 0 0 0 1 1 1 2 2 2\n")
+    assert "dlsm_crack polygon: the vertices enclose no area" in (r.error() or "")
+    r = run(SC.replace("run 0\n", "") + "dlsm_crack polygon 3 0 0 0 1 0 0 0 1 0\n")
+    assert "issue run 0 before it" in (r.error() or "")

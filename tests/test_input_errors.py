@@ -92,6 +92,8 @@ BASE2D = BASE.replace("units lj", "units lj\ndimension 2").replace(
     "region box block 0 4 0 4 0 4", "region box block 0 4 0 4 -0.5 0.5").replace("lattice sc", "lattice sq")
 CASES["rect crack in 2D"] = (GOOD_PAIR + "timestep 0.01\nrun 0\ndlsm_crack rect 1 1 0 1 0 0 0 1 0\n",
                              "dlsm_crack rect requires dimension 3", BASE2D)
+CASES["polygon crack in 2D"] = (GOOD_PAIR + "timestep 0.01\nrun 0\ndlsm_crack polygon 3 0 0 0 1 0 0 0 1 0\n",
+                                "dlsm_crack polygon requires dimension 3", BASE2D)
 
 
 @pytest.mark.parametrize("name", sorted(CASES))

@@ -29,6 +29,7 @@
 #include "modify.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <utility>
 #include <vector>
@@ -45,20 +46,28 @@ void DLSMCrack::command(int narg, char **arg)
     error->all(FLERR, "dlsm_crack needs the bonds of pair_style dlsm: issue run 0 before it");
 
   const std::string shape = arg[0];
-  int nvalues;
+  int nvalues, first = 1;    // coordinates and the index of the first
   if (shape == "segment")
     nvalues = 4;
-  else if (shape == "rect") {
-    if (domain->dimension == 2) error->all(FLERR, "dlsm_crack rect requires dimension 3");
-    nvalues = 9;
+  else if (shape == "rect" || shape == "polygon") {
+    if (domain->dimension == 2) error->all(FLERR, "dlsm_crack {} requires dimension 3", shape);
+    if (shape == "rect")
+      nvalues = 9;
+    else {
+      if (narg < 2) utils::missing_cmd_args(FLERR, "dlsm_crack polygon", error);
+      const int nv = utils::inumeric(FLERR, arg[1], false, lmp);
+      if (nv < 3) error->all(FLERR, "dlsm_crack polygon needs at least 3 vertices, got {}", nv);
+      nvalues = 3 * nv;
+      first = 2;
+    }
   } else
-    error->all(FLERR, "dlsm_crack: unknown crack shape {} (allowed: segment, rect)", shape);
-  if (narg < 1 + nvalues)
-    error->all(FLERR, "dlsm_crack {} needs {} coordinates, got {}", shape, nvalues, narg - 1);
+    error->all(FLERR, "dlsm_crack: unknown crack shape {} (allowed: segment, rect, polygon)", shape);
+  if (narg < first + nvalues)
+    error->all(FLERR, "dlsm_crack {} needs {} coordinates, got {}", shape, nvalues, narg - first);
 
-  double v[9];
-  for (int k = 0; k < nvalues; k++) v[k] = utils::numeric(FLERR, arg[1 + k], false, lmp);
-  int iarg = 1 + nvalues;
+  std::vector<double> v(nvalues);
+  for (int k = 0; k < nvalues; k++) v[k] = utils::numeric(FLERR, arg[first + k], false, lmp);
+  int iarg = first + nvalues;
   bool lattice_units = false;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "units") == 0) {
@@ -76,10 +85,38 @@ void DLSMCrack::command(int narg, char **arg)
   if (lattice_units) {
     const double scale[3] = {domain->lattice->xlattice, domain->lattice->ylattice,
                              domain->lattice->zlattice};
-    if (shape == "segment")
-      for (int k = 0; k < 4; k++) v[k] *= scale[k % 2];
-    else
-      for (int k = 0; k < 9; k++) v[k] *= scale[k % 3];
+    const int period = (shape == "segment") ? 2 : 3;
+    for (int k = 0; k < nvalues; k++) v[k] *= scale[k % period];
+  }
+  if (shape == "polygon") {
+    // the vertices must lie in one plane (to 1e-9 of the polygon's size)
+    const int nv = nvalues / 3;
+    double span = 0.0;
+    for (int k = 1; k < nv; k++)
+      for (int d = 0; d < 3; d++) span = MAX(span, std::fabs(v[3 * k + d] - v[d]));
+    double nrm[3] = {0.0, 0.0, 0.0};
+    for (int k = 0; k < nv; k++) {
+      const double *a = &v[3 * k], *b = &v[3 * ((k + 1) % nv)];
+      nrm[0] += (a[1] - b[1]) * (a[2] + b[2]);
+      nrm[1] += (a[2] - b[2]) * (a[0] + b[0]);
+      nrm[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+    const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    static constexpr double PLANAR_TOL = 1.0e-9;
+    if (!(len > 0.0)) error->all(FLERR, "dlsm_crack polygon: the vertices enclose no area");
+    double centre[3] = {0.0, 0.0, 0.0};
+    for (int k = 0; k < nv; k++)
+      for (int d = 0; d < 3; d++) centre[d] += v[3 * k + d] / nv;
+    int worst = 0;
+    double dmax = 0.0;
+    for (int k = 0; k < nv; k++) {
+      double dist = 0.0;
+      for (int d = 0; d < 3; d++) dist += (v[3 * k + d] - centre[d]) * nrm[d] / len;
+      if (std::fabs(dist) > std::fabs(dmax)) dmax = dist, worst = k;
+    }
+    if (std::fabs(dmax) > PLANAR_TOL * span)
+      error->all(FLERR, "dlsm_crack polygon: the vertices are not in one plane (vertex {} is {} off "
+                 "their mean plane)", worst + 1, dmax);
   }
   double a[3] = {v[0], v[1], 0.0}, b[3] = {v[2], v[3], 0.0};
 
@@ -93,8 +130,13 @@ void DLSMCrack::command(int narg, char **arg)
       if (fix->state[i][m] != FixDLSMBonds::INTACT) continue;
       const double *r = &fix->ref[i][3 * m];
       const double q[3] = {x[i][0] + r[0], x[i][1] + r[1], x[i][2] + r[2]};
-      const bool crosses = (shape == "segment") ? DLSM::crosses_segment(x[i], q, a, b)
-                                                : DLSM::crosses_parallelogram(x[i], q, v, v + 3, v + 6);
+      bool crosses;
+      if (shape == "segment")
+        crosses = DLSM::crosses_segment(x[i], q, a, b);
+      else if (shape == "rect")
+        crosses = DLSM::crosses_parallelogram(x[i], q, &v[0], &v[3], &v[6]);
+      else
+        crosses = DLSM::crosses_polygon(x[i], q, v.data(), nvalues / 3);
       if (crosses) {
         cut.push_back(MIN(tag[i], fix->partner[i][m]));
         cut.push_back(MAX(tag[i], fix->partner[i][m]));

@@ -355,6 +355,36 @@ inline bool crosses_parallelogram(const double *p, const double *q, const double
   return a > 0.0 && a < 1.0 && b > 0.0 && b < 1.0;
 }
 
+/* 3D planar polygon with nv vertices (x y z each, in order, coplanar): the segment crosses the
+   polygon's plane strictly between p and q at a point inside the polygon (even-odd rule, in the
+   plane projected along its normal's largest component)                                     */
+inline bool crosses_polygon(const double *p, const double *q, const double *verts, int nv)
+{
+  if (nv < 3) return false;
+  Vec3 nrm = Vec3::Zero();    // Newell's normal: robust for any simple polygon
+  for (int k = 0; k < nv; k++) {
+    const double *a = verts + 3 * k, *b = verts + 3 * ((k + 1) % nv);
+    nrm[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    nrm[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    nrm[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  const Vec3 P(p[0], p[1], p[2]), Q(q[0], q[1], q[2]), C(verts[0], verts[1], verts[2]);
+  const double sp = (P - C).dot(nrm), sq = (Q - C).dot(nrm);
+  if (!(sp * sq < 0.0)) return false;
+  const Vec3 X = P + (sp / (sp - sq)) * (Q - P);
+  int drop = 0;
+  if (std::fabs(nrm[1]) > std::fabs(nrm[drop])) drop = 1;
+  if (std::fabs(nrm[2]) > std::fabs(nrm[drop])) drop = 2;
+  const int u = (drop + 1) % 3, v = (drop + 2) % 3;
+  bool inside = false;
+  for (int k = 0, l = nv - 1; k < nv; l = k++) {
+    const double *a = verts + 3 * k, *b = verts + 3 * l;
+    if ((a[v] > X[v]) != (b[v] > X[v]) && X[u] < (b[u] - a[u]) * (X[v] - a[v]) / (b[v] - a[v]) + a[u])
+      inside = !inside;
+  }
+  return inside;
+}
+
 /* stable time step of a particle of mass m whose springs have stiffnesses
    kn and ks (nbond of them): the Gershgorin bound on the highest lattice
    frequency, omega_max^2 <= 2 sum_j max(kn, |ks|) / m, so

@@ -343,3 +343,28 @@ TEST(Weibull, KolmogorovSmirnov)
     EXPECT_LT(dmax, 1.63 / std::sqrt(n)) << "m " << m;
   }
 }
+
+TEST(Cracks, PolygonAgreesWithParallelogram)
+{
+  // a parallelogram given as a 4-vertex polygon cuts exactly the segments the parallelogram
+  // test cuts (random segments; ties on the boundary have probability zero)
+  const double c[3] = {0.2, -0.1, 0.3}, u[3] = {1.0, 0.3, -0.2}, v[3] = {-0.1, 0.8, 0.5};
+  const double poly[12] = {c[0], c[1], c[2], c[0] + u[0], c[1] + u[1], c[2] + u[2],
+                           c[0] + u[0] + v[0], c[1] + u[1] + v[1], c[2] + u[2] + v[2],
+                           c[0] + v[0], c[1] + v[1], c[2] + v[2]};
+  std::uint64_t state = 12345;
+  auto uniform = [&state]() { state = splitmix64(state); return (state >> 11) * 0x1.0p-53 * 3.0 - 1.0; };
+  int ncross = 0;
+  for (int k = 0; k < 20000; k++) {
+    const double p[3] = {uniform(), uniform(), uniform()}, q[3] = {uniform(), uniform(), uniform()};
+    const bool a = crosses_parallelogram(p, q, c, u, v);
+    ASSERT_EQ(a, crosses_polygon(p, q, poly, 4)) << "segment " << k;
+    ncross += a;
+  }
+  EXPECT_GT(ncross, 1000);
+  // a triangle: the segment through its centroid crosses, one beside it does not
+  const double tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const double p1[3] = {0.3, 0.3, -1}, q1[3] = {0.3, 0.3, 1}, p2[3] = {0.8, 0.8, -1}, q2[3] = {0.8, 0.8, 1};
+  EXPECT_TRUE(crosses_polygon(p1, q1, tri, 3));
+  EXPECT_FALSE(crosses_polygon(p2, q2, tri, 3));
+}
