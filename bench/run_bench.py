@@ -2,7 +2,7 @@
 """Benchmark suite of pair_style dlsm against LAMMPS's own bonded styles, side by side in one
 run on one machine (issue 4). One command:
 
-    /usr/bin/python3 bench/run_bench.py [--sizes 1e3,1e4,1e5,1e6] [--ranks 1,2] [--out DIR]
+    /usr/bin/python3 bench/run_bench.py [--sizes 1e3,1e4,1e5,1e6] [--ranks 1,2] [--repeat K] [--out DIR]
 
 Models, all on the same periodic lattice with the same bonds (simple cubic, bond distance
 1.5 a: the 18 first and second neighbours, 9 unique bonds per particle), undamped, thermal
@@ -204,6 +204,8 @@ def main():
     ap.add_argument("--sizes", default="1e3,1e4,1e5,1e6")
     ap.add_argument("--ranks", default="1,2")
     ap.add_argument("--models", default=",".join(MODELS))
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="runs per case; the fastest is kept (this VM's run-to-run noise is ~10 %%)")
     ap.add_argument("--out", default=str(ROOT / "bench" / "results"))
     args = ap.parse_args()
     sizes = [int(float(s)) for s in args.sizes.split(",")]
@@ -215,7 +217,7 @@ def main():
     results = []
     for model in models:
         for N in sizes:
-            r = run_one(model, N, 1, steps_for(N))
+            r = min((run_one(model, N, 1, steps_for(N)) for _ in range(args.repeat)), key=lambda r: r["loop"])
             results.append(r)
             print(f"{model:14s} N={r['atoms']:8d} np=1 {r['particle_steps_per_s_per_core']:.3g} p-s/s "
                   f"{(r['bond_updates_per_s_per_core'] or 0):.3g} bonds/s maxrss {r['maxrss_kb']} kB", flush=True)
@@ -225,7 +227,8 @@ def main():
             if nr == 1:
                 continue
             for kind, N in (("strong", Np), ("weak", Np * nr)):
-                r = run_one(model, N, nr, steps_for(Np))
+                r = min((run_one(model, N, nr, steps_for(Np)) for _ in range(args.repeat)),
+                        key=lambda r: r["loop"])
                 r["scaling"] = kind
                 results.append(r)
                 print(f"{model:14s} N={r['atoms']:8d} np={nr} ({kind}) "
