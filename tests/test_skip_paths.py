@@ -1,0 +1,62 @@
+"""The work a scene does not need is skipped, and skipping it changes nothing: each fast path
+gives the same trajectory as the path that does the work (to round-off; here bit for bit).
+
+- no failure checks when no bond can break (Un none) vs checks that never fire (Un large);
+- no energy/virial tally unless output asks for it (thermo every step vs every 100 steps);
+- no strain pass or strain communication when k_s = 0 (nu = 1/4 in 3D) vs the strain pass
+  forced on by the shear failure criterion with an unreachable Us.
+Speed of each (bench/in.throughput, bench/README.md): 5-10 %, 25 % and 3.5x.
+"""
+import numpy as np
+import pytest
+
+from lmp import run_ok
+
+SCENE = """
+units lj
+atom_modify map array
+boundary p p p
+lattice sc 1.0
+region box block 0 6 0 6 0 6
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm 1.5 {style}
+pair_coeff * * 2.5 {nu} {coeffs}
+velocity all create 1.0e-3 4928 mom yes rot no
+timestep 0.05
+fix 1 all nve
+thermo {thermo}
+thermo_style custom step pe ke press
+run 500
+write_dump all custom final.dump id x y z vx vy vz modify sort id format float %.17e
+"""
+
+
+def final_state(style="", nu=0.19, coeffs="none", thermo=100, np_=1):
+    r = run_ok(SCENE.format(style=style, nu=nu, coeffs=coeffs, thermo=thermo), np=np_)
+    return np.loadtxt(r.workdir / "final.dump", skiprows=9)
+
+
+@pytest.mark.parametrize("np_", [1, 2])
+def test_unbreakable_equals_breakable_that_never_breaks(np_):
+    # a strain of ~1e-3 stays far below Un = 1 (a bond length)
+    a = final_state(coeffs="none", np_=np_)
+    b = final_state(coeffs="1.0", np_=np_)
+    assert np.array_equal(a, b)
+
+
+def test_energy_tally_does_not_change_the_trajectory():
+    a = final_state(thermo=100)
+    b = final_state(thermo=1)
+    assert np.array_equal(a, b)
+
+
+def test_skipped_strain_pass_when_ks_vanishes():
+    # nu = 1/4: k_s = 0, the pair skips the strain pass and its communication; the shear
+    # failure criterion (Us none: unreachable) forces the pass back on, with k_s u_s = 0
+    skipped = final_state(nu=0.25, coeffs="none")
+    forced = final_state(style="failure normal/shear", nu=0.25, coeffs="none none")
+    assert np.array_equal(skipped, forced)
+    moved = final_state(nu=0.19)    # the comparison can fail: another nu gives another path
+    assert not np.allclose(skipped[:, 1:4], moved[:, 1:4], atol=1e-9)
