@@ -55,6 +55,16 @@ def test_uniform_stretch_breaks_the_weibull_fraction(np_):
         assert r["broken"] == run_ok(STRETCH)["broken"]
 
 
+def test_weibull_strengths_survive_a_restart():
+    # the strength factors are stored with the bonds: bonds made on 2 ranks, written to a
+    # restart file and read on 1 rank break exactly as in the run that made them
+    head, tail = STRETCH.split("change_box")
+    first = run_ok(head + "write_restart w.restart\n", np=2)
+    r = run_ok("read_restart w.restart\ncompute b all pair dlsm\nthermo_style custom step c_b[1] c_b[2]\n"
+               "timestep 0.05\nrun 0\nchange_box" + tail, workdir=first.workdir)
+    assert r["broken"] > 0 and r["broken"] == run_ok(STRETCH)["broken"]
+
+
 def test_homogeneous_stretch_without_weibull():
     # without heterogeneity every x-axial bond (u = Un exactly at eps = Un / a, here just above)
     # breaks and no diagonal one does

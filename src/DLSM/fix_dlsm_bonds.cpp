@@ -21,7 +21,7 @@ using namespace FixConst;
 
 FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), created(0), epoch(0), maxpartner(1), npartner(nullptr), selftag(nullptr), erel(nullptr), partner(nullptr),
-    ref(nullptr), state(nullptr), strength(nullptr), nmax(0)
+    ref(nullptr), state(nullptr), strength(nullptr), heterogeneous(0), nmax(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: takes no arguments", style);
 
@@ -62,15 +62,17 @@ int FixDLSMBonds::setmask()
 
 /* ---------------------------------------------------------------------- */
 
-void FixDLSMBonds::set_maxpartner(int n)
+void FixDLSMBonds::set_maxpartner(int n, int heterogeneous_flag)
 {
   if (created) error->all(FLERR, "Fix {} cannot change its capacity once bonds exist", style);
   maxpartner = MAX(n, 1);
+  heterogeneous = heterogeneous_flag;
   maxexchange = PER_ATOM + VALUES_PER_BOND * maxpartner;
   memory->destroy(partner);
   memory->destroy(ref);
   memory->destroy(state);
   memory->destroy(strength);
+  strength = nullptr;
   int nmax_keep = nmax;
   nmax = 0;
   grow_arrays(nmax_keep);
@@ -91,7 +93,8 @@ int FixDLSMBonds::find_partner(int i, tagint tag) const
 double FixDLSMBonds::memory_usage()
 {
   double bytes = (double) nmax * (sizeof(int) + sizeof(tagint) + sizeof(double));
-  bytes += (double) nmax * maxpartner * (sizeof(tagint) + 4 * sizeof(double) + sizeof(int));
+  bytes += (double) nmax * maxpartner * (sizeof(tagint) + 3 * sizeof(double) + sizeof(signed char));
+  if (strength) bytes += (double) nmax * maxpartner * sizeof(double);
   return bytes;
 }
 
@@ -105,7 +108,7 @@ void FixDLSMBonds::grow_arrays(int n)
   memory->grow(partner, n, maxpartner, "dlsm/bonds:partner");
   memory->grow(ref, n, 3 * maxpartner, "dlsm/bonds:ref");
   memory->grow(state, n, maxpartner, "dlsm/bonds:state");
-  memory->grow(strength, n, maxpartner, "dlsm/bonds:strength");
+  if (heterogeneous) memory->grow(strength, n, maxpartner, "dlsm/bonds:strength");
   nmax = n;
 }
 
@@ -122,7 +125,7 @@ void FixDLSMBonds::copy_arrays(int i, int j, int /*delflag*/)
     ref[j][3 * m + 1] = ref[i][3 * m + 1];
     ref[j][3 * m + 2] = ref[i][3 * m + 2];
     state[j][m] = state[i][m];
-    strength[j][m] = strength[i][m];
+    if (strength) strength[j][m] = strength[i][m];
   }
 }
 
@@ -151,7 +154,7 @@ int FixDLSMBonds::pack_exchange(int i, double *buf)
     buf[m++] = ref[i][3 * n + 1];
     buf[m++] = ref[i][3 * n + 2];
     buf[m++] = state[i][n];
-    buf[m++] = strength[i][n];
+    buf[m++] = strength_of(i, n);
   }
   return m;
 }
@@ -169,8 +172,9 @@ int FixDLSMBonds::unpack_exchange(int nlocal, double *buf)
     ref[nlocal][3 * n] = buf[m++];
     ref[nlocal][3 * n + 1] = buf[m++];
     ref[nlocal][3 * n + 2] = buf[m++];
-    state[nlocal][n] = static_cast<int>(buf[m++]);
-    strength[nlocal][n] = buf[m++];
+    state[nlocal][n] = static_cast<signed char>(buf[m++]);
+    const double factor = buf[m++];
+    if (strength) strength[nlocal][n] = factor;
   }
   return m;
 }
@@ -180,10 +184,10 @@ int FixDLSMBonds::unpack_exchange(int nlocal, double *buf)
 void FixDLSMBonds::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    double list[2] = {(double) created, (double) maxpartner};
-    int size = 2 * sizeof(double);
+    double list[3] = {(double) created, (double) maxpartner, (double) heterogeneous};
+    int size = 3 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 2, fp);
+    fwrite(list, sizeof(double), 3, fp);
   }
 }
 
@@ -193,7 +197,7 @@ void FixDLSMBonds::restart(char *buf)
 {
   auto list = (double *) buf;
   created = 0;
-  set_maxpartner(static_cast<int>(list[1]));
+  set_maxpartner(static_cast<int>(list[1]), static_cast<int>(list[2]));
   created = static_cast<int>(list[0]);
 }
 

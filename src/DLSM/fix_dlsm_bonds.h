@@ -58,8 +58,10 @@ class FixDLSMBonds : public Fix {
   int size_restart(int) override;
   int maxsize_restart() override;
 
-  // set the per-atom capacity (all ranks, collective); only while no bonds exist
-  void set_maxpartner(int);
+  // set the per-atom capacity (all ranks, collective) and whether the bonds carry strength
+  // factors; only while no bonds exist
+  void set_maxpartner(int, int heterogeneous_flag = 0);
+  double strength_of(int i, int m) const { return strength ? strength[i][m] : 1.0; }
   // bond store state
   int created;       // 1 once the bonds of this simulation have been made
   int epoch;         // incremented by commands that change bond states between runs
@@ -69,8 +71,11 @@ class FixDLSMBonds : public Fix {
   double *erel;      // energy released by the atom's broken bonds (half of each, energy units)
   tagint **partner;  // partner tags
   double **ref;      // reference bond vectors, 3 per partner (distance)
-  int **state;       // INTACT, BROKEN or JUST_BROKEN
-  double **strength; // factor on the ultimate deformations of each bond (heterogeneity), 1 if none
+  signed char **state;  // INTACT, BROKEN or JUST_BROKEN
+  // factor on the ultimate deformations of each bond (heterogeneity); allocated only for a
+  // heterogeneous model (nullptr: every factor is 1)
+  double **strength;
+  int heterogeneous;    // 1 if the bonds carry strength factors
 
   // index of tag in the partner list of local atom i, -1 if absent
   int find_partner(int i, tagint tag) const;

@@ -521,7 +521,7 @@ void PairDLSM::build_bonds()
   MPI_Allreduce(&nlocal_max, &maxp, 1, MPI_INT, MPI_MAX, world);
   if (maxp == 0)
     error->all(FLERR, "Pair style dlsm: rbond = {} creates no bonds (lattice spacing larger?)", rbond);
-  fix->set_maxpartner(maxp);
+  fix->set_maxpartner(maxp, weibull_m > 0.0 ? 1 : 0);
 
   // pass 2: store partner tags and reference vectors
 
@@ -539,7 +539,7 @@ void PairDLSM::build_bonds()
       fix->partner[i][n] = tag[j];
       for (int k = 0; k < 3; k++) fix->ref[i][3 * n + k] = d[k];
       fix->state[i][n] = FixDLSMBonds::INTACT;
-      fix->strength[i][n] = strength_of(x[i], d);
+      if (fix->strength) fix->strength[i][n] = strength_of(x[i], d);
       fix->npartner[i] = ++n;
     }
     fix->selftag[i] = tag[i];
@@ -758,7 +758,7 @@ void PairDLSM::compute_strain()
   const int nlocal = atom->nlocal;
   const int dim = domain->dimension;
   const int *npartner = fix->npartner;
-  int **state = fix->state;
+  signed char **state = fix->state;
   double **ref = fix->ref;
   bigint nsing = 0;
   // bonds that broke in the last force computation still count in a set-up fit (at the step
@@ -769,7 +769,7 @@ void PairDLSM::compute_strain()
     const double *xi = x[i];
     const double *refi = ref[i];
     const int *jl = jlocal[i];
-    int *st = state[i];
+    signed char *st = state[i];
     // A = sum dX (x) dX changes only when a bond breaks: accumulated only when stale
     bool stale = fitstate[i] == FIT_STALE;
     double A[NSTRAIN] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
@@ -882,7 +882,7 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const int *npartner = fix->npartner;
-  int **state = fix->state;
+  signed char **state = fix->state;
   double **ref = fix->ref;
   double nintact = 0.0, nbroken = 0.0;
 
@@ -920,7 +920,7 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
       if (SHEAR && intact) DLSM::shear_deformation(strain[i], strain[j], n, l0, us);
       if (BREAK && intact) {
         const double us2 = us[0] * us[0] + us[1] * us[1] + us[2] * us[2];
-        const double lambda = fix->strength[i][m];
+        const double lambda = fix->strength_of(i, m);
         if (DLSM::bond_fails(un, SHEAR ? std::sqrt(us2) : 0.0, lambda * Un[itype][jtype],
                              lambda * Us[itype][jtype], (DLSM::Failure) failure)) {
           intact = false;
