@@ -174,6 +174,25 @@ def test_resume_mid_crack(growing_serial, restart_files, step, np_read):
     assert_same(growing_serial, r)
 
 
+@pytest.mark.parametrize("np_read", [1, 4])
+def test_irregular_packing_resumes_mid_crack(np_read):
+    # particles displaced off the lattice before the bonds are made have as many distinct
+    # reference vectors as bonds: the bond store keeps them per bond instead of as a table
+    # of lattice directions; that storage migrates and restarts exactly as well
+    setup = GROWING_CRACK.replace("mass 1 1.0", "mass 1 1.0\ndisplace_atoms all random 0.05 0.05 0 8123 units box")
+    straight = run_ok(setup + GROW + "run 1000\n" + REPORT)
+    assert "reference vectors stored per bond" in straight.output
+    first = run_ok(setup + GROW + "run 600\nwrite_restart irr.restart\n", np=2)
+    r = run_ok("read_restart irr.restart\n" + GROW + "run 400\n" + REPORT, np=np_read, workdir=first.workdir)
+    assert straight["broken"] > 100
+    assert_same(straight, r)
+
+
+def test_lattice_uses_the_direction_table(growing_serial):
+    # the sc lattice with rbond 1.5 a has 18 bond directions
+    assert "reference vectors stored as a table of 18 lattice directions" in growing_serial.output
+
+
 def test_step_by_step_runs_equal_one_run(growing_serial):
     # every run command starts from a fresh set-up: the strain fits' kept reference part
     # (A^-1, refreshed only when a bond of the atom breaks) and the bonds that just broke are

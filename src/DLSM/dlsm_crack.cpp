@@ -128,7 +128,7 @@ void DLSMCrack::command(int narg, char **arg)
   for (int i = 0; i < atom->nlocal; i++)
     for (int m = 0; m < fix->npartner[i]; m++) {
       if (fix->state[i][m] != FixDLSMBonds::INTACT) continue;
-      const double *r = &fix->ref[i][3 * m];
+      const double *r = fix->refvec(i, m);
       const double q[3] = {x[i][0] + r[0], x[i][1] + r[1], x[i][2] + r[2]};
       bool crosses;
       if (shape == "segment")

@@ -14,6 +14,10 @@
 #include "error.h"
 #include "memory.h"
 
+#include <array>
+#include <cmath>
+#include <map>
+
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
@@ -21,7 +25,7 @@ using namespace FixConst;
 
 FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), created(0), epoch(0), maxpartner(1), npartner(nullptr), selftag(nullptr), erel(nullptr), partner(nullptr),
-    ref(nullptr), state(nullptr), strength(nullptr), heterogeneous(0), nmax(0)
+    ref(nullptr), state(nullptr), strength(nullptr), heterogeneous(0), compact(0), dir(nullptr), nmax(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: takes no arguments", style);
 
@@ -49,6 +53,7 @@ FixDLSMBonds::~FixDLSMBonds()
   memory->destroy(erel);
   memory->destroy(partner);
   memory->destroy(ref);
+  memory->destroy(dir);
   memory->destroy(state);
   memory->destroy(strength);
 }
@@ -67,16 +72,114 @@ void FixDLSMBonds::set_maxpartner(int n, int heterogeneous_flag)
   if (created) error->all(FLERR, "Fix {} cannot change its capacity once bonds exist", style);
   maxpartner = MAX(n, 1);
   heterogeneous = heterogeneous_flag;
+  compact = 0;    // bonds are made with full reference vectors (compact_references() may follow)
+  dirtab.clear();
   maxexchange = PER_ATOM + VALUES_PER_BOND * maxpartner;
   memory->destroy(partner);
   memory->destroy(ref);
+  memory->destroy(dir);
   memory->destroy(state);
   memory->destroy(strength);
   strength = nullptr;
+  ref = nullptr;
+  dir = nullptr;
   int nmax_keep = nmax;
   nmax = 0;
   grow_arrays(nmax_keep);
   for (int i = 0; i < nmax; i++) set_arrays(i);
+}
+
+/* ----------------------------------------------------------------------
+   replace the reference vectors by entries of a table of the distinct ones
+   (vectors on one grid point of spacing DIR_GRID rbond are one entry). The
+   entry of a grid point is the smallest (lexicographic) vector on it over
+   all ranks, with its exact negative for the opposite point, so the table
+   is the same on any number of ranks and both ends of a bond stay exactly
+   opposite. Nothing changes if there are more than MAXDIR entries.
+------------------------------------------------------------------------- */
+
+void FixDLSMBonds::compact_references(double rbond)
+{
+  static constexpr double DIR_GRID = 1.0e-9;
+  const double h = DIR_GRID * rbond;
+  using Key = std::array<long long, 3>;
+  // canonical orientation: the first non-zero grid coordinate positive
+  auto canonical = [](Key &k, double *v) {
+    for (int d = 0; d < 3; d++) {
+      if (k[d] == 0) continue;
+      if (k[d] < 0)
+        for (int e = 0; e < 3; e++) k[e] = -k[e], v[e] = -v[e];
+      return;
+    }
+  };
+  std::map<Key, std::array<double, 3>> mine;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++)
+    for (int m = 0; m < npartner[i]; m++) {
+      double v[3] = {ref[i][3 * m], ref[i][3 * m + 1], ref[i][3 * m + 2]};
+      Key k = {std::llround(v[0] / h), std::llround(v[1] / h), std::llround(v[2] / h)};
+      canonical(k, v);
+      auto it = mine.find(k);
+      const std::array<double, 3> a = {v[0], v[1], v[2]};
+      if (it == mine.end())
+        mine.emplace(k, a);
+      else if (a < it->second)
+        it->second = a;
+      if ((int) mine.size() > MAXDIR) break;
+    }
+  // every rank's entries to every rank: 6 values each (key, vector)
+  int nmine = MIN((int) mine.size(), MAXDIR + 1), toolarge = 0;
+  int anytoolarge = 0;
+  toolarge = nmine > MAXDIR / 2;
+  MPI_Allreduce(&toolarge, &anytoolarge, 1, MPI_INT, MPI_MAX, world);
+  if (anytoolarge) return;
+  std::vector<double> send;
+  for (const auto &e : mine) {
+    for (int d = 0; d < 3; d++) send.push_back((double) e.first[d]);
+    for (int d = 0; d < 3; d++) send.push_back(e.second[d]);
+  }
+  const int nprocs = comm->nprocs;
+  int nsend = send.size();
+  std::vector<int> counts(nprocs), displs(nprocs, 0);
+  MPI_Allgather(&nsend, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<double> all(displs[nprocs - 1] + counts[nprocs - 1]);
+  MPI_Allgatherv(send.data(), nsend, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+                 world);
+  std::map<Key, std::array<double, 3>> table;
+  for (size_t k = 0; k < all.size(); k += 6) {
+    const Key key = {std::llround(all[k]), std::llround(all[k + 1]), std::llround(all[k + 2])};
+    const std::array<double, 3> a = {all[k + 3], all[k + 4], all[k + 5]};
+    auto it = table.find(key);
+    if (it == table.end())
+      table.emplace(key, a);
+    else if (a < it->second)
+      it->second = a;
+  }
+  if (2 * table.size() > (size_t) MAXDIR) return;
+  // entries 2c (canonical) and 2c+1 (its negative)
+  std::map<Key, int> code;
+  dirtab.clear();
+  for (const auto &e : table) {
+    code[e.first] = dirtab.size() / 8;
+    const auto &v = e.second;
+    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    dirtab.insert(dirtab.end(), {v[0], v[1], v[2], len, -v[0], -v[1], -v[2], len});
+  }
+  unsigned char **codes = nullptr;
+  memory->create(codes, nmax, maxpartner, "dlsm/bonds:dir");
+  for (int i = 0; i < nlocal; i++)
+    for (int m = 0; m < npartner[i]; m++) {
+      double v[3] = {ref[i][3 * m], ref[i][3 * m + 1], ref[i][3 * m + 2]};
+      Key k = {std::llround(v[0] / h), std::llround(v[1] / h), std::llround(v[2] / h)};
+      const Key k0 = k;
+      canonical(k, v);
+      codes[i][m] = 2 * code.at(k) + (k == k0 ? 0 : 1);
+    }
+  memory->destroy(ref);
+  ref = nullptr;
+  dir = codes;
+  compact = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -93,7 +196,8 @@ int FixDLSMBonds::find_partner(int i, tagint tag) const
 double FixDLSMBonds::memory_usage()
 {
   double bytes = (double) nmax * (sizeof(int) + sizeof(tagint) + sizeof(double));
-  bytes += (double) nmax * maxpartner * (sizeof(tagint) + 3 * sizeof(double) + sizeof(signed char));
+  bytes += (double) nmax * maxpartner * (sizeof(tagint) + sizeof(signed char));
+  bytes += (double) nmax * maxpartner * (compact ? sizeof(unsigned char) : 3 * sizeof(double));
   if (strength) bytes += (double) nmax * maxpartner * sizeof(double);
   return bytes;
 }
@@ -106,7 +210,10 @@ void FixDLSMBonds::grow_arrays(int n)
   memory->grow(selftag, n, "dlsm/bonds:selftag");
   memory->grow(erel, n, "dlsm/bonds:erel");
   memory->grow(partner, n, maxpartner, "dlsm/bonds:partner");
-  memory->grow(ref, n, 3 * maxpartner, "dlsm/bonds:ref");
+  if (compact)
+    memory->grow(dir, n, maxpartner, "dlsm/bonds:dir");
+  else
+    memory->grow(ref, n, 3 * maxpartner, "dlsm/bonds:ref");
   memory->grow(state, n, maxpartner, "dlsm/bonds:state");
   if (heterogeneous) memory->grow(strength, n, maxpartner, "dlsm/bonds:strength");
   nmax = n;
@@ -121,9 +228,13 @@ void FixDLSMBonds::copy_arrays(int i, int j, int /*delflag*/)
   erel[j] = erel[i];
   for (int m = 0; m < npartner[i]; m++) {
     partner[j][m] = partner[i][m];
-    ref[j][3 * m] = ref[i][3 * m];
-    ref[j][3 * m + 1] = ref[i][3 * m + 1];
-    ref[j][3 * m + 2] = ref[i][3 * m + 2];
+    if (compact)
+      dir[j][m] = dir[i][m];
+    else {
+      ref[j][3 * m] = ref[i][3 * m];
+      ref[j][3 * m + 1] = ref[i][3 * m + 1];
+      ref[j][3 * m + 2] = ref[i][3 * m + 2];
+    }
     state[j][m] = state[i][m];
     if (strength) strength[j][m] = strength[i][m];
   }
@@ -150,9 +261,10 @@ int FixDLSMBonds::pack_exchange(int i, double *buf)
   buf[m++] = erel[i];
   for (int n = 0; n < npartner[i]; n++) {
     buf[m++] = ubuf(partner[i][n]).d;
-    buf[m++] = ref[i][3 * n];
-    buf[m++] = ref[i][3 * n + 1];
-    buf[m++] = ref[i][3 * n + 2];
+    // compact: the table entry, then two unused slots (one layout for both)
+    buf[m++] = compact ? dir[i][n] : ref[i][3 * n];
+    buf[m++] = compact ? 0.0 : ref[i][3 * n + 1];
+    buf[m++] = compact ? 0.0 : ref[i][3 * n + 2];
     buf[m++] = state[i][n];
     buf[m++] = strength_of(i, n);
   }
@@ -169,9 +281,14 @@ int FixDLSMBonds::unpack_exchange(int nlocal, double *buf)
   erel[nlocal] = buf[m++];
   for (int n = 0; n < npartner[nlocal]; n++) {
     partner[nlocal][n] = (tagint) ubuf(buf[m++]).i;
-    ref[nlocal][3 * n] = buf[m++];
-    ref[nlocal][3 * n + 1] = buf[m++];
-    ref[nlocal][3 * n + 2] = buf[m++];
+    if (compact) {
+      dir[nlocal][n] = static_cast<unsigned char>(buf[m]);
+      m += 3;
+    } else {
+      ref[nlocal][3 * n] = buf[m++];
+      ref[nlocal][3 * n + 1] = buf[m++];
+      ref[nlocal][3 * n + 2] = buf[m++];
+    }
     state[nlocal][n] = static_cast<signed char>(buf[m++]);
     const double factor = buf[m++];
     if (strength) strength[nlocal][n] = factor;
@@ -184,10 +301,13 @@ int FixDLSMBonds::unpack_exchange(int nlocal, double *buf)
 void FixDLSMBonds::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    double list[3] = {(double) created, (double) maxpartner, (double) heterogeneous};
-    int size = 3 * sizeof(double);
+    // created, maxpartner, heterogeneous, compact, table entries, then the table
+    std::vector<double> list = {(double) created, (double) maxpartner, (double) heterogeneous,
+                                (double) compact, (double) (dirtab.size() / 4)};
+    list.insert(list.end(), dirtab.begin(), dirtab.end());
+    int size = list.size() * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 3, fp);
+    fwrite(list.data(), sizeof(double), list.size(), fp);
   }
 }
 
@@ -197,7 +317,19 @@ void FixDLSMBonds::restart(char *buf)
 {
   auto list = (double *) buf;
   created = 0;
+  // set_maxpartner() allocates for full vectors; a compact store gets its table and codes
+  memory->destroy(dir);
   set_maxpartner(static_cast<int>(list[1]), static_cast<int>(list[2]));
+  if (static_cast<int>(list[3])) {
+    const int ndir = static_cast<int>(list[4]);
+    dirtab.assign(list + 5, list + 5 + 4 * ndir);
+    memory->destroy(ref);
+    ref = nullptr;
+    compact = 1;
+    const int n = nmax;
+    nmax = 0;
+    grow_arrays(n);
+  }
   created = static_cast<int>(list[0]);
 }
 

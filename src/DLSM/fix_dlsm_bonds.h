@@ -18,6 +18,9 @@ FixStyle(DLSM/BONDS,FixDLSMBonds);
 
 #include "fix.h"
 
+#include <cmath>
+#include <vector>
+
 namespace LAMMPS_NS {
 
 /* ----------------------------------------------------------------------
@@ -70,7 +73,26 @@ class FixDLSMBonds : public Fix {
   tagint *selftag;   // the atom's own tag when its bonds were made (detects renumbering)
   double *erel;      // energy released by the atom's broken bonds (half of each, energy units)
   tagint **partner;  // partner tags
-  double **ref;      // reference bond vectors, 3 per partner (distance)
+  double **ref;      // reference bond vectors, 3 per partner (distance); nullptr when compact
+  // compact storage of a lattice: each bond's reference vector is an entry of a table shared
+  // by all ranks (x, y, z, length per entry; an entry's negative is its own entry, so both
+  // ends of a bond see exactly opposite vectors); dir holds the entry per partner
+  int compact;
+  std::vector<double> dirtab;
+  unsigned char **dir;
+  static constexpr int MAXDIR = 256;    // entries a code can address
+
+  // the reference vector of partner m of local atom i, and its length (distance)
+  const double *refvec(int i, int m) const { return compact ? &dirtab[4 * dir[i][m]] : &ref[i][3 * m]; }
+  double reflen(int i, int m) const
+  {
+    if (compact) return dirtab[4 * dir[i][m] + 3];
+    const double *r = &ref[i][3 * m];
+    return std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  }
+  // after the bonds are made (collective): replace the reference vectors by table entries if
+  // the lattice has at most MAXDIR distinct ones (equal to grid, relative to the bond distance)
+  void compact_references(double rbond);
   signed char **state;  // INTACT, BROKEN or JUST_BROKEN
   // factor on the ultimate deformations of each bond (heterogeneity); allocated only for a
   // heterogeneous model (nullptr: every factor is 1)

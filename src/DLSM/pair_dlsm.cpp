@@ -544,7 +544,14 @@ void PairDLSM::build_bonds()
     }
     fix->selftag[i] = tag[i];
   }
+  // a lattice's few distinct reference vectors: stored once, as a table (collective)
+  fix->compact_references(rbond);
   fix->created = 1;
+  if (comm->me == 0)
+    utils::logmesg(lmp, fix->compact ? fmt::format("pair dlsm: reference vectors stored as a table of "
+                                                   "{} lattice directions\n", fix->dirtab.size() / 4)
+                                     : std::string("pair dlsm: reference vectors stored per bond (more "
+                                                   "distinct ones than a lattice has)\n"));
 }
 
 /* ----------------------------------------------------------------------
@@ -573,7 +580,6 @@ void PairDLSM::derive_constants()
 {
   const int nlocal = atom->nlocal;
   const int *npartner = fix->npartner;
-  double **ref = fix->ref;
 
   // volume per particle: keyword volume, else the lattice when the bonds are made; kept
   // (and written to restart files) afterwards, like the bonds
@@ -611,10 +617,7 @@ void PairDLSM::derive_constants()
   for (int i = 0; i < nlocal; i++) {
     nb_local = MAX(nb_local, npartner[i]);
     nbond_local += npartner[i];
-    for (int m = 0; m < npartner[i]; m++) {
-      const double *r = &ref[i][3 * m];
-      dmin_local = MIN(dmin_local, std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]));
-    }
+    for (int m = 0; m < npartner[i]; m++) dmin_local = MIN(dmin_local, fix->reflen(i, m));
   }
   int nbfull = 0;
   MPI_Allreduce(&nb_local, &nbfull, 1, MPI_INT, MPI_MAX, world);
@@ -624,7 +627,7 @@ void PairDLSM::derive_constants()
     if (npartner[i] != nbfull) continue;
     double l2 = 0.0;
     for (int m = 0; m < npartner[i]; m++) {
-      const double *r = &ref[i][3 * m];
+      const double *r = fix->refvec(i, m);
       l2 += r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
     }
     s[0] += 0.5 * l2;
@@ -759,7 +762,11 @@ void PairDLSM::compute_strain()
   const int dim = domain->dimension;
   const int *npartner = fix->npartner;
   signed char **state = fix->state;
+  // reference vectors: full per bond, or entries of the shared table (hoisted branch)
+  const bool compact = fix->compact;
   double **ref = fix->ref;
+  unsigned char **dir = fix->dir;
+  const double *tab = fix->dirtab.data();
   bigint nsing = 0;
   // bonds that broke in the last force computation still count in a set-up fit (at the step
   // they broke: see FixDLSMBonds::JUST_BROKEN); any other fit drops them for good
@@ -767,7 +774,8 @@ void PairDLSM::compute_strain()
 
   for (int i = 0; i < nlocal; i++) {
     const double *xi = x[i];
-    const double *refi = ref[i];
+    const double *refi = compact ? nullptr : ref[i];
+    const unsigned char *diri = compact ? dir[i] : nullptr;
     const int *jl = jlocal[i];
     signed char *st = state[i];
     // A = sum dX (x) dX changes only when a bond breaks: accumulated only when stale
@@ -794,7 +802,7 @@ void PairDLSM::compute_strain()
         }
       }
       const double *xj = x[jl[m]];
-      const double *dX = &refi[3 * m];
+      const double *dX = compact ? &tab[4 * diri[m]] : &refi[3 * m];
       const double u0 = xj[0] - xi[0] - dX[0], u1 = xj[1] - xi[1] - dX[1], u2 = xj[2] - xi[2] - dX[2];
       b00 += u0 * dX[0];
       b01 += u0 * dX[1];
@@ -883,13 +891,17 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
   const int nlocal = atom->nlocal;
   const int *npartner = fix->npartner;
   signed char **state = fix->state;
+  const bool compact = fix->compact;
   double **ref = fix->ref;
+  unsigned char **dir = fix->dir;
+  const double *tab = fix->dirtab.data();
   double nintact = 0.0, nbroken = 0.0;
 
   for (int i = 0; i < nlocal; i++) {
     const int itype = type[i];
     const double *xi = x[i];
-    const double *refi = ref[i];
+    const double *refi = compact ? nullptr : ref[i];
+    const unsigned char *diri = compact ? dir[i] : nullptr;
     const int *jl = jlocal[i];
     double fi[3] = {0.0, 0.0, 0.0};
 
@@ -907,8 +919,9 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
       const double r = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
       const double rinv = 1.0 / r;
       const double n[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
-      const double *dX = &refi[3 * m];
-      const double l0 = std::sqrt(dX[0] * dX[0] + dX[1] * dX[1] + dX[2] * dX[2]);
+      // the table holds each entry's length; full vectors give it by a square root
+      const double *dX = compact ? &tab[4 * diri[m]] : &refi[3 * m];
+      const double l0 = compact ? dX[3] : std::sqrt(dX[0] * dX[0] + dX[1] * dX[1] + dX[2] * dX[2]);
       const int jtype = type[j];
       const double kn_ij = kn[itype][jtype];
       const double un = DLSM::normal_deformation(r, l0);
