@@ -9,20 +9,10 @@ import random
 from concurrent.futures import ThreadPoolExecutor
 
 from lmp import PLUGIN_ASAN, ROOT, cleanup, run
+from test_input_errors import BASE as BASE3D    # a 4^3 sc lattice of two types
 
 SEED = 20261214
 NCASES = 210    # 30 per command line; each is one short LAMMPS process
-
-BASE3D = """
-units lj
-atom_modify map array
-boundary p p p
-lattice sc 1.0
-region box block 0 4 0 4 0 4
-create_box 2 box
-create_atoms 1 box
-mass * 1.0
-"""
 
 BASE2D = """
 units lj

@@ -148,6 +148,17 @@ inline void shear_deformation(const double *eps_i, const double *eps_j, const do
    size 1 - cos(theta)). It is the strain the current bond direction n
    sees, as shear_deformation() needs.                                    */
 
+// the reference part of a fit: A += dX (x) dX (symmetric, Voigt order)
+inline void add_reference(double *A, const double *dX)
+{
+  A[0] += dX[0] * dX[0];
+  A[1] += dX[1] * dX[1];
+  A[2] += dX[2] * dX[2];
+  A[3] += dX[0] * dX[1];
+  A[4] += dX[0] * dX[2];
+  A[5] += dX[1] * dX[2];
+}
+
 struct StrainFit {
   double A[NVOIGT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // symmetric, Voigt order
   double B[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // row-major
@@ -155,12 +166,7 @@ struct StrainFit {
 
   void add(const double *dX, const double *du)
   {
-    A[0] += dX[0] * dX[0];
-    A[1] += dX[1] * dX[1];
-    A[2] += dX[2] * dX[2];
-    A[3] += dX[0] * dX[1];
-    A[4] += dX[0] * dX[2];
-    A[5] += dX[1] * dX[2];
+    add_reference(A, dX);
     for (int r = 0; r < 3; r++)
       for (int c = 0; c < 3; c++) B[3 * r + c] += du[r] * dX[c];
     ++nbond;

@@ -814,12 +814,7 @@ void PairDLSM::compute_strain()
       b21 += u2 * dX[1];
       b22 += u2 * dX[2];
       if (stale) {
-        A[0] += dX[0] * dX[0];
-        A[1] += dX[1] * dX[1];
-        A[2] += dX[2] * dX[2];
-        A[3] += dX[0] * dX[1];
-        A[4] += dX[0] * dX[2];
-        A[5] += dX[1] * dX[2];
+        DLSM::add_reference(A, dX);
         nbond++;
       }
     }
