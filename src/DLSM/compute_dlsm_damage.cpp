@@ -45,7 +45,7 @@ ComputeDLSMDamage::~ComputeDLSMDamage()
 
 void ComputeDLSMDamage::init()
 {
-  fix = dynamic_cast<FixDLSMBonds *>(modify->get_fix_by_id("DLSM_BONDS"));
+  fix = dynamic_cast<FixDLSMBonds *>(modify->get_fix_by_id(FixDLSMBonds::ID));
   if (!fix) error->all(FLERR, "Compute dlsm/damage requires pair_style dlsm");
 }
 

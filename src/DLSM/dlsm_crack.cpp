@@ -41,7 +41,7 @@ using namespace LAMMPS_NS;
 void DLSMCrack::command(int narg, char **arg)
 {
   if (narg < 1) utils::missing_cmd_args(FLERR, "dlsm_crack", error);
-  auto fix = dynamic_cast<FixDLSMBonds *>(modify->get_fix_by_id("DLSM_BONDS"));
+  auto fix = dynamic_cast<FixDLSMBonds *>(modify->get_fix_by_id(FixDLSMBonds::ID));
   if (!fix || !fix->created)
     error->all(FLERR, "dlsm_crack needs the bonds of pair_style dlsm: issue run 0 before it");
 
@@ -88,20 +88,15 @@ void DLSMCrack::command(int narg, char **arg)
     const int period = (shape == "segment") ? 2 : 3;
     for (int k = 0; k < nvalues; k++) v[k] *= scale[k % period];
   }
+  DLSM::Vec3 nrm = DLSM::Vec3::Zero();    // polygon normal
   if (shape == "polygon") {
     // the vertices must lie in one plane (to 1e-9 of the polygon's size)
     const int nv = nvalues / 3;
     double span = 0.0;
     for (int k = 1; k < nv; k++)
       for (int d = 0; d < 3; d++) span = MAX(span, std::fabs(v[3 * k + d] - v[d]));
-    double nrm[3] = {0.0, 0.0, 0.0};
-    for (int k = 0; k < nv; k++) {
-      const double *a = &v[3 * k], *b = &v[3 * ((k + 1) % nv)];
-      nrm[0] += (a[1] - b[1]) * (a[2] + b[2]);
-      nrm[1] += (a[2] - b[2]) * (a[0] + b[0]);
-      nrm[2] += (a[0] - b[0]) * (a[1] + b[1]);
-    }
-    const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    nrm = DLSM::polygon_normal(v.data(), nv);
+    const double len = nrm.norm();
     static constexpr double PLANAR_TOL = 1.0e-9;
     if (!(len > 0.0)) error->all(FLERR, "dlsm_crack polygon: the vertices enclose no area");
     double centre[3] = {0.0, 0.0, 0.0};
@@ -136,7 +131,7 @@ void DLSMCrack::command(int narg, char **arg)
       else if (shape == "rect")
         crosses = DLSM::crosses_parallelogram(x[i], q, &v[0], &v[3], &v[6]);
       else
-        crosses = DLSM::crosses_polygon(x[i], q, v.data(), nvalues / 3);
+        crosses = DLSM::crosses_polygon(x[i], q, v.data(), nvalues / 3, nrm);
       if (crosses) {
         cut.push_back(MIN(tag[i], fix->partner[i][m]));
         cut.push_back(MAX(tag[i], fix->partner[i][m]));

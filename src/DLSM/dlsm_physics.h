@@ -361,19 +361,27 @@ inline bool crosses_parallelogram(const double *p, const double *q, const double
   return a > 0.0 && a < 1.0 && b > 0.0 && b < 1.0;
 }
 
-/* 3D planar polygon with nv vertices (x y z each, in order, coplanar): the segment crosses the
-   polygon's plane strictly between p and q at a point inside the polygon (even-odd rule, in the
-   plane projected along its normal's largest component)                                     */
-inline bool crosses_polygon(const double *p, const double *q, const double *verts, int nv)
+/* normal of a polygon with nv vertices (x y z each, in order) by Newell's method, robust for
+   any simple polygon; its length is twice the area of a planar one                         */
+inline Vec3 polygon_normal(const double *verts, int nv)
 {
-  if (nv < 3) return false;
-  Vec3 nrm = Vec3::Zero();    // Newell's normal: robust for any simple polygon
+  Vec3 nrm = Vec3::Zero();
   for (int k = 0; k < nv; k++) {
     const double *a = verts + 3 * k, *b = verts + 3 * ((k + 1) % nv);
     nrm[0] += (a[1] - b[1]) * (a[2] + b[2]);
     nrm[1] += (a[2] - b[2]) * (a[0] + b[0]);
     nrm[2] += (a[0] - b[0]) * (a[1] + b[1]);
   }
+  return nrm;
+}
+
+/* 3D planar polygon with nv vertices (x y z each, in order, coplanar) and normal nrm
+   (polygon_normal()): the segment crosses the polygon's plane strictly between p and q at a
+   point inside the polygon (even-odd rule, in the plane projected along the normal's largest
+   component)                                                                               */
+inline bool crosses_polygon(const double *p, const double *q, const double *verts, int nv, const Vec3 &nrm)
+{
+  if (nv < 3) return false;
   const Vec3 P(p[0], p[1], p[2]), Q(q[0], q[1], q[2]), C(verts[0], verts[1], verts[2]);
   const double sp = (P - C).dot(nrm), sq = (Q - C).dot(nrm);
   if (!(sp * sq < 0.0)) return false;

@@ -79,10 +79,7 @@ void FixDLSMBonds::set_maxpartner(int n, int heterogeneous_flag)
   memory->destroy(ref);
   memory->destroy(dir);
   memory->destroy(state);
-  memory->destroy(strength);
-  strength = nullptr;
-  ref = nullptr;
-  dir = nullptr;
+  memory->destroy(strength);    // (memory->destroy() also sets the pointers to nullptr)
   int nmax_keep = nmax;
   nmax = 0;
   grow_arrays(nmax_keep);
@@ -125,14 +122,13 @@ void FixDLSMBonds::compact_references(double rbond)
         mine.emplace(k, a);
       else if (a < it->second)
         it->second = a;
-      if ((int) mine.size() > MAXDIR) break;
+      if (2 * mine.size() > (size_t) MAXDIR) break;
     }
-  // every rank's entries to every rank: 6 values each (key, vector)
-  int nmine = MIN((int) mine.size(), MAXDIR + 1), toolarge = 0;
-  int anytoolarge = 0;
-  toolarge = nmine > MAXDIR / 2;
+  // too many on any rank: keep the vectors per bond
+  int toolarge = 2 * mine.size() > (size_t) MAXDIR, anytoolarge = 0;
   MPI_Allreduce(&toolarge, &anytoolarge, 1, MPI_INT, MPI_MAX, world);
   if (anytoolarge) return;
+  // every rank's entries to every rank: 6 values each (key, vector)
   std::vector<double> send;
   for (const auto &e : mine) {
     for (int d = 0; d < 3; d++) send.push_back((double) e.first[d]);
@@ -177,7 +173,6 @@ void FixDLSMBonds::compact_references(double rbond)
       codes[i][m] = 2 * code.at(k) + (k == k0 ? 0 : 1);
     }
   memory->destroy(ref);
-  ref = nullptr;
   dir = codes;
   compact = 1;
 }
@@ -318,13 +313,11 @@ void FixDLSMBonds::restart(char *buf)
   auto list = (double *) buf;
   created = 0;
   // set_maxpartner() allocates for full vectors; a compact store gets its table and codes
-  memory->destroy(dir);
   set_maxpartner(static_cast<int>(list[1]), static_cast<int>(list[2]));
   if (static_cast<int>(list[3])) {
     const int ndir = static_cast<int>(list[4]);
     dirtab.assign(list + 5, list + 5 + 4 * ndir);
     memory->destroy(ref);
-    ref = nullptr;
     compact = 1;
     const int n = nmax;
     nmax = 0;

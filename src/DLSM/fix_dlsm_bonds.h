@@ -41,6 +41,7 @@ class FixDLSMBonds : public Fix {
      run resumed at any step recomputes the forces the uninterrupted run had. The next
      step's strain pass turns it into BROKEN. */
   enum { INTACT = 0, BROKEN = 1, JUST_BROKEN = 2 };
+  static constexpr const char *ID = "DLSM_BONDS";    // the one instance's fix ID
   static constexpr int VALUES_PER_BOND = 6;    // tag, reference vector (3), state, strength
   static constexpr int PER_ATOM = 3;           // npartner, selftag, erel
 

@@ -42,7 +42,7 @@
 using namespace LAMMPS_NS;
 
 static constexpr int NSTRAIN = 6;    // strain components per atom
-static const char FIX_ID[] = "DLSM_BONDS";
+static const char *const FIX_ID = FixDLSMBonds::ID;
 static constexpr double BIG = 1.0e300;
 
 /* ---------------------------------------------------------------------- */

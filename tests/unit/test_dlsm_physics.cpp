@@ -358,13 +358,13 @@ TEST(Cracks, PolygonAgreesWithParallelogram)
   for (int k = 0; k < 20000; k++) {
     const double p[3] = {uniform(), uniform(), uniform()}, q[3] = {uniform(), uniform(), uniform()};
     const bool a = crosses_parallelogram(p, q, c, u, v);
-    ASSERT_EQ(a, crosses_polygon(p, q, poly, 4)) << "segment " << k;
+    ASSERT_EQ(a, crosses_polygon(p, q, poly, 4, polygon_normal(poly, 4))) << "segment " << k;
     ncross += a;
   }
   EXPECT_GT(ncross, 1000);
   // a triangle: the segment through its centroid crosses, one beside it does not
   const double tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   const double p1[3] = {0.3, 0.3, -1}, q1[3] = {0.3, 0.3, 1}, p2[3] = {0.8, 0.8, -1}, q2[3] = {0.8, 0.8, 1};
-  EXPECT_TRUE(crosses_polygon(p1, q1, tri, 3));
-  EXPECT_FALSE(crosses_polygon(p2, q2, tri, 3));
+  EXPECT_TRUE(crosses_polygon(p1, q1, tri, 3, polygon_normal(tri, 3)));
+  EXPECT_FALSE(crosses_polygon(p2, q2, tri, 3, polygon_normal(tri, 3)));
 }
