@@ -25,17 +25,25 @@ def tada(a2w):
     return SIG * math.sqrt(math.pi * a) * f
 
 
-def run_one(lmp, d, a2w, work):
-    subprocess.run([str(lmp), "-in", str(HERE / "in.central_crack"), "-var", "d", str(d),
-                    "-var", "a2W", str(a2w), "-log", "log.lammps", "-screen", "none"],
-                   cwd=work, check=True)
+def run_case(lmp, infile, variables, nu, d, work):
+    """Run one LAMMPS input with -var settings, then tools/dlsm_sif.py on its dump at the tip
+    the input prints; returns the tool's result (a dict: KI, KII, ucod_tip, ...)."""
+    cmd = [str(lmp), "-in", str(HERE / infile), "-log", "log.lammps", "-screen", "none"]
+    for k, v in variables.items():
+        cmd += ["-var", k, str(v)]
+    subprocess.run(cmd, cwd=work, check=True)
     log = (Path(work) / "log.lammps").read_text()
     x, y = map(float, re.findall(r"^Crack tip: x = (\S+) m, y = (\S+) m", log, re.M)[-1])
     out = subprocess.run([sys.executable, str(HERE / "../../tools/dlsm_sif.py"),
                           str(Path(work) / "central_crack.dump"), "--tip", str(x), str(y),
-                          "--E", str(E), "--nu", str(NU), "--spacing", str(d), "--json"],
+                          "--E", str(E), "--nu", str(nu), "--spacing", str(d), "--json"],
                          capture_output=True, text=True, check=True)
-    res = json.loads(out.stdout)
+    return json.loads(out.stdout)
+
+
+def run_one(lmp, d, a2w, work):
+    """in.central_crack at particle size d and 2a/W = a2w: (K_I, K_II) in Pa m^0.5."""
+    res = run_case(lmp, "in.central_crack", {"d": d, "a2W": a2w}, NU, d, work)
     return res["KI"], res["KII"]
 
 
