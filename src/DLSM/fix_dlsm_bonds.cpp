@@ -25,7 +25,7 @@ using namespace FixConst;
 
 FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), created(0), epoch(0), maxpartner(1), npartner(nullptr), selftag(nullptr), erel(nullptr), partner(nullptr),
-    ref(nullptr), state(nullptr), strength(nullptr), heterogeneous(0), compact(0), dir(nullptr), nmax(0)
+    ref(nullptr), state(nullptr), strength(nullptr), heterogeneous(0), compact(0), dir(nullptr), nmax(0), dirgrid(0.0), diroverflow(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: takes no arguments", style);
 
@@ -67,13 +67,13 @@ int FixDLSMBonds::setmask()
 
 /* ---------------------------------------------------------------------- */
 
-void FixDLSMBonds::set_maxpartner(int n, int heterogeneous_flag)
+void FixDLSMBonds::set_maxpartner(int n, int heterogeneous_flag, int compact_flag)
 {
   if (created) error->all(FLERR, "Fix {} cannot change its capacity once bonds exist", style);
   maxpartner = MAX(n, 1);
   heterogeneous = heterogeneous_flag;
-  compact = 0;    // bonds are made with full reference vectors (compact_references() may follow)
-  dirtab.clear();
+  compact = compact_flag;
+  if (!compact) dirtab.clear();
   maxexchange = PER_ATOM + VALUES_PER_BOND * maxpartner;
   memory->destroy(partner);
   memory->destroy(ref);
@@ -87,53 +87,62 @@ void FixDLSMBonds::set_maxpartner(int n, int heterogeneous_flag)
 }
 
 /* ----------------------------------------------------------------------
-   replace the reference vectors by entries of a table of the distinct ones
-   (vectors on one grid point of spacing DIR_GRID rbond are one entry). The
-   entry of a grid point is the smallest (lexicographic) vector on it over
-   all ranks, with its exact negative for the opposite point, so the table
-   is the same on any number of ranks and both ends of a bond stay exactly
-   opposite. Nothing changes if there are more than MAXDIR entries.
+   the table of a lattice's distinct reference vectors. Vectors on one grid
+   point of spacing DIR_GRID rbond are one entry; the entry of a grid point
+   is the smallest (lexicographic) vector on it over all ranks, with its exact
+   negative for the opposite point, so the table is the same on any number
+   of ranks and both ends of a bond see exactly opposite vectors.
 ------------------------------------------------------------------------- */
 
-void FixDLSMBonds::compact_references(double rbond)
+FixDLSMBonds::DirKey FixDLSMBonds::direction_key(double *v, int &flipped) const
+{
+  DirKey k = {std::llround(v[0] / dirgrid), std::llround(v[1] / dirgrid), std::llround(v[2] / dirgrid)};
+  // canonical orientation: the first non-zero grid coordinate positive
+  flipped = 0;
+  for (int d = 0; d < 3; d++) {
+    if (k[d] == 0) continue;
+    if (k[d] < 0) {
+      flipped = 1;
+      for (int e = 0; e < 3; e++) k[e] = -k[e], v[e] = -v[e];
+    }
+    break;
+  }
+  return k;
+}
+
+void FixDLSMBonds::add_direction(const double *v, double rbond)
 {
   static constexpr double DIR_GRID = 1.0e-9;
-  const double h = DIR_GRID * rbond;
-  using Key = std::array<long long, 3>;
-  // canonical orientation: the first non-zero grid coordinate positive
-  auto canonical = [](Key &k, double *v) {
-    for (int d = 0; d < 3; d++) {
-      if (k[d] == 0) continue;
-      if (k[d] < 0)
-        for (int e = 0; e < 3; e++) k[e] = -k[e], v[e] = -v[e];
-      return;
-    }
-  };
-  std::map<Key, std::array<double, 3>> mine;
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++)
-    for (int m = 0; m < npartner[i]; m++) {
-      double v[3] = {ref[i][3 * m], ref[i][3 * m + 1], ref[i][3 * m + 2]};
-      Key k = {std::llround(v[0] / h), std::llround(v[1] / h), std::llround(v[2] / h)};
-      canonical(k, v);
-      auto it = mine.find(k);
-      const std::array<double, 3> a = {v[0], v[1], v[2]};
-      if (it == mine.end())
-        mine.emplace(k, a);
-      else if (a < it->second)
-        it->second = a;
-      if (2 * mine.size() > (size_t) MAXDIR) break;
-    }
-  // too many on any rank: keep the vectors per bond
-  int toolarge = 2 * mine.size() > (size_t) MAXDIR, anytoolarge = 0;
-  MPI_Allreduce(&toolarge, &anytoolarge, 1, MPI_INT, MPI_MAX, world);
-  if (anytoolarge) return;
+  dirgrid = DIR_GRID * rbond;
+  if (diroverflow) return;
+  double w[3] = {v[0], v[1], v[2]};
+  int flipped;
+  const DirKey k = direction_key(w, flipped);
+  const std::array<double, 3> a = {w[0], w[1], w[2]};
+  auto it = dircand.find(k);
+  if (it == dircand.end())
+    dircand.emplace(k, a);
+  else if (a < it->second)
+    it->second = a;
+  if (2 * dircand.size() > (size_t) MAXDIR) diroverflow = 1;
+}
+
+int FixDLSMBonds::make_direction_table()
+{
+  dirtab.clear();
+  dircode.clear();
+  int anyoverflow = 0;
+  MPI_Allreduce(&diroverflow, &anyoverflow, 1, MPI_INT, MPI_MAX, world);
   // every rank's entries to every rank: 6 values each (key, vector)
   std::vector<double> send;
-  for (const auto &e : mine) {
-    for (int d = 0; d < 3; d++) send.push_back((double) e.first[d]);
-    for (int d = 0; d < 3; d++) send.push_back(e.second[d]);
-  }
+  if (!anyoverflow)
+    for (const auto &e : dircand) {
+      for (int d = 0; d < 3; d++) send.push_back((double) e.first[d]);
+      for (int d = 0; d < 3; d++) send.push_back(e.second[d]);
+    }
+  dircand.clear();
+  diroverflow = 0;
+  if (anyoverflow) return 0;
   const int nprocs = comm->nprocs;
   int nsend = send.size();
   std::vector<int> counts(nprocs), displs(nprocs, 0);
@@ -142,9 +151,9 @@ void FixDLSMBonds::compact_references(double rbond)
   std::vector<double> all(displs[nprocs - 1] + counts[nprocs - 1]);
   MPI_Allgatherv(send.data(), nsend, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
                  world);
-  std::map<Key, std::array<double, 3>> table;
+  std::map<DirKey, std::array<double, 3>> table;
   for (size_t k = 0; k < all.size(); k += 6) {
-    const Key key = {std::llround(all[k]), std::llround(all[k + 1]), std::llround(all[k + 2])};
+    const DirKey key = {std::llround(all[k]), std::llround(all[k + 1]), std::llround(all[k + 2])};
     const std::array<double, 3> a = {all[k + 3], all[k + 4], all[k + 5]};
     auto it = table.find(key);
     if (it == table.end())
@@ -152,29 +161,30 @@ void FixDLSMBonds::compact_references(double rbond)
     else if (a < it->second)
       it->second = a;
   }
-  if (2 * table.size() > (size_t) MAXDIR) return;
+  if (2 * table.size() > (size_t) MAXDIR) return 0;
   // entries 2c (canonical) and 2c+1 (its negative)
-  std::map<Key, int> code;
-  dirtab.clear();
   for (const auto &e : table) {
-    code[e.first] = dirtab.size() / 8;
+    dircode[e.first] = dirtab.size() / 8;
     const auto &v = e.second;
     const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     dirtab.insert(dirtab.end(), {v[0], v[1], v[2], len, -v[0], -v[1], -v[2], len});
   }
-  unsigned char **codes = nullptr;
-  memory->create(codes, nmax, maxpartner, "dlsm/bonds:dir");
-  for (int i = 0; i < nlocal; i++)
-    for (int m = 0; m < npartner[i]; m++) {
-      double v[3] = {ref[i][3 * m], ref[i][3 * m + 1], ref[i][3 * m + 2]};
-      Key k = {std::llround(v[0] / h), std::llround(v[1] / h), std::llround(v[2] / h)};
-      const Key k0 = k;
-      canonical(k, v);
-      codes[i][m] = 2 * code.at(k) + (k == k0 ? 0 : 1);
-    }
-  memory->destroy(ref);
-  dir = codes;
-  compact = 1;
+  return 1;
+}
+
+void FixDLSMBonds::set_reference(int i, int m, const double *v)
+{
+  if (!compact) {
+    for (int k = 0; k < 3; k++) ref[i][3 * m + k] = v[k];
+    return;
+  }
+  double w[3] = {v[0], v[1], v[2]};
+  int flipped;
+  const DirKey k = direction_key(w, flipped);
+  auto it = dircode.find(k);
+  if (it == dircode.end())
+    error->one(FLERR, "Fix {}: a bond vector is missing from the direction table", style);    // internal
+  dir[i][m] = 2 * it->second + flipped;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -312,17 +322,9 @@ void FixDLSMBonds::restart(char *buf)
 {
   auto list = (double *) buf;
   created = 0;
-  // set_maxpartner() allocates for full vectors; a compact store gets its table and codes
-  set_maxpartner(static_cast<int>(list[1]), static_cast<int>(list[2]));
-  if (static_cast<int>(list[3])) {
-    const int ndir = static_cast<int>(list[4]);
-    dirtab.assign(list + 5, list + 5 + 4 * ndir);
-    memory->destroy(ref);
-    compact = 1;
-    const int n = nmax;
-    nmax = 0;
-    grow_arrays(n);
-  }
+  const int compact_flag = static_cast<int>(list[3]);
+  if (compact_flag) dirtab.assign(list + 5, list + 5 + 4 * static_cast<int>(list[4]));
+  set_maxpartner(static_cast<int>(list[1]), static_cast<int>(list[2]), compact_flag);
   created = static_cast<int>(list[0]);
 }
 

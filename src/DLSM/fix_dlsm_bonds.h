@@ -18,7 +18,9 @@ FixStyle(DLSM/BONDS,FixDLSMBonds);
 
 #include "fix.h"
 
+#include <array>
 #include <cmath>
+#include <map>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -62,9 +64,10 @@ class FixDLSMBonds : public Fix {
   int size_restart(int) override;
   int maxsize_restart() override;
 
-  // set the per-atom capacity (all ranks, collective) and whether the bonds carry strength
-  // factors; only while no bonds exist
-  void set_maxpartner(int, int heterogeneous_flag = 0);
+  // set the per-atom capacity (all ranks, collective), whether the bonds carry strength
+  // factors, and whether their reference vectors are table entries (compact_flag: dirtab is
+  // set, by make_direction_table() or from a restart file); only while no bonds exist
+  void set_maxpartner(int, int heterogeneous_flag = 0, int compact_flag = 0);
   double strength_of(int i, int m) const { return strength ? strength[i][m] : 1.0; }
   // bond store state
   int created;       // 1 once the bonds of this simulation have been made
@@ -91,9 +94,14 @@ class FixDLSMBonds : public Fix {
     const double *r = &ref[i][3 * m];
     return std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
   }
-  // after the bonds are made (collective): replace the reference vectors by table entries if
-  // the lattice has at most MAXDIR distinct ones (equal to grid, relative to the bond distance)
-  void compact_references(double rbond);
+  // compact storage is decided before the bonds are stored, so that the full vectors are
+  // never held: add_direction() every reference vector about to be stored (vectors on one
+  // grid point of DIR_GRID rbond are one entry), then make_direction_table() (collective)
+  // builds dirtab and returns 1 if all ranks together have at most MAXDIR entries; then
+  // set_maxpartner(), then set_reference() for each bond
+  void add_direction(const double *v, double rbond);
+  int make_direction_table();
+  void set_reference(int i, int m, const double *v);
   signed char **state;  // INTACT, BROKEN or JUST_BROKEN
   // factor on the ultimate deformations of each bond (heterogeneity); allocated only for a
   // heterogeneous model (nullptr: every factor is 1)
@@ -105,6 +113,12 @@ class FixDLSMBonds : public Fix {
 
  private:
   int nmax;
+  using DirKey = std::array<long long, 3>;
+  double dirgrid;                                      // grid spacing of the keys (distance)
+  std::map<DirKey, std::array<double, 3>> dircand;     // canonical key -> smallest vector on it
+  std::map<DirKey, int> dircode;                       // canonical key -> index of its entry pair
+  int diroverflow;                                     // more candidates than a table can hold
+  DirKey direction_key(double *v, int &flipped) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -28,6 +28,7 @@
 #include "lattice.h"
 #include "memory.h"
 #include "modify.h"
+#include "my_page.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "potential_file_reader.h"
@@ -435,49 +436,59 @@ double PairDLSM::measure_critical_timestep()
   double **f = atom->f;
   const tagint *tag = atom->tag;
 
-  std::vector<double> x0(3 * nlocal), f0(3 * nlocal), v(3 * nlocal), m(nlocal);
-  for (int i = 0; i < nlocal; i++) {
-    m[i] = (atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]]) / force->ftm2v;
-    for (int k = 0; k < 3; k++) {
-      x0[3 * i + k] = x[i][k];
-      // a start vector that depends on the atom IDs only
-      v[3 * i + k] = (k < dim) ? DLSM::point_uniform(tag[i], k, 0, 2718281) - 0.5 : 0.0;
-    }
-  }
-  auto forces = [&](std::vector<double> &out) {
+  // two copies per atom only (memory): the iteration vector u lives in the displacement
+  // x - x0, and M^-1 K u in f, as the iteration is indifferent to the scale of u
+  std::vector<double> x0(3 * nlocal), f0(3 * nlocal);
+  auto mass = [&](int i) {
+    return (atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]]) / force->ftm2v;
+  };
+  auto forces = [&]() {
     for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
     comm->forward_comm();
     compute(0, 0);
-    for (int i = 0; i < nlocal; i++)
-      for (int k = 0; k < 3; k++) out[3 * i + k] = f[i][k];
   };
-  forces(f0);
+  // x = x0 + u, u = w scaled to the largest displacement PERTURB dsize (w(i, k) on owned atoms)
+  auto displace = [&](auto w) {
+    double wmax_local = 0.0, wmax = 0.0;
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 3; k++) wmax_local = MAX(wmax_local, std::fabs(w(i, k)));
+    MPI_Allreduce(&wmax_local, &wmax, 1, MPI_DOUBLE, MPI_MAX, world);
+    if (wmax == 0.0) return false;
+    const double scale = PERTURB * dsize / wmax;
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 3; k++) x[i][k] = x0[3 * i + k] + scale * w(i, k);
+    return true;
+  };
 
-  std::vector<double> f1(3 * nlocal);
+  for (int i = 0; i < nlocal; i++)
+    for (int k = 0; k < 3; k++) x0[3 * i + k] = x[i][k];
+  forces();
+  for (int i = 0; i < nlocal; i++)
+    for (int k = 0; k < 3; k++) f0[3 * i + k] = f[i][k];
+
+  // a start vector that depends on the atom IDs only
+  bool moved = displace([&](int i, int k) {
+    return (k < dim) ? DLSM::point_uniform(tag[i], k, 0, 2718281) - 0.5 : 0.0;
+  });
   double lambda = 0.0;
-  for (int it = 0; it < NITER; it++) {
-    double vmax_local = 0.0, vmax = 0.0;
-    for (double vk : v) vmax_local = MAX(vmax_local, std::fabs(vk));
-    MPI_Allreduce(&vmax_local, &vmax, 1, MPI_DOUBLE, MPI_MAX, world);
-    if (vmax == 0.0) break;
-    const double eps = PERTURB * dsize / vmax;
-    for (int i = 0; i < nlocal; i++)
-      for (int k = 0; k < 3; k++) x[i][k] = x0[3 * i + k] + eps * v[3 * i + k];
-    forces(f1);
-    // v <- M^-1 K v; lambda = |M^-1 K v|_M / |v|_M
+  for (int it = 0; it < NITER && moved; it++) {
+    forces();
+    // f <- M^-1 K u = -(f - f0) / m; lambda = |M^-1 K u|_M / |u|_M
     double s[2] = {0.0, 0.0}, sall[2];
-    for (int i = 0; i < nlocal; i++)
+    for (int i = 0; i < nlocal; i++) {
+      const double mi = mass(i);
       for (int k = 0; k < 3; k++) {
-        const double y = -(f1[3 * i + k] - f0[3 * i + k]) / (eps * m[i]);
-        s[0] += m[i] * y * y;
-        s[1] += m[i] * v[3 * i + k] * v[3 * i + k];
-        v[3 * i + k] = y;
+        const double u = x[i][k] - x0[3 * i + k];
+        const double y = -(f[i][k] - f0[3 * i + k]) / mi;
+        s[0] += mi * y * y;
+        s[1] += mi * u * u;
+        f[i][k] = y;
       }
+    }
     MPI_Allreduce(s, sall, 2, MPI_DOUBLE, MPI_SUM, world);
     if (!(sall[0] > 0.0 && sall[1] > 0.0)) break;
     lambda = std::sqrt(sall[0] / sall[1]);
-    const double norm = 1.0 / std::sqrt(sall[0]);    // keep |v|_M = 1
-    for (double &vk : v) vk *= norm;
+    moved = displace([&](int i, int k) { return f[i][k]; });
   }
 
   for (int i = 0; i < nlocal; i++)
@@ -506,14 +517,16 @@ void PairDLSM::build_bonds()
   };
   double d[3];
 
-  // pass 1: capacity
+  // pass 1: capacity, and the distinct reference vectors
 
   int nlocal_max = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     int n = 0;
     for (int jj = 0; jj < numneigh[i]; jj++) {
-      if (bonded(i, firstneigh[i][jj] & NEIGHMASK, d)) n++;
+      if (!bonded(i, firstneigh[i][jj] & NEIGHMASK, d)) continue;
+      fix->add_direction(d, rbond);
+      n++;
     }
     nlocal_max = MAX(nlocal_max, n);
   }
@@ -521,7 +534,9 @@ void PairDLSM::build_bonds()
   MPI_Allreduce(&nlocal_max, &maxp, 1, MPI_INT, MPI_MAX, world);
   if (maxp == 0)
     error->all(FLERR, "Pair style dlsm: rbond = {} creates no bonds (lattice spacing larger?)", rbond);
-  fix->set_maxpartner(maxp, weibull_m > 0.0 ? 1 : 0);
+  // a lattice's few distinct reference vectors are stored once, as a table (collective)
+  const int compact = fix->make_direction_table();
+  fix->set_maxpartner(maxp, weibull_m > 0.0 ? 1 : 0, compact);
 
   // pass 2: store partner tags and reference vectors
 
@@ -537,16 +552,17 @@ void PairDLSM::build_bonds()
                    "box must be longer than 2 rbond",
                    tag[i], tag[j]);
       fix->partner[i][n] = tag[j];
-      for (int k = 0; k < 3; k++) fix->ref[i][3 * n + k] = d[k];
+      fix->set_reference(i, n, d);
       fix->state[i][n] = FixDLSMBonds::INTACT;
       if (fix->strength) fix->strength[i][n] = strength_of(x[i], d);
       fix->npartner[i] = ++n;
     }
     fix->selftag[i] = tag[i];
   }
-  // a lattice's few distinct reference vectors: stored once, as a table (collective)
-  fix->compact_references(rbond);
   fix->created = 1;
+  // the list is not used again: give its pages back (MyPage::init frees them and keeps one)
+  for (int t = 0; t < comm->nthreads; t++) list->ipage[t].init(list->oneatom, list->pgsize);
+  list->inum = 0;
   if (comm->me == 0)
     utils::logmesg(lmp, fix->compact ? fmt::format("pair dlsm: reference vectors stored as a table of "
                                                    "{} lattice directions\n", fix->dirtab.size() / 4)
