@@ -1,12 +1,17 @@
 """Calibrate the ultimate normal deformation Un of Johnstone so that the SCB mode I peak load
 matches the mean of the paper's Table 3 beta = 0 rows (Lim et al. 1994a).
 
-    /usr/bin/python3 calibrate.py [--np 2] [--d 0.002] [--lmp ../../build/lmp]
+    /usr/bin/python3 calibrate.py [--np 2] [--d 0.002] [--ensemble 5] [--lmp ../../build/lmp]
 
 In a brittle lattice the peak load scales linearly with Un (LEFM: K_Ic ~ sqrt(G_c) ~ Un at
 fixed E and geometry), so each iteration rescales Un by target / peak; it stops when the peak
 is within 1 % of the target. It prints the critical bond strain Un/d to put in
 potentials/rock.dlsm (column Un, with d0 = 1 mm: Un(1 mm) = strain * 1 mm).
+
+The peak load of one run is bimodal under round-off-sized perturbations of the lattice (see
+README.md), so the calibrated quantity is the mean over an ensemble of runs whose particles
+are moved randomly by up to 1e-9 d (in.scb's seed variable, seeds 1 ... K; --ensemble 1 runs
+the unperturbed lattice alone).
 """
 import argparse
 import os
@@ -27,8 +32,9 @@ def material_line(path, name):
     raise SystemExit(f"{name} not in {path}")
 
 
-def peak_load(lmp, np_, d, un_strain, workdir):
-    """Run in.scb with a potential file whose Un is un_strain * 1 mm (d0 = 1 mm)."""
+def peak_load(lmp, np_, d, un_strain, workdir, seed=0):
+    """Run in.scb with a potential file whose Un is un_strain * 1 mm (d0 = 1 mm); seed > 0
+    perturbs the lattice (in.scb)."""
     name, E, nu, rho, _, _ = material_line(HERE / "../../potentials/rock.dlsm", "johnstone")
     pot = Path(workdir) / "trial.dlsm"
     pot.write_text("# DATE: calibration UNITS: si\n"
@@ -37,7 +43,7 @@ def peak_load(lmp, np_, d, un_strain, workdir):
     if os.geteuid() == 0:
         cmd.insert(1, "--allow-run-as-root")
     cmd += [str(lmp), "-in", str(HERE / "in.scb"), "-var", "d", str(d), "-var", "potfile", str(pot),
-            "-var", "python", "true", "-log", "log.lammps", "-screen", "none"]
+            "-var", "python", "true", "-var", "seed", str(seed), "-log", "log.lammps", "-screen", "none"]
     subprocess.run(cmd, cwd=workdir, check=True)
     text = (Path(workdir) / "log.lammps").read_text()
     return float(re.findall(r"^RESULT peak_load_N (\S+)", text, re.M)[-1])
@@ -49,13 +55,21 @@ def main():
     ap.add_argument("--d", type=float, default=0.002, help="particle size (m)")
     ap.add_argument("--lmp", default=str(HERE / "../../build/lmp"))
     ap.add_argument("--strain", type=float, default=None, help="initial critical bond strain")
+    ap.add_argument("--ensemble", type=int, default=5,
+                    help="perturbed runs per iteration (1: the unperturbed lattice only)")
     args = ap.parse_args()
+    if args.ensemble < 1:
+        raise SystemExit("--ensemble must be 1 or more")
+    seeds = [0] if args.ensemble == 1 else list(range(1, args.ensemble + 1))
     fields = material_line(HERE / "../../potentials/rock.dlsm", "johnstone")
     strain = args.strain or float(fields[4]) / float(fields[5])
     with tempfile.TemporaryDirectory() as work:
         for it in range(8):
-            p = peak_load(args.lmp, args.np, args.d, strain, work)
-            print(f"iteration {it}: Un/d = {strain:.6e}  peak {p:.1f} N  target {TARGET_N:.1f} N")
+            peaks = [peak_load(args.lmp, args.np, args.d, strain, work, s) for s in seeds]
+            p = sum(peaks) / len(peaks)
+            print(f"iteration {it}: Un/d = {strain:.6e}  peaks " +
+                  " ".join(f"{q:.1f}" for q in peaks) + f" N, mean {p:.1f} N, target {TARGET_N:.1f} N",
+                  flush=True)
             if abs(p / TARGET_N - 1) < 0.01:
                 break
             strain *= TARGET_N / p
