@@ -4,7 +4,8 @@ gives the same trajectory as the path that does the work (to round-off; here bit
 - no failure checks when no bond can break (Un none) vs checks that never fire (Un large);
 - no energy/virial tally unless output asks for it (thermo every step vs every 100 steps);
 - no strain pass or strain communication when k_s = 0 (nu = 1/4 in 3D) vs the strain pass
-  forced on by the shear failure criterion with an unreachable Us.
+  forced on by the shear failure criterion with an unreachable Us;
+- a lattice's reference vectors as 1-byte entries of a direction table vs stored per bond.
 Speed of each (bench/in.throughput, bench/README.md): 5-10 %, 25 % and 3.5x.
 """
 import numpy as np
@@ -60,3 +61,46 @@ def test_skipped_strain_pass_when_ks_vanishes():
     assert np.array_equal(skipped, forced)
     moved = final_state(nu=0.19)    # the comparison can fail: another nu gives another path
     assert not np.allclose(skipped[:, 1:4], moved[:, 1:4], atol=1e-9)
+
+
+TABLE_SCENE = """
+units lj
+atom_modify map array sort 0 0
+boundary f f f
+lattice sc 1.0
+region box block -3 23 -3 9 -3 9
+create_box 1 box
+region lat block -0.1 5.1 -0.1 5.1 -0.1 5.1
+create_atoms 1 region lat
+{cluster}
+mass 1 1.0
+pair_style dlsm 1.5
+pair_coeff * * 2.5 0.19 0.02
+group lat region lat
+velocity lat create 2.0e-4 4928 mom yes rot no loop geom
+timestep 0.05
+fix 1 all nve
+run 500
+print "RESULT broken $(c_b[2])"
+write_dump lat custom final.dump id x y z vx vy vz modify sort id format float %.17e
+"""
+
+
+def test_direction_table_equals_per_bond_vectors():
+    # The same 6^3 lattice (integer coordinates: every bond vector, table entry or not, is
+    # exact), thermal and breakable, alone (its 18 directions: a table) and with a random
+    # cluster of particles far away (more distinct vectors than a table holds: all bonds
+    # stored per bond), at rest. The cluster does not touch the lattice; with atom sorting off
+    # the lattice's atoms keep their order, so its trajectory must be the same bit for bit.
+    cluster = ("region far block 14 19 0 5 0 5\n"
+               "create_atoms 1 random 120 8812 far overlap 0.8 maxtry 200")
+    runs = []
+    for extra in ("", cluster):
+        r = run_ok(TABLE_SCENE.format(cluster=extra).replace(
+            "run 500", "compute b all pair dlsm\nthermo_style custom step pe c_b[2]\nrun 500"))
+        runs.append((r, np.loadtxt(r.workdir / "final.dump", skiprows=9)))
+    (alone, a), (with_cluster, b) = runs
+    assert "reference vectors stored as a table of 18 lattice directions" in alone.output
+    assert "reference vectors stored per bond" in with_cluster.output
+    assert alone["broken"] > 0    # the run exercises breaking too
+    assert a.shape == (216, 7) and np.array_equal(a, b)
