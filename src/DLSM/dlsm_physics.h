@@ -176,16 +176,29 @@ struct StrainFit {
 // relative size of the smallest pivot below which a fit counts as singular
 static constexpr double SINGULAR_TOL = 1.0e-8;
 
-/* Euler-Almansi strain e = (I - (F F^T)^-1) / 2 of a deformation gradient F
-   (2x2 or 3x3); false when det F <= 0 (an inverted neighbourhood has no
-   strain)                                                                */
+/* Euler-Almansi strain e = (I - (F F^T)^-1) / 2 of a 3x3 deformation gradient F (row-major;
+   a 2D one has F(2,2) = 1 and no out-of-plane terms), in Voigt order; false when det F <= 0
+   (an inverted neighbourhood has no strain). b = F F^T is symmetric, and its inverse is its
+   cofactor matrix over det b = det F^2, so no general inverse is needed.                */
 
-template <int D> inline bool almansi_strain(const Eigen::Matrix<double, D, D> &F, Eigen::Matrix<double, D, D> &e)
+inline bool almansi_strain(const double *F, double *eps)
 {
-  using MatD = Eigen::Matrix<double, D, D>;
-  if (!(F.determinant() > 0.0)) return false;
-  const MatD b = F * F.transpose();    // left Cauchy-Green tensor
-  e = 0.5 * (MatD::Identity() - b.inverse());
+  const double f00 = F[0], f01 = F[1], f02 = F[2], f10 = F[3], f11 = F[4], f12 = F[5], f20 = F[6],
+               f21 = F[7], f22 = F[8];
+  const double detF = f00 * (f11 * f22 - f12 * f21) - f01 * (f10 * f22 - f12 * f20) +
+      f02 * (f10 * f21 - f11 * f20);
+  if (!(detF > 0.0)) return false;
+  // b = F F^T: [[a d e] [d b f] [e f c]]
+  const double a = f00 * f00 + f01 * f01 + f02 * f02, b = f10 * f10 + f11 * f11 + f12 * f12,
+               c = f20 * f20 + f21 * f21 + f22 * f22, d = f00 * f10 + f01 * f11 + f02 * f12,
+               e = f00 * f20 + f01 * f21 + f02 * f22, f = f10 * f20 + f11 * f21 + f12 * f22;
+  const double h = 0.5 / (detF * detF);    // (1/2) / det b
+  eps[0] = 0.5 - (b * c - f * f) * h;
+  eps[1] = 0.5 - (a * c - e * e) * h;
+  eps[2] = 0.5 - (a * b - d * d) * h;
+  eps[3] = -(e * f - d * c) * h;
+  eps[4] = -(d * f - b * e) * h;
+  eps[5] = -(d * e - a * f) * h;
   return true;
 }
 
@@ -228,23 +241,23 @@ inline bool invert_fit_matrix(const double *A, int nbond, int dim, double *Ainv)
 
 inline bool strain_from_fit(const double *Ainv, const double *B, int dim, double *eps)
 {
-  for (int k = 0; k < NVOIGT; k++) eps[k] = 0.0;
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> Bm(B);
-  const Mat3 Ai = voigt_to_strain(Ainv);
-  if (dim == 2) {
-    const Eigen::Matrix2d F = Eigen::Matrix2d::Identity() + Bm.topLeftCorner<2, 2>() * Ai.topLeftCorner<2, 2>();
-    Eigen::Matrix2d e;
-    if (!almansi_strain<2>(F, e)) return false;
-    eps[0] = e(0, 0);
-    eps[1] = e(1, 1);
-    eps[3] = e(0, 1);
-    return true;
+  // A^-1 symmetric, Voigt order (zero out of plane in 2D)
+  const double s00 = Ainv[0], s11 = Ainv[1], s22 = Ainv[2], s01 = Ainv[3], s02 = Ainv[4], s12 = Ainv[5];
+  double F[9];
+  for (int r = 0; r < 3; r++) {
+    const double b0 = B[3 * r], b1 = B[3 * r + 1], b2 = B[3 * r + 2];
+    F[3 * r] = b0 * s00 + b1 * s01 + b2 * s02;
+    F[3 * r + 1] = b0 * s01 + b1 * s11 + b2 * s12;
+    F[3 * r + 2] = b0 * s02 + b1 * s12 + b2 * s22;
   }
-  const Mat3 F = Mat3::Identity() + Bm * Ai;
-  Mat3 e;
-  if (!almansi_strain<3>(F, e)) return false;
-  strain_to_voigt(e, eps);
-  return true;
+  if (dim == 2) F[2] = F[5] = F[6] = F[7] = F[8] = 0.0;    // in-plane: F(2,2) = 1 below
+  F[0] += 1.0;
+  F[4] += 1.0;
+  F[8] += 1.0;
+  const bool ok = almansi_strain(F, eps);
+  if (!ok || dim == 2) eps[2] = eps[4] = eps[5] = 0.0;
+  if (!ok) eps[0] = eps[1] = eps[3] = 0.0;
+  return ok;
 }
 
 /* solve a whole fit; dim = 2 or 3. Returns false (and eps = 0) when the intact bonds do not
