@@ -110,6 +110,17 @@ FixDLSMBonds::DirKey FixDLSMBonds::direction_key(double *v, int &flipped) const
   return k;
 }
 
+// the entry of a grid point: the smallest (lexicographic) vector seen on it
+static void keep_smallest(std::map<FixDLSMBonds::DirKey, std::array<double, 3>> &entries,
+                          const FixDLSMBonds::DirKey &key, const std::array<double, 3> &v)
+{
+  auto it = entries.find(key);
+  if (it == entries.end())
+    entries.emplace(key, v);
+  else if (v < it->second)
+    it->second = v;
+}
+
 void FixDLSMBonds::add_direction(const double *v, double rbond)
 {
   static constexpr double DIR_GRID = 1.0e-9;
@@ -117,13 +128,8 @@ void FixDLSMBonds::add_direction(const double *v, double rbond)
   if (diroverflow) return;
   double w[3] = {v[0], v[1], v[2]};
   int flipped;
-  const DirKey k = direction_key(w, flipped);
-  const std::array<double, 3> a = {w[0], w[1], w[2]};
-  auto it = dircand.find(k);
-  if (it == dircand.end())
-    dircand.emplace(k, a);
-  else if (a < it->second)
-    it->second = a;
+  const DirKey k = direction_key(w, flipped);    // (flips w to the canonical orientation)
+  keep_smallest(dircand, k, {w[0], w[1], w[2]});
   if (2 * dircand.size() > (size_t) MAXDIR) diroverflow = 1;
 }
 
@@ -154,12 +160,7 @@ int FixDLSMBonds::make_direction_table()
   std::map<DirKey, std::array<double, 3>> table;
   for (size_t k = 0; k < all.size(); k += 6) {
     const DirKey key = {std::llround(all[k]), std::llround(all[k + 1]), std::llround(all[k + 2])};
-    const std::array<double, 3> a = {all[k + 3], all[k + 4], all[k + 5]};
-    auto it = table.find(key);
-    if (it == table.end())
-      table.emplace(key, a);
-    else if (a < it->second)
-      it->second = a;
+    keep_smallest(table, key, {all[k + 3], all[k + 4], all[k + 5]});
   }
   if (2 * table.size() > (size_t) MAXDIR) return 0;
   // entries 2c (canonical) and 2c+1 (its negative)

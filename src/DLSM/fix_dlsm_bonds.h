@@ -85,6 +85,7 @@ class FixDLSMBonds : public Fix {
   std::vector<double> dirtab;
   unsigned char **dir;
   static constexpr int MAXDIR = 256;    // entries a code can address
+  using DirKey = std::array<long long, 3>;    // a vector's grid point (DIR_GRID rbond)
 
   // the reference vector of partner m of local atom i, and its length (distance)
   const double *refvec(int i, int m) const { return compact ? &dirtab[4 * dir[i][m]] : &ref[i][3 * m]; }
@@ -113,7 +114,6 @@ class FixDLSMBonds : public Fix {
 
  private:
   int nmax;
-  using DirKey = std::array<long long, 3>;
   double dirgrid;                                      // grid spacing of the keys (distance)
   std::map<DirKey, std::array<double, 3>> dircand;     // canonical key -> smallest vector on it
   std::map<DirKey, int> dircode;                       // canonical key -> index of its entry pair
