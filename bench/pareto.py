@@ -18,8 +18,6 @@ their ratios mean something elsewhere. Results: OUT/pareto.json, OUT/pareto.md, 
 """
 import argparse
 import json
-import math
-import os
 import re
 import subprocess
 import sys
@@ -29,21 +27,14 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 LMP = ROOT / "build" / "lmp"
 sys.path.insert(0, str(ROOT / "examples" / "central_crack"))
+sys.path.insert(0, str(ROOT / "examples" / "scb"))
 from run_sweep import run_case, tada, NU as CC_NU  # noqa: E402
+from calibrate import run_scb  # noqa: E402
 
 
 def loop_time(log):
     """Sum of the loop times of all runs and minimisations in a LAMMPS log (s)."""
     return sum(float(t) for t in re.findall(r"^Loop time of (\S+) on", log, re.M))
-
-
-def mpirun(np_):
-    if np_ == 1:
-        return []
-    cmd = ["mpirun", "-np", str(np_), "--oversubscribe"]
-    if os.geteuid() == 0:
-        cmd.insert(1, "--allow-run-as-root")
-    return cmd
 
 
 # ----------------------------------------------------------------------------- (a)
@@ -67,14 +58,8 @@ SCB_DEFAULT_V, SCB_DEFAULT_CHI = 0.00125, 0.7
 
 def scb_run(vload, chi, np_=2, seed=0):
     with tempfile.TemporaryDirectory() as work:
-        cmd = mpirun(np_) + [str(LMP), "-in", str(ROOT / "examples" / "scb" / "in.scb"),
-                             "-var", "vload", str(vload), "-var", "chi", str(chi),
-                             "-var", "python", "true", "-var", "seed", str(seed),
-                             "-var", "potfile", str(ROOT / "potentials" / "rock.dlsm"),
-                             "-log", "log.lammps", "-screen", "none"]
-        subprocess.run(cmd, cwd=work, check=True)
-        log = (Path(work) / "log.lammps").read_text()
-    peak = float(re.findall(r"^RESULT peak_load_N (\S+)", log, re.M)[-1])
+        peak, log = run_scb(LMP, np_, {"vload": vload, "chi": chi, "seed": seed,
+                                       "potfile": ROOT / "potentials" / "rock.dlsm"}, work)
     return peak, loop_time(log)
 
 

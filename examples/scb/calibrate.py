@@ -32,6 +32,28 @@ def material_line(path, name):
     raise SystemExit(f"{name} not in {path}")
 
 
+def launcher(np_):
+    """mpirun for np_ > 1 ranks (with --allow-run-as-root as root); one rank runs as an MPI
+    singleton (the same code path)."""
+    if np_ == 1:
+        return []
+    cmd = ["mpirun", "-np", str(np_), "--oversubscribe"]
+    if os.geteuid() == 0:
+        cmd.insert(1, "--allow-run-as-root")
+    return cmd
+
+
+def run_scb(lmp, np_, variables, workdir):
+    """Run in.scb in workdir with these -var settings (the plot is skipped); returns the peak
+    load (N) and the log's text."""
+    cmd = launcher(np_) + [str(lmp), "-in", str(HERE / "in.scb"), "-var", "python", "true"]
+    for k, v in variables.items():
+        cmd += ["-var", k, str(v)]
+    subprocess.run(cmd + ["-log", "log.lammps", "-screen", "none"], cwd=workdir, check=True)
+    text = (Path(workdir) / "log.lammps").read_text()
+    return float(re.findall(r"^RESULT peak_load_N (\S+)", text, re.M)[-1]), text
+
+
 def peak_load(lmp, np_, d, un_strain, workdir, seed=0):
     """Run in.scb with a potential file whose Un is un_strain * 1 mm (d0 = 1 mm); seed > 0
     perturbs the lattice (in.scb)."""
@@ -39,14 +61,7 @@ def peak_load(lmp, np_, d, un_strain, workdir, seed=0):
     pot = Path(workdir) / "trial.dlsm"
     pot.write_text("# DATE: calibration UNITS: si\n"
                    f"{name} {E} {nu} {rho} {un_strain * 1e-3:.8e} 1.0e-3\n")
-    cmd = ["mpirun", "-np", str(np_), "--oversubscribe"]
-    if os.geteuid() == 0:
-        cmd.insert(1, "--allow-run-as-root")
-    cmd += [str(lmp), "-in", str(HERE / "in.scb"), "-var", "d", str(d), "-var", "potfile", str(pot),
-            "-var", "python", "true", "-var", "seed", str(seed), "-log", "log.lammps", "-screen", "none"]
-    subprocess.run(cmd, cwd=workdir, check=True)
-    text = (Path(workdir) / "log.lammps").read_text()
-    return float(re.findall(r"^RESULT peak_load_N (\S+)", text, re.M)[-1])
+    return run_scb(lmp, np_, {"d": d, "potfile": pot, "seed": seed}, workdir)[0]
 
 
 def main():
