@@ -121,28 +121,51 @@ inline Mat3 voigt_to_strain(const double *v)
    n and reference length l0: the bond strain eps_b = (eps_i + eps_j) / 2
    applied to n, minus its normal part, times l0 (the paper's Eq. 3 is a
    strain; times l0 it is a length and the elastic constants are
-   size-independent). eps_i, eps_j in Voigt order.                        */
+   size-independent). eps_i, eps_j in Voigt order.
+   In two parts, as the force pass uses them: bond_traction() gives T = (eps_i + eps_j) n (twice
+   the bond strain applied to n) and Tn = n.T, so that us = (l0/2) (T - Tn n); leaving the 1/2
+   out of the sums is exact (a power of two).                             */
+
+inline double bond_traction(const double *eps_i, const double *eps_j, const double *n, double *T)
+{
+  const double e0 = eps_i[0] + eps_j[0], e1 = eps_i[1] + eps_j[1], e2 = eps_i[2] + eps_j[2],
+               e3 = eps_i[3] + eps_j[3], e4 = eps_i[4] + eps_j[4], e5 = eps_i[5] + eps_j[5];
+  T[0] = e0 * n[0] + e3 * n[1] + e4 * n[2];
+  T[1] = e3 * n[0] + e1 * n[1] + e5 * n[2];
+  T[2] = e4 * n[0] + e5 * n[1] + e2 * n[2];
+  return T[0] * n[0] + T[1] * n[1] + T[2] * n[2];
+}
 
 inline void shear_deformation(const double *eps_i, const double *eps_j, const double *n, double l0,
                               double *us)
 {
-  double e[NVOIGT];
-  for (int k = 0; k < NVOIGT; k++) e[k] = 0.5 * (eps_i[k] + eps_j[k]);
-  const double tx = e[0] * n[0] + e[3] * n[1] + e[4] * n[2];
-  const double ty = e[3] * n[0] + e[1] * n[1] + e[5] * n[2];
-  const double tz = e[4] * n[0] + e[5] * n[1] + e[2] * n[2];
-  const double tn = tx * n[0] + ty * n[1] + tz * n[2];
-  us[0] = l0 * (tx - tn * n[0]);
-  us[1] = l0 * (ty - tn * n[1]);
-  us[2] = l0 * (tz - tn * n[2]);
+  double T[3];
+  const double Tn = bond_traction(eps_i, eps_j, n, T);
+  const double hl = 0.5 * l0;
+  for (int k = 0; k < 3; k++) us[k] = hl * (T[k] - Tn * n[k]);
+}
+
+/* force on atom i of an intact bond (n from i to j): the normal spring's fn n plus the shear
+   spring's ks us, without forming us: ks us = ks (l0/2) (T - Tn n), so
+   F = (fn - ks (l0/2) Tn) n + ks (l0/2) T, with T, Tn of bond_traction() (force units) */
+
+inline void intact_bond_force(double fn, double ks, double l0, const double *n, const double *T,
+                              double Tn, double *F)
+{
+  const double b = ks * (0.5 * l0);
+  const double a = fn - b * Tn;
+  F[0] = a * n[0] + b * T[0];
+  F[1] = a * n[1] + b * T[1];
+  F[2] = a * n[2] + b * T[2];
 }
 
 /* least-squares particle strain: accumulate A = sum dX (x) dX and
-   B = sum du (x) dX over the intact bonds (dX reference bond vector,
-   du = current minus reference bond vector); the best-fit deformation
-   gradient is F = I + B A^-1. The strain is the Euler-Almansi strain
+   D = sum dx (x) dX over the intact bonds (dX reference, dx current bond
+   vector); the best-fit deformation gradient is F = D A^-1 (the paper's
+   I + B A^-1 with B = sum (dx - dX) (x) dX = D - A, without forming the
+   displacements: the same round-off, F to within a few ulps). The strain is the Euler-Almansi strain
    e = (I - F^-T F^-1) / 2 of the current configuration: to first order it
-   is the small strain sym(B A^-1) of the paper, and it vanishes exactly
+   is the small strain sym(F) - I of the paper, and it vanishes exactly
    under a rigid rotation of any size, so a rotating fragment keeps no
    spurious shear forces (the small strain of a rotation by theta is of
    size 1 - cos(theta)). It is the strain the current bond direction n
@@ -161,14 +184,15 @@ inline void add_reference(double *A, const double *dX)
 
 struct StrainFit {
   double A[NVOIGT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // symmetric, Voigt order
-  double B[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // row-major
+  double D[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // row-major
   int nbond = 0;
 
-  void add(const double *dX, const double *du)
+  // a bond with reference vector dX and current vector dx
+  void add(const double *dX, const double *dx)
   {
     add_reference(A, dX);
     for (int r = 0; r < 3; r++)
-      for (int c = 0; c < 3; c++) B[3 * r + c] += du[r] * dX[c];
+      for (int c = 0; c < 3; c++) D[3 * r + c] += dx[r] * dX[c];
     ++nbond;
   }
 };
@@ -236,24 +260,24 @@ inline bool invert_fit_matrix(const double *A, int nbond, int dim, double *Ainv)
   return true;
 }
 
-/* the strain from A^-1 and B (row-major 3x3, sum du (x) dX): F = I + B A^-1 and its
+/* the strain from A^-1 and D (row-major 3x3, sum dx (x) dX): F = D A^-1 and its
    Euler-Almansi strain. false (eps = 0) when the fitted neighbourhood is inverted. */
 
-inline bool strain_from_fit(const double *Ainv, const double *B, int dim, double *eps)
+inline bool strain_from_fit(const double *Ainv, const double *D, int dim, double *eps)
 {
   // A^-1 symmetric, Voigt order (zero out of plane in 2D)
   const double s00 = Ainv[0], s11 = Ainv[1], s22 = Ainv[2], s01 = Ainv[3], s02 = Ainv[4], s12 = Ainv[5];
   double F[9];
   for (int r = 0; r < 3; r++) {
-    const double b0 = B[3 * r], b1 = B[3 * r + 1], b2 = B[3 * r + 2];
-    F[3 * r] = b0 * s00 + b1 * s01 + b2 * s02;
-    F[3 * r + 1] = b0 * s01 + b1 * s11 + b2 * s12;
-    F[3 * r + 2] = b0 * s02 + b1 * s12 + b2 * s22;
+    const double d0 = D[3 * r], d1 = D[3 * r + 1], d2 = D[3 * r + 2];
+    F[3 * r] = d0 * s00 + d1 * s01 + d2 * s02;
+    F[3 * r + 1] = d0 * s01 + d1 * s11 + d2 * s12;
+    F[3 * r + 2] = d0 * s02 + d1 * s12 + d2 * s22;
   }
-  if (dim == 2) F[2] = F[5] = F[6] = F[7] = F[8] = 0.0;    // in-plane: F(2,2) = 1 below
-  F[0] += 1.0;
-  F[4] += 1.0;
-  F[8] += 1.0;
+  if (dim == 2) {    // in-plane: F(2,2) = 1
+    F[2] = F[5] = F[6] = F[7] = 0.0;
+    F[8] = 1.0;
+  }
   const bool ok = almansi_strain(F, eps);
   if (!ok || dim == 2) eps[2] = eps[4] = eps[5] = 0.0;
   if (!ok) eps[0] = eps[1] = eps[3] = 0.0;
@@ -269,7 +293,7 @@ inline bool solve_strain(const StrainFit &fit, int dim, double *eps)
   double Ainv[NVOIGT];
   for (int k = 0; k < NVOIGT; k++) eps[k] = 0.0;
   if (!invert_fit_matrix(fit.A, fit.nbond, dim, Ainv)) return false;
-  return strain_from_fit(Ainv, fit.B, dim, eps);
+  return strain_from_fit(Ainv, fit.D, dim, eps);
 }
 
 /* failure law: a bond breaks when its normal deformation exceeds Un

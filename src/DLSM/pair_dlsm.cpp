@@ -21,6 +21,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
+#include "dlsm_fit_table.h"
 #include "dlsm_physics.h"
 #include "error.h"
 #include "fix_dlsm_bonds.h"
@@ -45,6 +46,7 @@ using namespace LAMMPS_NS;
 static constexpr int NSTRAIN = 6;    // strain components per atom
 static const char *const FIX_ID = FixDLSMBonds::ID;
 static constexpr double BIG = 1.0e300;
+static constexpr double OWNED_HEADROOM = 0.02;    // spare rows of the owned-atom arrays
 
 /* ---------------------------------------------------------------------- */
 
@@ -53,7 +55,7 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
     thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
     Unstrain(nullptr), kn(nullptr), ks(nullptr), density(nullptr), alpha(0.0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
-    strain(nullptr), jlocal(nullptr), ainv(nullptr), fitstate(nullptr), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
+    nmax_own(0), strain(nullptr), jlocal(nullptr), fitid(nullptr), fits(new DLSM::FitTable), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
     first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0)
 {
   single_enable = 0;
@@ -77,8 +79,8 @@ PairDLSM::~PairDLSM()
   delete[] pvector;
   memory->destroy(strain);
   memory->destroy(jlocal);
-  memory->destroy(ainv);
-  memory->destroy(fitstate);
+  memory->destroy(fitid);
+  delete fits;
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -717,17 +719,21 @@ void PairDLSM::derive_constants()
 
 void PairDLSM::grow_work()
 {
-  if (atom->nmax > nmax || fix->maxpartner != maxpartner_cache) {
+  if (atom->nmax > nmax) {
     nmax = atom->nmax;
-    maxpartner_cache = fix->maxpartner;
     memory->destroy(strain);
-    memory->destroy(jlocal);
-    memory->destroy(ainv);
-    memory->destroy(fitstate);
     memory->create(strain, nmax, NSTRAIN, "pair:strain");
-    memory->create(jlocal, nmax, maxpartner_cache, "pair:jlocal");
-    memory->create(ainv, nmax, NSTRAIN, "pair:ainv");
-    memory->create(fitstate, nmax, "pair:fitstate");
+    strain_step = -1;
+  }
+  // the partner indices and fit entries are only needed for owned atoms, and are rebuilt
+  // whenever the owned atoms change (update_cache)
+  if (atom->nlocal > nmax_own || fix->maxpartner != maxpartner_cache) {
+    nmax_own = atom->nlocal + static_cast<int>(OWNED_HEADROOM * atom->nlocal);
+    maxpartner_cache = fix->maxpartner;
+    memory->destroy(jlocal);
+    memory->destroy(fitid);
+    memory->create(jlocal, nmax_own, maxpartner_cache, "pair:jlocal");
+    memory->create(fitid, nmax_own, "pair:fitid");
     cache_ncalls = -1;
     strain_step = -1;
   }
@@ -748,11 +754,15 @@ void PairDLSM::update_cache()
     for (int m = 0; m < fix->npartner[i]; m++) {
       int j = atom->map(fix->partner[i][m]);
       if (j >= 0) j = domain->closest_image(i, j);
-      if (j < 0 && fix->state[i][m] == FixDLSMBonds::INTACT)
+      if (j < 0) j = ABSENT;
+      if (j == ABSENT && fix->state[i][m] == FixDLSMBonds::INTACT)
         error->one(FLERR,
                    "Pair style dlsm: intact bond partner {} of atom {} is not on this rank (fix {}); "
                    "increase the ghost cutoff with comm_modify cutoff",
                    fix->partner[i][m], tag[i], FIX_ID);
+      // a bond of two owned atoms is computed once, from the lower tag: the other end's
+      // entry is marked, so the force pass skips it without looking at tags
+      if (j >= 0 && j < nlocal && tag[j] < tag[i]) j |= SKIP_BIT;
       jlocal[i][m] = j;
     }
   }
@@ -760,7 +770,8 @@ void PairDLSM::update_cache()
   cache_epoch = fix->epoch;
   strain_step = -1;
   // atoms were reordered, or bonds cut by a command: the kept fits are stale
-  for (int i = 0; i < nlocal; i++) fitstate[i] = FIT_STALE;
+  for (int i = 0; i < nlocal; i++) fitid[i] = FIT_STALE;
+  fits->clear();
 
   // the released energy of the atoms this rank owns now
   ereleased = 0.0;
@@ -773,13 +784,22 @@ void PairDLSM::update_cache()
 
 void PairDLSM::compute_strain()
 {
-  double **x = atom->x;
+  if (fix->compact)
+    strain_pass<1>();
+  else
+    strain_pass<0>();
+  strain_step = update->ntimestep;
+}
+
+// COMPACT: reference vectors are entries of the shared direction table, else full per bond
+template <int COMPACT> void PairDLSM::strain_pass()
+{
+  // per-atom rows of LAMMPS's arrays are contiguous: flat views, one load less per partner
+  const double *_noalias const x = atom->x[0];
   const int nlocal = atom->nlocal;
   const int dim = domain->dimension;
   const int *npartner = fix->npartner;
   signed char **state = fix->state;
-  // reference vectors: full per bond, or entries of the shared table (hoisted branch)
-  const bool compact = fix->compact;
   double **ref = fix->ref;
   unsigned char **dir = fix->dir;
   const double *tab = fix->dirtab.data();
@@ -789,19 +809,20 @@ void PairDLSM::compute_strain()
   const bool keep_just_broken = update->setupflag;
 
   for (int i = 0; i < nlocal; i++) {
-    const double *xi = x[i];
-    const double *refi = compact ? nullptr : ref[i];
-    const unsigned char *diri = compact ? dir[i] : nullptr;
+    const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
+    const double *refi = COMPACT ? nullptr : ref[i];
+    const unsigned char *diri = COMPACT ? dir[i] : nullptr;
     const int *jl = jlocal[i];
     signed char *st = state[i];
     // A = sum dX (x) dX changes only when a bond breaks: accumulated only when stale
-    bool stale = fitstate[i] == FIT_STALE;
+    bool stale = fitid[i] == FIT_STALE;
     double A[NSTRAIN] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    // B = sum du (x) dX in scalars, so that the compiler keeps them in registers
-    double b00 = 0.0, b01 = 0.0, b02 = 0.0, b10 = 0.0, b11 = 0.0, b12 = 0.0, b20 = 0.0, b21 = 0.0,
-           b22 = 0.0;
+    // D = sum dx (x) dX in scalars, so that the compiler keeps them in registers
+    double d00 = 0.0, d01 = 0.0, d02 = 0.0, d10 = 0.0, d11 = 0.0, d12 = 0.0, d20 = 0.0, d21 = 0.0,
+           d22 = 0.0;
     int nbond = 0;
-    for (int m = 0; m < npartner[i]; m++) {
+    const int np = npartner[i];
+    for (int m = 0; m < np; m++) {
       const int s = st[m];
       if (s != FixDLSMBonds::INTACT) {
         if (s == FixDLSMBonds::BROKEN) continue;
@@ -810,42 +831,41 @@ void PairDLSM::compute_strain()
           if (!stale) {    // the kept A still holds this bond: start the atom again
             stale = true;
             for (double &v : A) v = 0.0;
-            b00 = b01 = b02 = b10 = b11 = b12 = b20 = b21 = b22 = 0.0;
+            d00 = d01 = d02 = d10 = d11 = d12 = d20 = d21 = d22 = 0.0;
             nbond = 0;
             m = -1;
           }
           continue;
         }
+        if (jl[m] == ABSENT) continue;    // a just-broken partner already out of reach
       }
-      const double *xj = x[jl[m]];
-      const double *dX = compact ? &tab[4 * diri[m]] : &refi[3 * m];
-      const double u0 = xj[0] - xi[0] - dX[0], u1 = xj[1] - xi[1] - dX[1], u2 = xj[2] - xi[2] - dX[2];
-      b00 += u0 * dX[0];
-      b01 += u0 * dX[1];
-      b02 += u0 * dX[2];
-      b10 += u1 * dX[0];
-      b11 += u1 * dX[1];
-      b12 += u1 * dX[2];
-      b20 += u2 * dX[0];
-      b21 += u2 * dX[1];
-      b22 += u2 * dX[2];
+      const double *xj = &x[3 * (jl[m] & ~SKIP_BIT)];
+      const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
+      const double dx0 = xj[0] - xi0, dx1 = xj[1] - xi1, dx2 = xj[2] - xi2;
+      d00 += dx0 * dX[0];
+      d01 += dx0 * dX[1];
+      d02 += dx0 * dX[2];
+      d10 += dx1 * dX[0];
+      d11 += dx1 * dX[1];
+      d12 += dx1 * dX[2];
+      d20 += dx2 * dX[0];
+      d21 += dx2 * dX[1];
+      d22 += dx2 * dX[2];
       if (stale) {
         DLSM::add_reference(A, dX);
         nbond++;
       }
     }
-    if (stale) fitstate[i] = DLSM::invert_fit_matrix(A, nbond, dim, ainv[i]) ? FIT_VALID : FIT_SINGULAR;
+    if (stale) fitid[i] = fits->find_or_add(A, nbond, dim);
     bool ok = false;
-    if (fitstate[i] == FIT_VALID) {
-      const double B[9] = {b00, b01, b02, b10, b11, b12, b20, b21, b22};
-      ok = DLSM::strain_from_fit(ainv[i], B, dim, strain[i]);
-    }
-    else
+    if (fitid[i] >= 0) {
+      const double D[9] = {d00, d01, d02, d10, d11, d12, d20, d21, d22};
+      ok = DLSM::strain_from_fit(fits->inverse(fitid[i]), D, dim, strain[i]);
+    } else
       for (int k = 0; k < NSTRAIN; k++) strain[i][k] = 0.0;
-    if (!ok && npartner[i] > 0) nsing++;
+    if (!ok && np > 0) nsing++;
   }
   nsingular = nsing;
-  strain_step = update->ntimestep;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -871,17 +891,25 @@ void PairDLSM::compute(int eflag, int vflag)
   }
 
   const int brk = break_active && !update->setupflag;
+  if (fix->compact)
+    eval_flags<1>(brk);
+  else
+    eval_flags<0>(brk);
+}
+
+template <int COMPACT> void PairDLSM::eval_flags(int brk)
+{
   if (evflag) {
     if (shear_active) {
-      if (brk) eval<1, 1, 1>(); else eval<1, 1, 0>();
+      if (brk) eval<1, 1, 1, COMPACT>(); else eval<1, 1, 0, COMPACT>();
     } else {
-      if (brk) eval<1, 0, 1>(); else eval<1, 0, 0>();
+      if (brk) eval<1, 0, 1, COMPACT>(); else eval<1, 0, 0, COMPACT>();
     }
   } else {
     if (shear_active) {
-      if (brk) eval<0, 1, 1>(); else eval<0, 1, 0>();
+      if (brk) eval<0, 1, 1, COMPACT>(); else eval<0, 1, 0, COMPACT>();
     } else {
-      if (brk) eval<0, 0, 1>(); else eval<0, 0, 0>();
+      if (brk) eval<0, 0, 1, COMPACT>(); else eval<0, 0, 0, COMPACT>();
     }
   }
 }
@@ -893,57 +921,71 @@ void PairDLSM::compute(int eflag, int vflag)
    communication is needed. Broken pairs keep a compression-only contact.
 ------------------------------------------------------------------------- */
 
-template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
+template <int EVFLAG, int SHEAR, int BREAK, int COMPACT> void PairDLSM::eval()
 {
-  double **x = atom->x;
-  double **f = atom->f;
+  // per-atom rows of LAMMPS's arrays are contiguous: flat views, one load less per partner
+  const double *_noalias const x = atom->x[0];
+  double *_noalias const f = atom->f[0];
+  const double *_noalias const eps = SHEAR ? strain[0] : nullptr;
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const int *npartner = fix->npartner;
   signed char **state = fix->state;
-  const bool compact = fix->compact;
   double **ref = fix->ref;
   unsigned char **dir = fix->dir;
   const double *tab = fix->dirtab.data();
-  double nintact = 0.0, nbroken = 0.0;
+  // bond counts in halves: a bond to a ghost is half this rank's
+  bigint nintact2 = 0, nbroken2 = 0;
 
   for (int i = 0; i < nlocal; i++) {
     const int itype = type[i];
-    const double *xi = x[i];
-    const double *refi = compact ? nullptr : ref[i];
-    const unsigned char *diri = compact ? dir[i] : nullptr;
+    const double *kni = kn[itype];
+    const double *ksi = ks[itype];
+    const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
+    const double *epsi = SHEAR ? &eps[NSTRAIN * i] : nullptr;
+    const double *refi = COMPACT ? nullptr : ref[i];
+    const unsigned char *diri = COMPACT ? dir[i] : nullptr;
     const int *jl = jlocal[i];
-    double fi[3] = {0.0, 0.0, 0.0};
+    signed char *st = state[i];
+    const int np = npartner[i];
+    double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
 
-    for (int m = 0; m < npartner[i]; m++) {
+    for (int m = 0; m < np; m++) {
       const int j = jl[m];
-      if (j < 0) {    // a broken partner that drifted away
-        nbroken += 0.5;
+      if (j < 0) {    // computed from the other end (SKIP_BIT), or a broken partner that drifted away
+        if (j == ABSENT) nbroken2++;
         continue;
       }
       const bool jowned = j < nlocal;
-      if (jowned && tag[j] < tag[i]) continue;    // a bond of two owned atoms: computed once
-      const double w = jowned ? 1.0 : 0.5;    // share of this bond owned here
+      const int share = jowned ? 2 : 1;           // halves of this bond owned here
 
-      const double dx[3] = {x[j][0] - xi[0], x[j][1] - xi[1], x[j][2] - xi[2]};
+      const double dx[3] = {x[3 * j] - xi0, x[3 * j + 1] - xi1, x[3 * j + 2] - xi2};
       const double r = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
       const double rinv = 1.0 / r;
       const double n[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
       // the table holds each entry's length; full vectors give it by a square root
-      const double *dX = compact ? &tab[4 * diri[m]] : &refi[3 * m];
-      const double l0 = compact ? dX[3] : std::sqrt(dX[0] * dX[0] + dX[1] * dX[1] + dX[2] * dX[2]);
+      const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
+      const double l0 = COMPACT ? dX[3] : std::sqrt(dX[0] * dX[0] + dX[1] * dX[1] + dX[2] * dX[2]);
       const int jtype = type[j];
-      const double kn_ij = kn[itype][jtype];
+      const double kn_ij = kni[jtype];
       const double un = DLSM::normal_deformation(r, l0);
       double F[3];
       double energy = 0.0;
 
-      bool intact = state[i][m] == FixDLSMBonds::INTACT;
-      double us[3] = {0.0, 0.0, 0.0};
-      if (SHEAR && intact) DLSM::shear_deformation(strain[i], strain[j], n, l0, us);
+      bool intact = st[m] == FixDLSMBonds::INTACT;
+      // shear spring: T = (eps_i + eps_j) n and Tn = n.T give us (DLSM::shear_deformation)
+      double T[3] = {0.0, 0.0, 0.0}, Tn = 0.0;
+      if (SHEAR && intact) Tn = DLSM::bond_traction(epsi, &eps[NSTRAIN * j], n, T);
+      // |us|^2, only where a failure check or the energy needs it
+      auto shear2 = [&]() {
+        const double hl = 0.5 * l0;
+        const double s0 = hl * (T[0] - Tn * n[0]), s1 = hl * (T[1] - Tn * n[1]),
+                     s2 = hl * (T[2] - Tn * n[2]);
+        return s0 * s0 + s1 * s1 + s2 * s2;
+      };
       if (BREAK && intact) {
-        const double us2 = us[0] * us[0] + us[1] * us[1] + us[2] * us[2];
+        const double us2 = SHEAR ? shear2() : 0.0;
         const double lambda = fix->strength_of(i, m);
         if (DLSM::bond_fails(un, SHEAR ? std::sqrt(us2) : 0.0, lambda * Un[itype][jtype],
                              lambda * Us[itype][jtype], (DLSM::Failure) failure)) {
@@ -951,61 +993,65 @@ template <int EVFLAG, int SHEAR, int BREAK> void PairDLSM::eval()
           // with shear springs the strain fit of this step counted the bond (JUST_BROKEN);
           // without, no force depends on a fit
           const int broken = SHEAR ? FixDLSMBonds::JUST_BROKEN : FixDLSMBonds::BROKEN;
-          state[i][m] = broken;
-          fitstate[i] = FIT_STALE;
+          st[m] = broken;
+          fitid[i] = FIT_STALE;
           if (jowned) {
             state[j][fix->find_partner(j, tag[i])] = broken;
-            fitstate[j] = FIT_STALE;
+            fitid[j] = FIT_STALE;
           }
           // the spring energy beyond what the contact keeps is released; half of it is
           // booked on each atom (the other half of a bond to a ghost on the other rank)
           const double c = DLSM::contact_deformation(un);
           const double e = DLSM::spring_energy(kn_ij, un * un - c * c) +
-              DLSM::spring_energy(SHEAR ? ks[itype][jtype] : 0.0, us2);
+              DLSM::spring_energy(SHEAR ? ksi[jtype] : 0.0, us2);
           fix->erel[i] += 0.5 * e;
           if (jowned) fix->erel[j] += 0.5 * e;
-          ereleased += w * e;
+          ereleased += 0.5 * share * e;
         }
       }
       if (intact) {
         const double fn = kn_ij * un;
-        const double ks_ij = SHEAR ? ks[itype][jtype] : 0.0;
-        for (int k = 0; k < 3; k++) F[k] = fn * n[k] + ks_ij * us[k];
-        if (EVFLAG && eflag_either)
-          energy = DLSM::spring_energy(kn_ij, un * un) +
-              DLSM::spring_energy(ks_ij, us[0] * us[0] + us[1] * us[1] + us[2] * us[2]);
-        nintact += w;
+        if (SHEAR) {
+          const double ks_ij = ksi[jtype];
+          DLSM::intact_bond_force(fn, ks_ij, l0, n, T, Tn, F);
+          if (EVFLAG && eflag_either)
+            energy = DLSM::spring_energy(kn_ij, un * un) + DLSM::spring_energy(ks_ij, shear2());
+        } else {
+          for (int k = 0; k < 3; k++) F[k] = fn * n[k];
+          if (EVFLAG && eflag_either) energy = DLSM::spring_energy(kn_ij, un * un);
+        }
+        nintact2 += share;
       } else {
         const double c = DLSM::contact_deformation(un);
         const double fn = kn_ij * c;
         for (int k = 0; k < 3; k++) F[k] = fn * n[k];
         if (EVFLAG && eflag_either) energy = DLSM::spring_energy(kn_ij, c * c);
-        nbroken += w;
+        nbroken2 += share;
       }
 
-      fi[0] += F[0];
-      fi[1] += F[1];
-      fi[2] += F[2];
+      fi0 += F[0];
+      fi1 += F[1];
+      fi2 += F[2];
       if (jowned) {
-        f[j][0] -= F[0];
-        f[j][1] -= F[1];
-        f[j][2] -= F[2];
+        f[3 * j] -= F[0];
+        f[3 * j + 1] -= F[1];
+        f[3 * j + 2] -= F[2];
       }
       if (EVFLAG) ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, F[0], F[1], F[2], -dx[0], -dx[1], -dx[2]);
     }
     // stop at the first non-finite force instead of propagating it (one test per atom)
-    if (!std::isfinite(fi[0] + fi[1] + fi[2]))
+    if (!std::isfinite(fi0 + fi1 + fi2))
       error->one(FLERR,
                  "Pair style dlsm: non-finite force on atom {} at step {} (coincident particles, "
                  "or an unstable run: check the time step and loading)",
                  tag[i], update->ntimestep);
-    f[i][0] += fi[0];
-    f[i][1] += fi[1];
-    f[i][2] += fi[2];
+    f[3 * i] += fi0;
+    f[3 * i + 1] += fi1;
+    f[3 * i + 2] += fi2;
   }
 
-  pvector[0] = nintact;
-  pvector[1] = nbroken;
+  pvector[0] = 0.5 * nintact2;
+  pvector[1] = 0.5 * nbroken2;
   pvector[2] = nsingular;
   pvector[3] = ereleased;
 }
@@ -1126,7 +1172,7 @@ void *PairDLSM::extract(const char *name, int &dim)
 double PairDLSM::memory_usage()
 {
   double bytes = (double) nmax * NSTRAIN * sizeof(double);
-  bytes += (double) nmax * maxpartner_cache * sizeof(int);
-  bytes += (double) nmax * (NSTRAIN * sizeof(double) + sizeof(int));
+  bytes += (double) nmax_own * (maxpartner_cache + 1) * sizeof(int);
+  bytes += fits->memory_usage();
   return bytes;
 }

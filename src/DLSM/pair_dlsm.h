@@ -18,6 +18,12 @@ PairStyle(dlsm,PairDLSM);
 
 #include "pair.h"
 
+#include <climits>
+
+namespace DLSM {
+class FitTable;
+}
+
 namespace LAMMPS_NS {
 
 class PairDLSM : public Pair {
@@ -79,14 +85,20 @@ class PairDLSM : public Pair {
   class NeighList *list;
 
   // per-atom work arrays
-  int nmax;
+  int nmax;                // rows of strain (owned and ghost atoms)
+  int nmax_own;            // rows of the arrays of owned atoms only
   double **strain;         // 6 components per atom, owned and ghost
-  int **jlocal;            // local index of each partner, -1 if absent (broken only)
+  // local index of each partner of an owned atom; ABSENT (broken partners only) if not on
+  // this rank; with SKIP_BIT set where the bond is computed from the partner's end
+  int **jlocal;
+  static constexpr int ABSENT = -1;
+  static constexpr int SKIP_BIT = INT_MIN;    // the sign bit: never part of a local index
   // the reference part A^-1 of each owned atom's strain fit, kept until one of its bonds
-  // breaks or atoms are reordered (fitstate FIT_STALE: recompute; FIT_SINGULAR: no strain)
-  double **ainv;
-  int *fitstate;
-  enum { FIT_STALE = 0, FIT_VALID = 1, FIT_SINGULAR = 2 };
+  // breaks or atoms are reordered: an entry of the shared table fits, FIT_STALE (recompute)
+  // or FIT_SINGULAR (no strain)
+  int *fitid;
+  static constexpr int FIT_STALE = -1;    // (FIT_SINGULAR: DLSM::FitTable::SINGULAR)
+  DLSM::FitTable *fits;
   int maxpartner_cache;
   bigint cache_ncalls;     // neighbor->ncalls when jlocal was built
   int cache_epoch;         // fix->epoch then
@@ -103,7 +115,9 @@ class PairDLSM : public Pair {
   void update_cache();
   double measure_critical_timestep();
   void compute_strain();
-  template <int EVFLAG, int SHEAR, int BREAK> void eval();
+  template <int COMPACT> void strain_pass();
+  template <int COMPACT> void eval_flags(int);
+  template <int EVFLAG, int SHEAR, int BREAK, int COMPACT> void eval();
 };
 
 }    // namespace LAMMPS_NS

@@ -1,7 +1,9 @@
-// Unit tests of the DLSM physics functions (src/DLSM/dlsm_physics.h), without LAMMPS.
+// Unit tests of the DLSM physics functions (src/DLSM/dlsm_physics.h) and the shared fit table
+// (dlsm_fit_table.h), without LAMMPS.
 // Each test checks a closed-form fact: Cauchy-Born energy of an isotropic lattice equals the
 // continuum energy; the strain fit is exact for affine fields; rigid rotations are strain-free.
 
+#include "dlsm_fit_table.h"
 #include "dlsm_physics.h"
 
 #include <gtest/gtest.h>
@@ -52,9 +54,11 @@ static Vec3 shear_of(const Mat3 &eps, const Vec3 &n, double l0)
   return us;
 }
 
+// a bond with reference vector dX displaced by du
 static void add_bond(StrainFit &fit, const Vec3 &dX, const Vec3 &du)
 {
-  fit.add(dX.data(), du.data());
+  const Vec3 dx = dX + du;
+  fit.add(dX.data(), dx.data());
 }
 
 static Mat3 solved(const StrainFit &fit, int dim, bool &ok)
@@ -284,6 +288,28 @@ TEST(Springs, ShearDeformationIsTangential)
   EXPECT_DOUBLE_EQ(normal_deformation(1.25, 1.0), 0.25);
 }
 
+TEST(Springs, BondForceIsNormalPlusShearSpring)
+{
+  // intact_bond_force() folds ks us into two scalars: it must equal fn n + ks us with us of
+  // shear_deformation(), to round-off (relative 1e-14), for different strains at the two ends
+  double ei[NVOIGT], ej[NVOIGT];
+  strain_to_voigt(test_strain(3), ei);
+  strain_to_voigt(-0.7 * test_strain(3).transpose() * test_strain(3) + 0.3 * test_strain(3), ej);
+  for (const Vec3 &dir : {Vec3(1, 2, -2), Vec3(0, 0, 1), Vec3(-0.3, 0.9, 0.1)}) {
+    const Vec3 n = dir.normalized();
+    const double l0 = 1.7, kn = 3.1, ks = -0.8, fn = kn * 2.5e-3;
+    Vec3 us;
+    shear_deformation(ei, ej, n.data(), l0, us.data());
+    const Vec3 expect = fn * n + ks * us;
+    double T[3];
+    const double Tn = bond_traction(ei, ej, n.data(), T);
+    Vec3 F;
+    intact_bond_force(fn, ks, l0, n.data(), T, Tn, F.data());
+    EXPECT_LT((F - expect).norm(), 1e-14 * expect.norm());
+    EXPECT_GT((ks * us).norm(), 1e-3 * expect.norm());    // the shear part is not negligible
+  }
+}
+
 TEST(Failure, NormalAndShearCriteria)
 {
   EXPECT_FALSE(bond_fails(0.9, 5.0, 1.0, 2.0, FAIL_NORMAL));    // shear ignored by default
@@ -367,4 +393,43 @@ TEST(Cracks, PolygonAgreesWithParallelogram)
   const double p1[3] = {0.3, 0.3, -1}, q1[3] = {0.3, 0.3, 1}, p2[3] = {0.8, 0.8, -1}, q2[3] = {0.8, 0.8, 1};
   EXPECT_TRUE(crosses_polygon(p1, q1, tri, 3, polygon_normal(tri, 3)));
   EXPECT_FALSE(crosses_polygon(p2, q2, tri, 3, polygon_normal(tri, 3)));
+}
+
+TEST(FitTable, SharedEntriesAreEachParticlesOwnInverse)
+{
+  // bitwise equal fit matrices share one entry, which is exactly (bit for bit) the inverse of
+  // each one's own A; different A, bond counts or dimensions get different entries
+  auto fit_of = [](const std::vector<Vec3> &bonds, int skip) {
+    StrainFit fit;
+    for (size_t k = 0; k < bonds.size(); k++)
+      if (static_cast<int>(k) != skip) fit.add(bonds[k].data(), bonds[k].data());
+    return fit;
+  };
+  FitTable table;
+  const std::vector<Vec3> b = sc18(1.0);
+  const StrainFit bulk = fit_of(b, -1), face = fit_of(b, 3), face2 = fit_of(b, 4);
+  const int id = table.find_or_add(bulk.A, bulk.nbond, 3);
+  const int idface = table.find_or_add(face.A, face.nbond, 3);
+  const int idface2 = table.find_or_add(face2.A, face2.nbond, 3);
+  EXPECT_EQ(table.find_or_add(bulk.A, bulk.nbond, 3), id);    // through the hash, not the last one
+  EXPECT_EQ(table.find_or_add(bulk.A, bulk.nbond, 3), id);    // the last one again
+  EXPECT_NE(idface, id);
+  EXPECT_NE(idface2, idface);
+  EXPECT_EQ(table.size(), 3);
+  for (const auto &[fit, entry] : {std::make_pair(bulk, id), std::make_pair(face, idface)}) {
+    double own[NVOIGT];
+    ASSERT_TRUE(invert_fit_matrix(fit.A, fit.nbond, 3, own));
+    for (int k = 0; k < NVOIGT; k++) EXPECT_EQ(table.inverse(entry)[k], own[k]);
+  }
+  // the same A with another bond count or dimension is another entry
+  EXPECT_NE(table.find_or_add(bulk.A, bulk.nbond + 1, 3), id);
+  const std::vector<Vec3> h = hex6(1.0);
+  const StrainFit plane = fit_of(h, -1);
+  const int id2d = table.find_or_add(plane.A, plane.nbond, 2);
+  EXPECT_EQ(table.find_or_add(plane.A, plane.nbond, 3), FitTable::SINGULAR);    // coplanar in 3D
+  EXPECT_GE(id2d, 0);
+  EXPECT_EQ(table.find_or_add(plane.A, plane.nbond, 2), id2d);
+  table.clear();
+  EXPECT_EQ(table.size(), 0);
+  EXPECT_EQ(table.find_or_add(face.A, face.nbond, 3), 0);
 }
