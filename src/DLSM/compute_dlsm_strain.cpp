@@ -63,10 +63,10 @@ void ComputeDLSMStrain::compute_peratom()
     array_atom = strain;
   }
 
-  double **eps = pair->strain_of_owned();
+  const double *eps = pair->strain_of_owned();
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++)
-    for (int k = 0; k < NCOL; k++) strain[i][k] = (mask[i] & groupbit) ? eps[i][k] : 0.0;
+    for (int k = 0; k < NCOL; k++) strain[i][k] = (mask[i] & groupbit) ? eps[NCOL * i + k] : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -24,8 +24,8 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), created(0), epoch(0), maxpartner(1), npartner(nullptr), selftag(nullptr), erel(nullptr), partner(nullptr),
-    ref(nullptr), state(nullptr), strength(nullptr), heterogeneous(0), compact(0), dir(nullptr), nmax(0), dirgrid(0.0), diroverflow(0)
+    Fix(lmp, narg, arg), created(0), epoch(0), maxpartner(1), npartner(nullptr), selftag(nullptr), erel(nullptr),
+    heterogeneous(0), compact(0), nmax(0), dirgrid(0.0), diroverflow(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: takes no arguments", style);
 
@@ -35,6 +35,8 @@ FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
   stores_ids = 1;
   maxexchange_dynamic = 1;
   maxexchange = PER_ATOM + VALUES_PER_BOND * maxpartner;
+  partner.stride = dir.stride = state.stride = strength.stride = maxpartner;
+  ref.stride = 3 * maxpartner;
 
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -51,11 +53,24 @@ FixDLSMBonds::~FixDLSMBonds()
   memory->destroy(npartner);
   memory->destroy(selftag);
   memory->destroy(erel);
-  memory->destroy(partner);
-  memory->destroy(ref);
-  memory->destroy(dir);
-  memory->destroy(state);
-  memory->destroy(strength);
+  destroy_rows(partner);
+  destroy_rows(ref);
+  destroy_rows(dir);
+  destroy_rows(state);
+  destroy_rows(strength);
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <typename T> void FixDLSMBonds::grow_rows(Rows<T> &rows, int n, const char *name)
+{
+  rows.data = (T *) memory->srealloc(rows.data, sizeof(T) * (bigint) n * rows.stride, name);
+}
+
+template <typename T> void FixDLSMBonds::destroy_rows(Rows<T> &rows)
+{
+  memory->sfree(rows.data);
+  rows.data = nullptr;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -75,11 +90,13 @@ void FixDLSMBonds::set_maxpartner(int n, int heterogeneous_flag, int compact_fla
   compact = compact_flag;
   if (!compact) dirtab.clear();
   maxexchange = PER_ATOM + VALUES_PER_BOND * maxpartner;
-  memory->destroy(partner);
-  memory->destroy(ref);
-  memory->destroy(dir);
-  memory->destroy(state);
-  memory->destroy(strength);    // (memory->destroy() also sets the pointers to nullptr)
+  destroy_rows(partner);
+  destroy_rows(ref);
+  destroy_rows(dir);
+  destroy_rows(state);
+  destroy_rows(strength);
+  partner.stride = dir.stride = state.stride = strength.stride = maxpartner;
+  ref.stride = 3 * maxpartner;
   int nmax_keep = nmax;
   nmax = 0;
   grow_arrays(nmax_keep);
@@ -215,13 +232,13 @@ void FixDLSMBonds::grow_arrays(int n)
   memory->grow(npartner, n, "dlsm/bonds:npartner");
   memory->grow(selftag, n, "dlsm/bonds:selftag");
   memory->grow(erel, n, "dlsm/bonds:erel");
-  memory->grow(partner, n, maxpartner, "dlsm/bonds:partner");
+  grow_rows(partner, n, "dlsm/bonds:partner");
   if (compact)
-    memory->grow(dir, n, maxpartner, "dlsm/bonds:dir");
+    grow_rows(dir, n, "dlsm/bonds:dir");
   else
-    memory->grow(ref, n, 3 * maxpartner, "dlsm/bonds:ref");
-  memory->grow(state, n, maxpartner, "dlsm/bonds:state");
-  if (heterogeneous) memory->grow(strength, n, maxpartner, "dlsm/bonds:strength");
+    grow_rows(ref, n, "dlsm/bonds:ref");
+  grow_rows(state, n, "dlsm/bonds:state");
+  if (heterogeneous) grow_rows(strength, n, "dlsm/bonds:strength");
   nmax = n;
 }
 

@@ -64,6 +64,16 @@ class FixDLSMBonds : public Fix {
   int size_restart(int) override;
   int maxsize_restart() override;
 
+  // per-bond data: one contiguous block per kind with a fixed number of slots per atom,
+  // addressed like LAMMPS's 2D arrays (rows[i][m]) but without their array of row pointers
+  // (8 bytes per atom and kind)
+  template <typename T> struct Rows {
+    T *data = nullptr;
+    int stride = 0;    // slots per atom
+    T *operator[](int i) const { return data + (bigint) i * stride; }
+    explicit operator bool() const { return data != nullptr; }
+  };
+
   // set the per-atom capacity (all ranks, collective), whether the bonds carry strength
   // factors, and whether their reference vectors are table entries (compact_flag: dirtab is
   // set, by make_direction_table() or from a restart file); only while no bonds exist
@@ -76,14 +86,14 @@ class FixDLSMBonds : public Fix {
   int *npartner;     // # of partners of each owned atom
   tagint *selftag;   // the atom's own tag when its bonds were made (detects renumbering)
   double *erel;      // energy released by the atom's broken bonds (half of each, energy units)
-  tagint **partner;  // partner tags
-  double **ref;      // reference bond vectors, 3 per partner (distance); nullptr when compact
+  Rows<tagint> partner;  // partner tags
+  Rows<double> ref;      // reference bond vectors, 3 per partner (distance); empty when compact
   // compact storage of a lattice: each bond's reference vector is an entry of a table shared
   // by all ranks (x, y, z, length per entry; an entry's negative is its own entry, so both
   // ends of a bond see exactly opposite vectors); dir holds the entry per partner
   int compact;
   std::vector<double> dirtab;
-  unsigned char **dir;
+  Rows<unsigned char> dir;
   static constexpr int MAXDIR = 256;    // entries a code can address
   using DirKey = std::array<long long, 3>;    // a vector's grid point (DIR_GRID rbond)
 
@@ -103,10 +113,10 @@ class FixDLSMBonds : public Fix {
   void add_direction(const double *v, double rbond);
   int make_direction_table();
   void set_reference(int i, int m, const double *v);
-  signed char **state;  // INTACT, BROKEN or JUST_BROKEN
+  Rows<signed char> state;  // INTACT, BROKEN or JUST_BROKEN
   // factor on the ultimate deformations of each bond (heterogeneity); allocated only for a
-  // heterogeneous model (nullptr: every factor is 1)
-  double **strength;
+  // heterogeneous model (empty: every factor is 1)
+  Rows<double> strength;
   int heterogeneous;    // 1 if the bonds carry strength factors
 
   // index of tag in the partner list of local atom i, -1 if absent
@@ -119,6 +129,8 @@ class FixDLSMBonds : public Fix {
   std::map<DirKey, int> dircode;                       // canonical key -> index of its entry pair
   int diroverflow;                                     // more candidates than a table can hold
   DirKey direction_key(double *v, int &flipped) const;
+  template <typename T> void grow_rows(Rows<T> &, int, const char *);
+  template <typename T> void destroy_rows(Rows<T> &);
 };
 
 }    // namespace LAMMPS_NS

@@ -431,6 +431,7 @@ double PairDLSM::measure_critical_timestep()
 {
   static constexpr int NITER = 100;         // power iterations (converge from below)
   static constexpr double PERTURB = 1.0e-6; // largest displacement, in particle sizes
+  static constexpr double F0_NEGLIGIBLE = 1.0e-6;    // relative size of an f0 not stored
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int dim = domain->dimension;
@@ -438,9 +439,10 @@ double PairDLSM::measure_critical_timestep()
   double **f = atom->f;
   const tagint *tag = atom->tag;
 
-  // two copies per atom only (memory): the iteration vector u lives in the displacement
-  // x - x0, and M^-1 K u in f, as the iteration is indifferent to the scale of u
-  std::vector<double> x0(3 * nlocal), f0(3 * nlocal);
+  // at most two copies per atom (memory): the iteration vector u lives in the displacement
+  // x - x0, and M^-1 K u in f, as the iteration is indifferent to the scale of u; the
+  // forces f0 at x0 are kept only where they are not negligible (below)
+  std::vector<double> x0(3 * nlocal), f0;
   auto mass = [&](int i) {
     return (atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]]) / force->ftm2v;
   };
@@ -465,8 +467,22 @@ double PairDLSM::measure_critical_timestep()
   for (int i = 0; i < nlocal; i++)
     for (int k = 0; k < 3; k++) x0[3 * i + k] = x[i][k];
   forces();
+  // K u = -(f(x0 + u) - f0). Bonds made at this set-up are at their reference lengths, so f0
+  // is round-off: below F0_NEGLIGIBLE of the force of the stiffest spring stretched by the
+  // perturbation it changes K u by less than that fraction, and is not stored
+  double fmax_local = 0.0, fmax = 0.0, kmax = 0.0;
   for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < 3; k++) f0[3 * i + k] = f[i][k];
+    for (int k = 0; k < 3; k++) fmax_local = MAX(fmax_local, std::fabs(f[i][k]));
+  MPI_Allreduce(&fmax_local, &fmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  for (int a = 1; a <= atom->ntypes; a++)
+    for (int b = 1; b <= atom->ntypes; b++)
+      kmax = MAX(kmax, MAX(std::fabs(kn[a][b]), shear_active ? std::fabs(ks[a][b]) : 0.0));
+  if (fmax > F0_NEGLIGIBLE * kmax * PERTURB * dsize) {
+    f0.resize(3 * nlocal);
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 3; k++) f0[3 * i + k] = f[i][k];
+  }
+  const bool with_f0 = !f0.empty();
 
   // a start vector that depends on the atom IDs only
   bool moved = displace([&](int i, int k) {
@@ -481,7 +497,7 @@ double PairDLSM::measure_critical_timestep()
       const double mi = mass(i);
       for (int k = 0; k < 3; k++) {
         const double u = x[i][k] - x0[3 * i + k];
-        const double y = -(f[i][k] - f0[3 * i + k]) / mi;
+        const double y = -(f[i][k] - (with_f0 ? f0[3 * i + k] : 0.0)) / mi;
         s[0] += mi * y * y;
         s[1] += mi * u * u;
         f[i][k] = y;
@@ -563,8 +579,14 @@ void PairDLSM::build_bonds()
   }
   fix->created = 1;
   // the list is not used again: give its pages back (MyPage::init frees them and keeps one)
+  // and its per-atom arrays (NeighList::grow makes them anew if it is ever built again)
   for (int t = 0; t < comm->nthreads; t++) list->ipage[t].init(list->oneatom, list->pgsize);
   list->inum = 0;
+  memory->destroy(list->ilist);
+  memory->destroy(list->numneigh);
+  memory->sfree(list->firstneigh);
+  list->firstneigh = nullptr;
+  list->maxatom = 0;
   if (comm->me == 0)
     utils::logmesg(lmp, fix->compact ? fmt::format("pair dlsm: reference vectors stored as a table of "
                                                    "{} lattice directions\n", fix->dirtab.size() / 4)
@@ -722,7 +744,7 @@ void PairDLSM::grow_work()
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(strain);
-    memory->create(strain, nmax, NSTRAIN, "pair:strain");
+    memory->create(strain, nmax * NSTRAIN, "pair:strain");
     strain_step = -1;
   }
   // the partner indices and fit entries are only needed for owned atoms, and are rebuilt
@@ -732,7 +754,7 @@ void PairDLSM::grow_work()
     maxpartner_cache = fix->maxpartner;
     memory->destroy(jlocal);
     memory->destroy(fitid);
-    memory->create(jlocal, nmax_own, maxpartner_cache, "pair:jlocal");
+    jlocal = (int *) memory->smalloc(sizeof(int) * (bigint) nmax_own * maxpartner_cache, "pair:jlocal");
     memory->create(fitid, nmax_own, "pair:fitid");
     cache_ncalls = -1;
     strain_step = -1;
@@ -763,7 +785,7 @@ void PairDLSM::update_cache()
       // a bond of two owned atoms is computed once, from the lower tag: the other end's
       // entry is marked, so the force pass skips it without looking at tags
       if (j >= 0 && j < nlocal && tag[j] < tag[i]) j |= SKIP_BIT;
-      jlocal[i][m] = j;
+      jlocal_of(i)[m] = j;
     }
   }
   cache_ncalls = neighbor->ncalls;
@@ -799,9 +821,9 @@ template <int COMPACT> void PairDLSM::strain_pass()
   const int nlocal = atom->nlocal;
   const int dim = domain->dimension;
   const int *npartner = fix->npartner;
-  signed char **state = fix->state;
-  double **ref = fix->ref;
-  unsigned char **dir = fix->dir;
+  const auto &state = fix->state;
+  const auto &ref = fix->ref;
+  const auto &dir = fix->dir;
   const double *tab = fix->dirtab.data();
   bigint nsing = 0;
   // bonds that broke in the last force computation still count in a set-up fit (at the step
@@ -812,7 +834,7 @@ template <int COMPACT> void PairDLSM::strain_pass()
     const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
     const double *refi = COMPACT ? nullptr : ref[i];
     const unsigned char *diri = COMPACT ? dir[i] : nullptr;
-    const int *jl = jlocal[i];
+    const int *jl = jlocal_of(i);
     signed char *st = state[i];
     // A = sum dX (x) dX changes only when a bond breaks: accumulated only when stale
     bool stale = fitid[i] == FIT_STALE;
@@ -860,9 +882,9 @@ template <int COMPACT> void PairDLSM::strain_pass()
     bool ok = false;
     if (fitid[i] >= 0) {
       const double D[9] = {d00, d01, d02, d10, d11, d12, d20, d21, d22};
-      ok = DLSM::strain_from_fit(fits->inverse(fitid[i]), D, dim, strain[i]);
+      ok = DLSM::strain_from_fit(fits->inverse(fitid[i]), D, dim, &strain[NSTRAIN * i]);
     } else
-      for (int k = 0; k < NSTRAIN; k++) strain[i][k] = 0.0;
+      for (int k = 0; k < NSTRAIN; k++) strain[NSTRAIN * i + k] = 0.0;
     if (!ok && np > 0) nsing++;
   }
   nsingular = nsing;
@@ -870,7 +892,7 @@ template <int COMPACT> void PairDLSM::strain_pass()
 
 /* ---------------------------------------------------------------------- */
 
-double **PairDLSM::strain_of_owned()
+const double *PairDLSM::strain_of_owned()
 {
   if (!fix || !fix->created) error->all(FLERR, "Pair dlsm strain requested before the first run");
   update_cache();
@@ -926,14 +948,14 @@ template <int EVFLAG, int SHEAR, int BREAK, int COMPACT> void PairDLSM::eval()
   // per-atom rows of LAMMPS's arrays are contiguous: flat views, one load less per partner
   const double *_noalias const x = atom->x[0];
   double *_noalias const f = atom->f[0];
-  const double *_noalias const eps = SHEAR ? strain[0] : nullptr;
+  const double *_noalias const eps = strain;
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const int *npartner = fix->npartner;
-  signed char **state = fix->state;
-  double **ref = fix->ref;
-  unsigned char **dir = fix->dir;
+  const auto &state = fix->state;
+  const auto &ref = fix->ref;
+  const auto &dir = fix->dir;
   const double *tab = fix->dirtab.data();
   // bond counts in halves: a bond to a ghost is half this rank's
   bigint nintact2 = 0, nbroken2 = 0;
@@ -946,7 +968,7 @@ template <int EVFLAG, int SHEAR, int BREAK, int COMPACT> void PairDLSM::eval()
     const double *epsi = SHEAR ? &eps[NSTRAIN * i] : nullptr;
     const double *refi = COMPACT ? nullptr : ref[i];
     const unsigned char *diri = COMPACT ? dir[i] : nullptr;
-    const int *jl = jlocal[i];
+    const int *jl = jlocal_of(i);
     signed char *st = state[i];
     const int np = npartner[i];
     double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
@@ -1062,7 +1084,7 @@ int PairDLSM::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
 {
   int m = 0;
   for (int ii = 0; ii < n; ii++) {
-    const double *s = strain[list[ii]];
+    const double *s = &strain[NSTRAIN * list[ii]];
     for (int k = 0; k < NSTRAIN; k++) buf[m++] = s[k];
   }
   return m;
@@ -1074,7 +1096,7 @@ void PairDLSM::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++)
-    for (int k = 0; k < NSTRAIN; k++) strain[i][k] = buf[m++];
+    for (int k = 0; k < NSTRAIN; k++) strain[NSTRAIN * i + k] = buf[m++];
 }
 
 /* ---------------------------------------------------------------------- */

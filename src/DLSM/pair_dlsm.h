@@ -52,7 +52,8 @@ class PairDLSM : public Pair {
 
   // per-atom strain (xx yy zz xy xz yz) of the owned atoms at the current step,
   // computed on demand when the force pass did not need it
-  double **strain_of_owned();
+  // (NSTRAIN = 6 values per atom, in local atom order)
+  const double *strain_of_owned();
 
  protected:
   // settings
@@ -87,10 +88,12 @@ class PairDLSM : public Pair {
   // per-atom work arrays
   int nmax;                // rows of strain (owned and ghost atoms)
   int nmax_own;            // rows of the arrays of owned atoms only
-  double **strain;         // 6 components per atom, owned and ghost
+  double *strain;          // 6 components per atom, owned and ghost (one block)
   // local index of each partner of an owned atom; ABSENT (broken partners only) if not on
-  // this rank; with SKIP_BIT set where the bond is computed from the partner's end
-  int **jlocal;
+  // this rank; with SKIP_BIT set where the bond is computed from the partner's end.
+  // maxpartner_cache slots per atom in one block (no row pointers)
+  int *jlocal;
+  int *jlocal_of(int i) const { return jlocal + (bigint) i * maxpartner_cache; }
   static constexpr int ABSENT = -1;
   static constexpr int SKIP_BIT = INT_MIN;    // the sign bit: never part of a local index
   // the reference part A^-1 of each owned atom's strain fit, kept until one of its bonds
