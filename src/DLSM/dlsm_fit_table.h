@@ -50,6 +50,7 @@ class FitTable {
       if (invert_fit_matrix(A, nbond, dim, Ainv)) {
         id = static_cast<int>(inv.size() / NVOIGT);
         inv.insert(inv.end(), Ainv, Ainv + NVOIGT);
+        nbonds.push_back(nbond);
       } else
         id = SINGULAR;
       index.emplace(key, id);
@@ -60,17 +61,20 @@ class FitTable {
   }
   // A^-1 of an entry (Voigt order); valid until the next find_or_add() or clear()
   const double *inverse(int id) const { return &inv[static_cast<size_t>(NVOIGT) * id]; }
+  // the number of bonds of an entry's fit
+  int nbond(int id) const { return nbonds[id]; }
   int size() const { return static_cast<int>(inv.size() / NVOIGT); }
   void clear()
   {
     index.clear();
     inv.clear();
+    nbonds.clear();
     lastid = NONE;
   }
   // bytes held (the hash map estimated per node)
   double memory_usage() const
   {
-    return inv.capacity() * sizeof(double) +
+    return inv.capacity() * sizeof(double) + nbonds.capacity() * sizeof(int) +
         index.size() * (sizeof(Key) + sizeof(int) + 2 * sizeof(void *)) +
         index.bucket_count() * sizeof(void *);
   }
@@ -88,6 +92,7 @@ class FitTable {
   };
   std::unordered_map<Key, int, Hash> index;
   std::vector<double> inv;    // NVOIGT per entry
+  std::vector<int> nbonds;    // per entry
   Key last{};
   int lastid = NONE;
 };

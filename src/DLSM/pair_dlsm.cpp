@@ -55,7 +55,7 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
     thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
     Unstrain(nullptr), kn(nullptr), ks(nullptr), density(nullptr), alpha(0.0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
-    nmax_own(0), strain(nullptr), jlocal(nullptr), fitid(nullptr), fits(new DLSM::FitTable), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
+    nmax_own(0), strain(nullptr), jlocal(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
     first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0)
 {
   single_enable = 0;
@@ -829,38 +829,29 @@ template <int COMPACT> void PairDLSM::strain_pass()
   // bonds that broke in the last force computation still count in a set-up fit (at the step
   // they broke: see FixDLSMBonds::JUST_BROKEN); any other fit drops them for good
   const bool keep_just_broken = update->setupflag;
+  // an atom whose kept fit counts all its bonds has none broken (a bond that breaks makes its
+  // atoms' fits stale), so it needs no state checks; except after a set-up pass, whose fits
+  // may count JUST_BROKEN bonds that must now become BROKEN
+  const bool trust_kept = !keep_just_broken && !setup_fits;
+  setup_fits = keep_just_broken;
 
   for (int i = 0; i < nlocal; i++) {
+    const int np = npartner[i];
+    double *eps = &strain[NSTRAIN * i];
+    if (trust_kept && fitid[i] == DLSM::FitTable::SINGULAR) {    // a kept singular fit: no strain
+      for (int k = 0; k < NSTRAIN; k++) eps[k] = 0.0;
+      if (np > 0) nsing++;
+      continue;
+    }
     const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
     const double *refi = COMPACT ? nullptr : ref[i];
     const unsigned char *diri = COMPACT ? dir[i] : nullptr;
     const int *jl = jlocal_of(i);
     signed char *st = state[i];
-    // A = sum dX (x) dX changes only when a bond breaks: accumulated only when stale
-    bool stale = fitid[i] == FIT_STALE;
-    double A[NSTRAIN] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     // D = sum dx (x) dX in scalars, so that the compiler keeps them in registers
     double d00 = 0.0, d01 = 0.0, d02 = 0.0, d10 = 0.0, d11 = 0.0, d12 = 0.0, d20 = 0.0, d21 = 0.0,
            d22 = 0.0;
-    int nbond = 0;
-    const int np = npartner[i];
-    for (int m = 0; m < np; m++) {
-      const int s = st[m];
-      if (s != FixDLSMBonds::INTACT) {
-        if (s == FixDLSMBonds::BROKEN) continue;
-        if (!keep_just_broken) {    // JUST_BROKEN, a step ago: now BROKEN
-          st[m] = FixDLSMBonds::BROKEN;
-          if (!stale) {    // the kept A still holds this bond: start the atom again
-            stale = true;
-            for (double &v : A) v = 0.0;
-            d00 = d01 = d02 = d10 = d11 = d12 = d20 = d21 = d22 = 0.0;
-            nbond = 0;
-            m = -1;
-          }
-          continue;
-        }
-        if (jl[m] == ABSENT) continue;    // a just-broken partner already out of reach
-      }
+    auto add_bond = [&](int m) {
       const double *xj = &x[3 * (jl[m] & ~SKIP_BIT)];
       const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
       const double dx0 = xj[0] - xi0, dx1 = xj[1] - xi1, dx2 = xj[2] - xi2;
@@ -873,18 +864,47 @@ template <int COMPACT> void PairDLSM::strain_pass()
       d20 += dx2 * dX[0];
       d21 += dx2 * dX[1];
       d22 += dx2 * dX[2];
-      if (stale) {
-        DLSM::add_reference(A, dX);
-        nbond++;
+      return dX;
+    };
+
+    if (trust_kept && fitid[i] >= 0 && fits->nbond(fitid[i]) == np) {
+      for (int m = 0; m < np; m++) add_bond(m);    // all bonds intact, A^-1 kept
+    } else {
+      // A = sum dX (x) dX changes only when a bond breaks: accumulated only when stale
+      bool stale = fitid[i] == FIT_STALE;
+      double A[NSTRAIN] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+      int nbond = 0;
+      for (int m = 0; m < np; m++) {
+        const int s = st[m];
+        if (s != FixDLSMBonds::INTACT) {
+          if (s == FixDLSMBonds::BROKEN) continue;
+          if (!keep_just_broken) {    // JUST_BROKEN, a step ago: now BROKEN
+            st[m] = FixDLSMBonds::BROKEN;
+            if (!stale) {    // the kept A still holds this bond: start the atom again
+              stale = true;
+              for (double &v : A) v = 0.0;
+              d00 = d01 = d02 = d10 = d11 = d12 = d20 = d21 = d22 = 0.0;
+              nbond = 0;
+              m = -1;
+            }
+            continue;
+          }
+          if (jl[m] == ABSENT) continue;    // a just-broken partner already out of reach
+        }
+        const double *dX = add_bond(m);
+        if (stale) {
+          DLSM::add_reference(A, dX);
+          nbond++;
+        }
       }
+      if (stale) fitid[i] = fits->find_or_add(A, nbond, dim);
     }
-    if (stale) fitid[i] = fits->find_or_add(A, nbond, dim);
     bool ok = false;
     if (fitid[i] >= 0) {
       const double D[9] = {d00, d01, d02, d10, d11, d12, d20, d21, d22};
-      ok = DLSM::strain_from_fit(fits->inverse(fitid[i]), D, dim, &strain[NSTRAIN * i]);
+      ok = DLSM::strain_from_fit(fits->inverse(fitid[i]), D, dim, eps);
     } else
-      for (int k = 0; k < NSTRAIN; k++) strain[NSTRAIN * i + k] = 0.0;
+      for (int k = 0; k < NSTRAIN; k++) eps[k] = 0.0;
     if (!ok && np > 0) nsing++;
   }
   nsingular = nsing;

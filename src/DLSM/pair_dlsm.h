@@ -100,8 +100,9 @@ class PairDLSM : public Pair {
   // breaks or atoms are reordered: an entry of the shared table fits, FIT_STALE (recompute)
   // or FIT_SINGULAR (no strain)
   int *fitid;
-  static constexpr int FIT_STALE = -1;    // (FIT_SINGULAR: DLSM::FitTable::SINGULAR)
+  static constexpr int FIT_STALE = -1;    // (and DLSM::FitTable::SINGULAR: no strain)
   DLSM::FitTable *fits;
+  int setup_fits;          // 1 if the last strain pass was a set-up one (see strain_pass)
   int maxpartner_cache;
   bigint cache_ncalls;     // neighbor->ncalls when jlocal was built
   int cache_epoch;         // fix->epoch then

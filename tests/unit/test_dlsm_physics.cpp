@@ -416,6 +416,8 @@ TEST(FitTable, SharedEntriesAreEachParticlesOwnInverse)
   EXPECT_NE(idface, id);
   EXPECT_NE(idface2, idface);
   EXPECT_EQ(table.size(), 3);
+  EXPECT_EQ(table.nbond(id), 18);
+  EXPECT_EQ(table.nbond(idface), 17);
   for (const auto &[fit, entry] : {std::make_pair(bulk, id), std::make_pair(face, idface)}) {
     double own[NVOIGT];
     ASSERT_TRUE(invert_fit_matrix(fit.A, fit.nbond, 3, own));
