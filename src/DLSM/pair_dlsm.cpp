@@ -35,8 +35,10 @@
 #include "potential_file_reader.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -55,7 +57,7 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
     thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
     Unstrain(nullptr), kn(nullptr), ks(nullptr), density(nullptr), alpha(0.0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
-    nmax_own(0), strain(nullptr), jlocal(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
+    nmax_own(0), strain(nullptr), jlocal(nullptr), nend(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
     first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0)
 {
   single_enable = 0;
@@ -79,6 +81,7 @@ PairDLSM::~PairDLSM()
   delete[] pvector;
   memory->destroy(strain);
   memory->destroy(jlocal);
+  memory->destroy(nend);
   memory->destroy(fitid);
   delete fits;
   if (allocated) {
@@ -556,14 +559,23 @@ void PairDLSM::build_bonds()
   const int compact = fix->make_direction_table();
   fix->set_maxpartner(maxp, weibull_m > 0.0 ? 1 : 0, compact);
 
-  // pass 2: store partner tags and reference vectors
+  // pass 2: store partner tags and reference vectors, in decreasing order of the partner's
+  // tag: the bonds computed from this end (to a larger tag, see eval) come first, so that the
+  // force pass of an atom without ghost partners stops after them (nend)
 
+  std::vector<std::pair<tagint, int>> bonds_of_i;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     int n = 0;
+    bonds_of_i.clear();
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = firstneigh[i][jj] & NEIGHMASK;
-      if (!bonded(i, j, d)) continue;
+      if (bonded(i, j, d)) bonds_of_i.emplace_back(tag[j], j);
+    }
+    std::sort(bonds_of_i.begin(), bonds_of_i.end(), std::greater<>());
+    for (const auto &b : bonds_of_i) {
+      const int j = b.second;
+      bonded(i, j, d);
       if (fix->find_partner(i, tag[j]) >= 0)
         error->one(FLERR,
                    "Pair style dlsm: atom {} sees two images of atom {} within rbond; the periodic "
@@ -753,7 +765,9 @@ void PairDLSM::grow_work()
     nmax_own = atom->nlocal + static_cast<int>(OWNED_HEADROOM * atom->nlocal);
     maxpartner_cache = fix->maxpartner;
     memory->destroy(jlocal);
+    memory->destroy(nend);
     memory->destroy(fitid);
+    memory->create(nend, nmax_own, "pair:nend");
     jlocal = (int *) memory->smalloc(sizeof(int) * (bigint) nmax_own * maxpartner_cache, "pair:jlocal");
     memory->create(fitid, nmax_own, "pair:fitid");
     cache_ncalls = -1;
@@ -773,6 +787,7 @@ void PairDLSM::update_cache()
                  "Pair style dlsm: atom IDs changed after the bonds were made (atom {} is now {}): "
                  "use delete_atoms ... compress no, and no reset_atoms id, once fix {} has bonds",
                  fix->selftag[i], tag[i], FIX_ID);
+    nend[i] = 0;
     for (int m = 0; m < fix->npartner[i]; m++) {
       int j = atom->map(fix->partner[i][m]);
       if (j >= 0) j = domain->closest_image(i, j);
@@ -786,6 +801,7 @@ void PairDLSM::update_cache()
       // entry is marked, so the force pass skips it without looking at tags
       if (j >= 0 && j < nlocal && tag[j] < tag[i]) j |= SKIP_BIT;
       jlocal_of(i)[m] = j;
+      if (j >= 0 || j == ABSENT) nend[i] = MIN(m + 1, NEND_ALL);
     }
   }
   cache_ncalls = neighbor->ncalls;
@@ -990,10 +1006,11 @@ template <int EVFLAG, int SHEAR, int BREAK, int COMPACT> void PairDLSM::eval()
     const unsigned char *diri = COMPACT ? dir[i] : nullptr;
     const int *jl = jlocal_of(i);
     signed char *st = state[i];
-    const int np = npartner[i];
+    // the entries after mend are all computed from the other end
+    const int mend = nend[i] == NEND_ALL ? npartner[i] : nend[i];
     double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
 
-    for (int m = 0; m < np; m++) {
+    for (int m = 0; m < mend; m++) {
       const int j = jl[m];
       if (j < 0) {    // computed from the other end (SKIP_BIT), or a broken partner that drifted away
         if (j == ABSENT) nbroken2++;
@@ -1214,7 +1231,7 @@ void *PairDLSM::extract(const char *name, int &dim)
 double PairDLSM::memory_usage()
 {
   double bytes = (double) nmax * NSTRAIN * sizeof(double);
-  bytes += (double) nmax_own * (maxpartner_cache + 1) * sizeof(int);
+  bytes += (double) nmax_own * ((maxpartner_cache + 1) * sizeof(int) + sizeof(std::uint16_t));
   bytes += fits->memory_usage();
   return bytes;
 }

@@ -19,6 +19,7 @@ PairStyle(dlsm,PairDLSM);
 #include "pair.h"
 
 #include <climits>
+#include <cstdint>
 
 namespace DLSM {
 class FitTable;
@@ -94,6 +95,10 @@ class PairDLSM : public Pair {
   // maxpartner_cache slots per atom in one block (no row pointers)
   int *jlocal;
   int *jlocal_of(int i) const { return jlocal + (bigint) i * maxpartner_cache; }
+  // per owned atom: one past its last partner entry the force pass uses (not SKIP_BIT); the
+  // partners are stored by decreasing tag, so without ghost partners this is about half
+  std::uint16_t *nend;
+  static constexpr int NEND_ALL = UINT16_MAX;    // (beyond 2 bytes) use all the partners
   static constexpr int ABSENT = -1;
   static constexpr int SKIP_BIT = INT_MIN;    // the sign bit: never part of a local index
   // the reference part A^-1 of each owned atom's strain fit, kept until one of its bonds
