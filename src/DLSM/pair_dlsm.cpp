@@ -864,22 +864,14 @@ template <int COMPACT> void PairDLSM::strain_pass()
     const unsigned char *diri = COMPACT ? dir[i] : nullptr;
     const int *jl = jlocal_of(i);
     signed char *st = state[i];
-    // D = sum dx (x) dX in scalars, so that the compiler keeps them in registers
-    double d00 = 0.0, d01 = 0.0, d02 = 0.0, d10 = 0.0, d11 = 0.0, d12 = 0.0, d20 = 0.0, d21 = 0.0,
-           d22 = 0.0;
+    // D = sum dx (x) dX, row-major
+    double D[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     auto add_bond = [&](int m) {
       const double *xj = &x[3 * (jl[m] & ~SKIP_BIT)];
       const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
-      const double dx0 = xj[0] - xi0, dx1 = xj[1] - xi1, dx2 = xj[2] - xi2;
-      d00 += dx0 * dX[0];
-      d01 += dx0 * dX[1];
-      d02 += dx0 * dX[2];
-      d10 += dx1 * dX[0];
-      d11 += dx1 * dX[1];
-      d12 += dx1 * dX[2];
-      d20 += dx2 * dX[0];
-      d21 += dx2 * dX[1];
-      d22 += dx2 * dX[2];
+      const double dx[3] = {xj[0] - xi0, xj[1] - xi1, xj[2] - xi2};
+      for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++) D[3 * r + c] += dx[r] * dX[c];
       return dX;
     };
 
@@ -899,7 +891,7 @@ template <int COMPACT> void PairDLSM::strain_pass()
             if (!stale) {    // the kept A still holds this bond: start the atom again
               stale = true;
               for (double &v : A) v = 0.0;
-              d00 = d01 = d02 = d10 = d11 = d12 = d20 = d21 = d22 = 0.0;
+              for (double &v : D) v = 0.0;
               nbond = 0;
               m = -1;
             }
@@ -917,7 +909,6 @@ template <int COMPACT> void PairDLSM::strain_pass()
     }
     bool ok = false;
     if (fitid[i] >= 0) {
-      const double D[9] = {d00, d01, d02, d10, d11, d12, d20, d21, d22};
       ok = DLSM::strain_from_fit(fits->inverse(fitid[i]), D, dim, eps);
     } else
       for (int k = 0; k < NSTRAIN; k++) eps[k] = 0.0;
