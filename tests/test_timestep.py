@@ -2,6 +2,7 @@
 power iteration) against the lattice's dynamical matrix and against runs: below it velocity
 Verlet is stable, above it the run stops with an error before it starts."""
 import math
+import re
 
 import numpy as np
 import pytest
@@ -38,7 +39,6 @@ print "RESULT e1 $(etotal:%.16e)"
 
 def reported_dtcrit(nu):
     r = run(script(nu, 0.01, 0))
-    import re
     return float(re.search(r"critical time step (\S+) \(highest", r.output).group(1))
 
 
@@ -77,3 +77,39 @@ def test_stable_below_and_refused_above(nu):
     for f in (1.02, 1.1, 1.2):
         r = run(script(nu, f * dtc, 10))
         assert r.rc != 0 and "above the critical time step" in (r.error() or ""), f
+
+
+def test_forces_at_rest_are_left_out_of_the_measurement_exactly_where_negligible():
+    # the measurement keeps f0 = f(x0) only where it is not round-off. Bonds made at set-up
+    # are at rest (f0 left out); a new pair style instance (pair_style none in between) after
+    # the atoms were moved by 1e-8 particle sizes measures the same bonds with an f0 of that
+    # size, far above the threshold of 1e-6 of k times the 1e-6 perturbation, so f0 is kept.
+    # Both paths must give the same step: K is the same up to the 1e-8 geometry change.
+    def measured(displace):
+        r = run(f"""
+units lj
+atom_modify map array
+boundary p p p
+lattice sc 1.0
+region box block 0 {N} 0 {N} 0 {N}
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm 1.5
+pair_coeff * * {E} 0.19 none
+timestep 0.01
+run 0
+{"displace_atoms all random 1e-8 1e-8 1e-8 871 units box" if displace else ""}
+pair_style none
+pair_style dlsm 1.5
+pair_coeff * * {E} 0.19 none
+run 0
+""")
+        steps = [float(s) for s in re.findall(r"critical time step (\S+) \(highest", r.output)]
+        assert len(steps) == 2, r.output[-2000:]
+        return steps
+    at_rest, moved = measured(False), measured(True)
+    assert at_rest[0] == at_rest[1]    # the same bonds at rest, measured twice
+    assert moved[0] == at_rest[0]
+    # printed to 6 digits (7.8e-7 here); leaving out an f0 of this size moves the step by 4e-5
+    assert abs(moved[1] / at_rest[1] - 1) < 2e-6
