@@ -12,7 +12,8 @@ from lmp import run
 E, N = 2.5, 8
 
 
-def script(nu, dt, steps):
+def lattice(nu):
+    """The periodic N^3 simple cubic lattice with the 18-neighbour dlsm springs."""
     return f"""
 units lj
 atom_modify map array
@@ -24,7 +25,11 @@ create_atoms 1 box
 mass 1 1.0
 pair_style dlsm 1.5
 pair_coeff * * {E} {nu} none
-velocity all create 1.0e-6 4928 mom yes rot no
+"""
+
+
+def script(nu, dt, steps):
+    return lattice(nu) + f"""velocity all create 1.0e-6 4928 mom yes rot no
 timestep {dt}
 fix 1 all nve
 thermo_style custom step ke pe etotal
@@ -86,18 +91,7 @@ def test_forces_at_rest_are_left_out_of_the_measurement_exactly_where_negligible
     # size, far above the threshold of 1e-6 of k times the 1e-6 perturbation, so f0 is kept.
     # Both paths must give the same step: K is the same up to the 1e-8 geometry change.
     def measured(displace):
-        r = run(f"""
-units lj
-atom_modify map array
-boundary p p p
-lattice sc 1.0
-region box block 0 {N} 0 {N} 0 {N}
-create_box 1 box
-create_atoms 1 box
-mass 1 1.0
-pair_style dlsm 1.5
-pair_coeff * * {E} 0.19 none
-timestep 0.01
+        r = run(lattice(0.19) + f"""timestep 0.01
 run 0
 {"displace_atoms all random 1e-8 1e-8 1e-8 871 units box" if displace else ""}
 pair_style none

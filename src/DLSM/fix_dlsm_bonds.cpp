@@ -35,8 +35,7 @@ FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
   stores_ids = 1;
   maxexchange_dynamic = 1;
   maxexchange = PER_ATOM + VALUES_PER_BOND * maxpartner;
-  partner.stride = dir.stride = state.stride = strength.stride = maxpartner;
-  ref.stride = 3 * maxpartner;
+  set_strides();
 
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -61,6 +60,13 @@ FixDLSMBonds::~FixDLSMBonds()
 }
 
 /* ---------------------------------------------------------------------- */
+
+// slots per atom of the per-bond arrays, from maxpartner
+void FixDLSMBonds::set_strides()
+{
+  partner.stride = dir.stride = state.stride = strength.stride = maxpartner;
+  ref.stride = 3 * maxpartner;
+}
 
 template <typename T> void FixDLSMBonds::grow_rows(Rows<T> &rows, int n, const char *name)
 {
@@ -95,8 +101,7 @@ void FixDLSMBonds::set_maxpartner(int n, int heterogeneous_flag, int compact_fla
   destroy_rows(dir);
   destroy_rows(state);
   destroy_rows(strength);
-  partner.stride = dir.stride = state.stride = strength.stride = maxpartner;
-  ref.stride = 3 * maxpartner;
+  set_strides();
   int nmax_keep = nmax;
   nmax = 0;
   grow_arrays(nmax_keep);

@@ -129,6 +129,7 @@ class FixDLSMBonds : public Fix {
   std::map<DirKey, int> dircode;                       // canonical key -> index of its entry pair
   int diroverflow;                                     // more candidates than a table can hold
   DirKey direction_key(double *v, int &flipped) const;
+  void set_strides();
   template <typename T> void grow_rows(Rows<T> &, int, const char *);
   template <typename T> void destroy_rows(Rows<T> &);
 };

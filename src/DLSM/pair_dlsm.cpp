@@ -575,7 +575,7 @@ void PairDLSM::build_bonds()
     std::sort(bonds_of_i.begin(), bonds_of_i.end(), std::greater<>());
     for (const auto &b : bonds_of_i) {
       const int j = b.second;
-      bonded(i, j, d);
+      bonded(i, j, d);    // (sets d, the bond vector, again)
       if (fix->find_partner(i, tag[j]) >= 0)
         error->one(FLERR,
                    "Pair style dlsm: atom {} sees two images of atom {} within rbond; the periodic "

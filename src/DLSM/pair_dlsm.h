@@ -103,9 +103,9 @@ class PairDLSM : public Pair {
   static constexpr int SKIP_BIT = INT_MIN;    // the sign bit: never part of a local index
   // the reference part A^-1 of each owned atom's strain fit, kept until one of its bonds
   // breaks or atoms are reordered: an entry of the shared table fits, FIT_STALE (recompute)
-  // or FIT_SINGULAR (no strain)
+  // or DLSM::FitTable::SINGULAR (no strain)
   int *fitid;
-  static constexpr int FIT_STALE = -1;    // (and DLSM::FitTable::SINGULAR: no strain)
+  static constexpr int FIT_STALE = -1;
   DLSM::FitTable *fits;
   int setup_fits;          // 1 if the last strain pass was a set-up one (see strain_pass)
   int maxpartner_cache;
