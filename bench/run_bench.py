@@ -2,7 +2,8 @@
 """Benchmark suite of pair_style dlsm against LAMMPS's own bonded styles, side by side in one
 run on one machine (issue 4). One command:
 
-    /usr/bin/python3 bench/run_bench.py [--sizes 1e3,1e4,1e5,1e6] [--ranks 1,2] [--repeat K] [--out DIR]
+    /usr/bin/python3 bench/run_bench.py [--sizes 1e3,1e4,1e5,1e6] [--ranks 1,2] [--threads 1,2]
+                                        [--models M1,M2] [--repeat K] [--out DIR]
 
 Models, all on the same periodic lattice with the same bonds (simple cubic, bond distance
 1.5 a: the 18 first and second neighbours, 9 unique bonds per particle), undamped, thermal
@@ -16,6 +17,9 @@ initial state, nothing breaks:
   bpm/spring     bond_style bpm/spring on the same bonds, pair_style zero
   lj/cut         pair_style lj/cut 2.5 sigma, fcc at reduced density 0.8442: a machine
                  reference (its "bonds" are its neighbour pairs within the cutoff)
+
+The dlsm models also run as pair_style dlsm/omp (-sf omp -pk omp T) on 1 and T threads of one
+rank (--threads), at the largest size up to 1e5: the thread speed-up.
 
 For each model and size: particle-steps per second and unique bond-updates per second (per
 core: the loop time of the run, times the number of ranks), the share of the loop spent in
@@ -162,7 +166,12 @@ def parse_log(text):
                 neighbors=int(pairs[-1]) if pairs else None)
 
 
-def run_one(model, N, ranks, steps):
+# the models that have an OpenMP variant (pair_style dlsm/omp)
+OMP_MODELS = ("dlsm", "dlsm-noshear", "dlsm-hex2d")
+
+
+def run_one(model, N, ranks, steps, threads=0):
+    """One run; threads > 0: with -sf omp -pk omp threads (the /omp styles)."""
     spec = MODELS[model]
     script = spec["script"].format(**lattice_counts(model, N))
     # a time step well below the critical one of each model (lattice spacing 1, mass 1)
@@ -170,6 +179,8 @@ def run_one(model, N, ranks, steps):
     work = Path(tempfile.mkdtemp(prefix="dlsm_bench_"))
     (work / "in.bench").write_text(script)
     cmd = [str(spec["binary"]), "-in", "in.bench", "-log", "log.lammps", "-screen", "none", "-nocite"]
+    if threads:
+        cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
     if ranks > 1:
         cmd = ["mpirun", "--oversubscribe", "-np", str(ranks)] + \
             (["--allow-run-as-root"] if os.geteuid() == 0 else []) + cmd
@@ -178,19 +189,21 @@ def run_one(model, N, ranks, steps):
     wrapper = ("import resource, subprocess, sys; rc = subprocess.call(sys.argv[1:]); "
                "print('MAXRSS', resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss, file=sys.stderr); "
                "sys.exit(rc)")
-    p = subprocess.run([sys.executable, "-c", wrapper] + cmd, cwd=work, capture_output=True, text=True)
+    env = dict(os.environ, OMP_NUM_THREADS=str(max(threads, 1)))
+    p = subprocess.run([sys.executable, "-c", wrapper] + cmd, cwd=work, capture_output=True, text=True, env=env)
     text = (work / "log.lammps").read_text() if (work / "log.lammps").exists() else ""
     if p.returncode != 0:
         sys.exit(f"{model} N={N} np={ranks} failed:\n{p.stdout[-2000:]}{p.stderr[-2000:]}{text[-2000:]}")
     r = parse_log(text)
     r["maxrss_kb"] = int(re.findall(r"MAXRSS (\d+)", p.stderr)[-1])
-    r.update(model=model, N_target=N, ranks=ranks)
+    r.update(model=model, N_target=N, ranks=ranks, threads=threads)
     ps = r["atoms"] * r["steps"] / r["loop"]
-    r["particle_steps_per_s_per_core"] = ps / ranks
+    cores = ranks * max(threads, 1)
+    r["particle_steps_per_s_per_core"] = ps / cores
     ub = spec["unique_bonds"]
     if ub is None:    # lj/cut: pairs within the cutoff (half list: each pair once)
         ub = r["neighbors"] / r["atoms"] if r["neighbors"] else None
-    r["bond_updates_per_s_per_core"] = ps * ub / ranks if ub else None
+    r["bond_updates_per_s_per_core"] = ps * ub / cores if ub else None
     return r
 
 
@@ -203,6 +216,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", default="1e3,1e4,1e5,1e6")
     ap.add_argument("--ranks", default="1,2")
+    ap.add_argument("--threads", default="1,2",
+                    help="OpenMP threads per rank for the dlsm/omp runs ('' for none)")
     ap.add_argument("--models", default=",".join(MODELS))
     ap.add_argument("--repeat", type=int, default=1,
                     help="runs per case; the fastest is kept (this VM's run-to-run noise is ~10 %%)")
@@ -210,6 +225,7 @@ def main():
     args = ap.parse_args()
     sizes = [int(float(s)) for s in args.sizes.split(",")]
     ranks = [int(r) for r in args.ranks.split(",")]
+    threads = [int(t) for t in args.threads.split(",") if t]
     models = args.models.split(",")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -233,15 +249,26 @@ def main():
                 results.append(r)
                 print(f"{model:14s} N={r['atoms']:8d} np={nr} ({kind}) "
                       f"{r['particle_steps_per_s_per_core']:.3g} p-s/s/core comm {r['comm_pct']} %", flush=True)
+        # threads: dlsm/omp on one rank, the runs of each thread count alternating
+        if model in OMP_MODELS and threads:
+            runs = {t: [] for t in threads}
+            for _ in range(args.repeat):
+                for t in threads:
+                    runs[t].append(run_one(model, Np, 1, steps_for(Np), threads=t))
+            for t in threads:
+                r = min(runs[t], key=lambda r: r["loop"])
+                results.append(r)
+                print(f"{model + '/omp':14s} N={r['atoms']:8d} threads={t} loop {r['loop']:.3g} s", flush=True)
 
     meta = dict(date=time.strftime("%Y-%m-%d %H:%M"), host=os.uname().nodename, cpus=os.cpu_count(),
-                lammps="4 Feb 2025", sizes=sizes, ranks=ranks)
+                lammps="4 Feb 2025", sizes=sizes, ranks=ranks, threads=threads)
     (out / "bench.json").write_text(json.dumps(dict(meta=meta, results=results), indent=1))
     write_report(out, meta, results)
 
 
 def memory_per_particle(results, model):
-    serial = sorted((r for r in results if r["model"] == model and r["ranks"] == 1), key=lambda r: r["atoms"])
+    serial = sorted((r for r in results if r["model"] == model and r["ranks"] == 1 and not r.get("threads")),
+                    key=lambda r: r["atoms"])
     if len(serial) < 2:
         return None
     a, b = serial[-2], serial[-1]
@@ -253,7 +280,7 @@ def write_report(out, meta, results):
              "Per core, serial runs. Ratios are per unique bond-update, relative to dlsm (shear on).", "",
              "| model | N | particle-steps/s | bond-updates/s | dlsm speed / model speed |",
              "|---|---|---|---|---|"]
-    serial = [r for r in results if r["ranks"] == 1]
+    serial = [r for r in results if r["ranks"] == 1 and not r.get("threads")]
     ref = {r["N_target"]: r["bond_updates_per_s_per_core"] for r in serial if r["model"] == "dlsm"}
     for r in serial:
         b = r["bond_updates_per_s_per_core"]
@@ -266,7 +293,7 @@ def write_report(out, meta, results):
     for model in dict.fromkeys(r["model"] for r in results):
         m = memory_per_particle(results, model)
         lines.append(f"| {model} | {m:.0f} |" if m else f"| {model} | - |")
-    par = [r for r in results if r["ranks"] > 1]
+    par = [r for r in results if r["ranks"] > 1 and not r.get("threads")]
     if par:
         lines += ["", "Parallel (per core; efficiency = per-core throughput / serial throughput at the same "
                   "N per rank):", "", "| model | scaling | ranks | N | particle-steps/s/core | efficiency | comm % |",
@@ -283,6 +310,17 @@ def write_report(out, meta, results):
                          f"{r['particle_steps_per_s_per_core']:.3g} | {eff:.2f} | {r['comm_pct']} |"
                          if eff else f"| {r['model']} | {r['scaling']} | {r['ranks']} | {r['atoms']} | "
                          f"{r['particle_steps_per_s_per_core']:.3g} | - | {r['comm_pct']} |")
+    thr = [r for r in results if r.get("threads")]
+    if thr:
+        lines += ["", "Threads (pair_style dlsm/omp, -sf omp -pk omp T, one rank; speed-up = loop time of "
+                  "dlsm/omp on 1 thread / on T threads; vs dlsm = loop time of dlsm / of dlsm/omp on T threads):",
+                  "", "| model | N | threads | loop s | speed-up | vs dlsm |", "|---|---|---|---|---|---|"]
+        for r in thr:
+            one = [s for s in thr if s["model"] == r["model"] and s["threads"] == 1 and s["atoms"] == r["atoms"]]
+            plain = [s for s in serial if s["model"] == r["model"] and s["atoms"] == r["atoms"]]
+            lines.append(f"| {r['model']}/omp | {r['atoms']} | {r['threads']} | {r['loop']:.3g} | "
+                         + (f"{one[0]['loop'] / r['loop']:.2f}" if one else "-") + " | "
+                         + (f"{plain[0]['loop'] / r['loop']:.2f}" if plain else "-") + " |")
     (out / "bench.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
     try:

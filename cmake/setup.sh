@@ -73,7 +73,7 @@ fi
 
 # ---- configure and build in the cache; the CMake project is copied to a fixed place so that
 # every clone shares one build tree
-variant=20250204
+variant=20250204-omp    # the build configuration (OPENMP) is part of the cache key
 [ $bigbig -eq 1 ] && variant=${variant}-bigbig
 [ "$lammps_dir" = "$cache/lammps-4Feb2025" ] || variant=${variant}-$(echo "$lammps_dir" | sha256sum | cut -c1-8)
 project=$cache/project

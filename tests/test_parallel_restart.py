@@ -37,7 +37,7 @@ velocity bottom set 0.6 -0.03 0 units box
 RUN = """
 fix 1 all nve
 timestep 0.05
-thermo_style custom step pe ke c_b[1] c_b[2]
+thermo_style custom step pe ke press c_b[1] c_b[2]
 thermo_modify norm no
 thermo 100
 run {n}
@@ -48,6 +48,7 @@ print "RESULT pe $(pe:%.16e)"
 print "RESULT ke $(ke:%.16e)"
 print "RESULT intact $(c_b[1]:%.1f)"
 print "RESULT broken $(c_b[2]:%.1f)"
+print "RESULT press $(press:%.16e)"
 write_dump all custom final.dump id xu yu zu vx vy vz modify sort id format float %.16e
 """
 
@@ -130,7 +131,7 @@ neigh_modify every 1 delay 0 check yes
 fix 1 mobile nve
 fix 2 top move linear 0 0.002 0
 fix 3 bot move linear 0 -0.002 0
-thermo_style custom step pe ke c_b[1] c_b[2]
+thermo_style custom step pe ke press c_b[1] c_b[2]
 thermo_modify norm no
 thermo 200
 """
@@ -228,3 +229,37 @@ def test_sorting_and_balancing_keep_bonds_and_results(serial, extra):
     r = run_ok(script + RUN.format(n=NSTEPS) + REPORT, np=2)
     assert r["intact"] + r["broken"] == serial["intact"] + serial["broken"]
     assert_same(serial, r)
+
+
+# ---- threads: pair_style dlsm/omp (LAMMPS's OPENMP package)
+
+def omp(script, threads, suffix=True):
+    """The script on the given number of OpenMP threads per rank: through LAMMPS's suffix
+    mechanism (every style with an /omp variant, fix nve/omp too), or with only the pair style
+    (and the compute that names it) renamed to dlsm/omp."""
+    head = f"package omp {threads}\n"
+    if suffix:
+        return head + "suffix omp\n" + script
+    return head + script.replace("pair_style dlsm 1.5", "pair_style dlsm/omp 1.5") \
+        .replace("compute b all pair dlsm", "compute b all pair dlsm/omp")
+
+
+def test_one_thread_is_the_serial_style(growing_serial):
+    # one thread: the same sums in the same order (fits that need a new entry of the shared
+    # table get it in a second visit, with the same bits), so the same run bit for bit
+    r = run_ok(omp(GROWING_CRACK + GROW + f"run {GROW_STEPS}\n" + REPORT, 1, suffix=False))
+    assert "dlsm/omp" in r.output
+    assert r.results == growing_serial.results    # pe, ke, press (16 digits), intact, broken
+    assert np.array_equal(positions(r), positions(growing_serial))
+
+
+@pytest.mark.parametrize("np_", [1, 2])
+def test_two_threads_equal_serial(growing_serial, np_):
+    # two threads sum an atom's force from its own thread's bonds and from the partner's
+    # thread: the runs differ in the order of floating-point sums only, as MPI decompositions
+    # do (the 1e-9 of assert_same), and every bond breaks as in the serial run
+    r = run_ok(omp(GROWING_CRACK + GROW + f"run {GROW_STEPS}\n" + REPORT, 2), np=np_)
+    assert "dlsm/omp" in r.output
+    assert_same(growing_serial, r)
+    # the virial, tallied per thread and summed by the OPENMP package
+    assert abs(r["press"] - growing_serial["press"]) <= 1e-9 * abs(growing_serial["press"])

@@ -41,6 +41,7 @@
 #include <functional>
 #include <cstring>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -452,7 +453,9 @@ double PairDLSM::measure_critical_timestep()
   auto forces = [&]() {
     for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
     comm->forward_comm();
-    compute(0, 0);
+    // the single-thread pass: a threaded variant's per-thread arrays are set up only later
+    // (Verlet::setup calls this via Pair::setup before fix omp's setup_pre_force)
+    PairDLSM::compute(0, 0);
   };
   // x = x0 + u, u = w scaled to the largest displacement PERTURB dsize (w(i, k) on owned atoms)
   auto displace = [&](auto w) {
@@ -779,9 +782,30 @@ void PairDLSM::update_cache()
 {
   grow_work();
   if (cache_ncalls == neighbor->ncalls && cache_epoch == fix->epoch) return;
+  cache_atoms();
+  cache_ncalls = neighbor->ncalls;
+  cache_epoch = fix->epoch;
+  strain_step = -1;
+  // atoms were reordered, or bonds cut by a command: the kept fits are stale
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) fitid[i] = FIT_STALE;
+  fits->clear();
+
+  // the released energy of the atoms this rank owns now
+  ereleased = 0.0;
+  for (int i = 0; i < nlocal; i++) ereleased += fix->erel[i];
+}
+
+void PairDLSM::cache_atoms()
+{
+  cache_range(0, atom->nlocal);
+}
+
+void PairDLSM::cache_range(int from, int to)
+{
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
-  for (int i = 0; i < nlocal; i++) {
+  for (int i = from; i < to; i++) {
     if (fix->npartner[i] > 0 && fix->selftag[i] != tag[i])
       error->one(FLERR,
                  "Pair style dlsm: atom IDs changed after the bonds were made (atom {} is now {}): "
@@ -804,16 +828,6 @@ void PairDLSM::update_cache()
       if (j >= 0 || j == ABSENT) nend[i] = MIN(m + 1, NEND_ALL);
     }
   }
-  cache_ncalls = neighbor->ncalls;
-  cache_epoch = fix->epoch;
-  strain_step = -1;
-  // atoms were reordered, or bonds cut by a command: the kept fits are stale
-  for (int i = 0; i < nlocal; i++) fitid[i] = FIT_STALE;
-  fits->clear();
-
-  // the released energy of the atoms this rank owns now
-  ereleased = 0.0;
-  for (int i = 0; i < nlocal; i++) ereleased += fix->erel[i];
 }
 
 /* ----------------------------------------------------------------------
@@ -822,40 +836,55 @@ void PairDLSM::update_cache()
 
 void PairDLSM::compute_strain()
 {
-  if (fix->compact)
-    strain_pass<1>();
-  else
-    strain_pass<0>();
+  nsingular = strain_range(strain_mode(), 0, atom->nlocal, nullptr, nullptr);
   strain_step = update->ntimestep;
 }
 
+// the settings of one strain pass: called once per pass
+PairDLSM::StrainMode PairDLSM::strain_mode()
+{
+  StrainMode mode;
+  // bonds that broke in the last force computation still count in a set-up fit (at the step
+  // they broke: see FixDLSMBonds::JUST_BROKEN); any other fit drops them for good
+  mode.keep_just_broken = update->setupflag;
+  // an atom whose kept fit counts all its bonds has none broken (a bond that breaks makes its
+  // atoms' fits stale), so it needs no state checks; except after a set-up pass, whose fits
+  // may count JUST_BROKEN bonds that must now become BROKEN
+  mode.trust_kept = !mode.keep_just_broken && !setup_fits;
+  setup_fits = mode.keep_just_broken;
+  return mode;
+}
+
+bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const int *ids,
+                              std::vector<DeferredFit> *defer)
+{
+  if (fix->compact) return strain_range<1>(mode, from, to, ids, defer);
+  return strain_range<0>(mode, from, to, ids, defer);
+}
+
 // COMPACT: reference vectors are entries of the shared direction table, else full per bond
-template <int COMPACT> void PairDLSM::strain_pass()
+template <int COMPACT>
+bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const int *ids,
+                              std::vector<DeferredFit> *defer)
 {
   // per-atom rows of LAMMPS's arrays are contiguous: flat views, one load less per partner
   const double *_noalias const x = atom->x[0];
-  const int nlocal = atom->nlocal;
   const int dim = domain->dimension;
   const int *npartner = fix->npartner;
   const auto &state = fix->state;
   const auto &ref = fix->ref;
   const auto &dir = fix->dir;
   const double *tab = fix->dirtab.data();
+  const bool keep_just_broken = mode.keep_just_broken;
+  const bool trust_kept = mode.trust_kept;
   bigint nsing = 0;
-  // bonds that broke in the last force computation still count in a set-up fit (at the step
-  // they broke: see FixDLSMBonds::JUST_BROKEN); any other fit drops them for good
-  const bool keep_just_broken = update->setupflag;
-  // an atom whose kept fit counts all its bonds has none broken (a bond that breaks makes its
-  // atoms' fits stale), so it needs no state checks; except after a set-up pass, whose fits
-  // may count JUST_BROKEN bonds that must now become BROKEN
-  const bool trust_kept = !keep_just_broken && !setup_fits;
-  setup_fits = keep_just_broken;
 
-  for (int i = 0; i < nlocal; i++) {
+  for (int k = from; k < to; k++) {
+    const int i = ids ? ids[k] : k;
     const int np = npartner[i];
     double *eps = &strain[NSTRAIN * i];
     if (trust_kept && fitid[i] == DLSM::FitTable::SINGULAR) {    // a kept singular fit: no strain
-      for (int k = 0; k < NSTRAIN; k++) eps[k] = 0.0;
+      for (int c = 0; c < NSTRAIN; c++) eps[c] = 0.0;
       if (np > 0) nsing++;
       continue;
     }
@@ -905,16 +934,29 @@ template <int COMPACT> void PairDLSM::strain_pass()
           nbond++;
         }
       }
-      if (stale) fitid[i] = fits->find_or_add(A, nbond, dim);
+      if (stale) {
+        // the table is shared: where others read it at the same time, the entry is made later
+        // (the states above are final for this pass: a second visit finds the same bonds)
+        if (defer) {
+          fitid[i] = FIT_STALE;
+          DeferredFit d;
+          d.i = i;
+          d.nbond = nbond;
+          std::memcpy(d.A, A, sizeof(A));
+          defer->push_back(d);
+          continue;
+        }
+        fitid[i] = fits->find_or_add(A, nbond, dim);
+      }
     }
     bool ok = false;
     if (fitid[i] >= 0) {
       ok = DLSM::strain_from_fit(fits->inverse(fitid[i]), D, dim, eps);
     } else
-      for (int k = 0; k < NSTRAIN; k++) eps[k] = 0.0;
+      for (int c = 0; c < NSTRAIN; c++) eps[c] = 0.0;
     if (!ok && np > 0) nsing++;
   }
-  nsingular = nsing;
+  return nsing;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -939,28 +981,72 @@ void PairDLSM::compute(int eflag, int vflag)
     comm->forward_comm(this);
   }
 
-  const int brk = break_active && !update->setupflag;
-  if (fix->compact)
-    eval_flags<1>(brk);
-  else
-    eval_flags<0>(brk);
+  BondTally tally;
+  force_range(0, atom->nlocal, atom->f[0], tally, nullptr, nullptr);
+  finish_force_pass(tally);
 }
 
-template <int COMPACT> void PairDLSM::eval_flags(int brk)
+// the force pass over the owned atoms [from, to), adding to f (3 per atom); with log, the
+// state changes of owned partners of bonds that break are appended to it instead of made
+// (apply_partner_break); thr: the thread's tallies (/omp), or none
+void PairDLSM::force_range(int from, int to, double *f, BondTally &tally,
+                           std::vector<PartnerBreak> *log, ThrData *thr)
 {
+  if (fix->compact)
+    eval_flags<1>(from, to, f, tally, log, thr);
+  else
+    eval_flags<0>(from, to, f, tally, log, thr);
+}
+
+template <int COMPACT>
+void PairDLSM::eval_flags(int from, int to, double *f, BondTally &tally,
+                          std::vector<PartnerBreak> *log, ThrData *thr)
+{
+  const int brk = break_active && !update->setupflag;
+  auto run = [&](auto evf, auto shr, auto brkf) {
+    eval<decltype(evf)::value, decltype(shr)::value, decltype(brkf)::value, COMPACT>(
+        from, to, f, tally, log, thr);
+  };
+  using On = std::integral_constant<int, 1>;
+  using Off = std::integral_constant<int, 0>;
   if (evflag) {
     if (shear_active) {
-      if (brk) eval<1, 1, 1, COMPACT>(); else eval<1, 1, 0, COMPACT>();
+      if (brk) run(On(), On(), On()); else run(On(), On(), Off());
     } else {
-      if (brk) eval<1, 0, 1, COMPACT>(); else eval<1, 0, 0, COMPACT>();
+      if (brk) run(On(), Off(), On()); else run(On(), Off(), Off());
     }
   } else {
     if (shear_active) {
-      if (brk) eval<0, 1, 1, COMPACT>(); else eval<0, 1, 0, COMPACT>();
+      if (brk) run(Off(), On(), On()); else run(Off(), On(), Off());
     } else {
-      if (brk) eval<0, 0, 1, COMPACT>(); else eval<0, 0, 0, COMPACT>();
+      if (brk) run(Off(), Off(), On()); else run(Off(), Off(), Off());
     }
   }
+}
+
+// the other end of a bond that broke: its entry, its fit and its share of the released energy
+void PairDLSM::apply_partner_break(const PartnerBreak &b)
+{
+  fix->state[b.j][fix->find_partner(b.j, b.itag)] = b.state;
+  fitid[b.j] = FIT_STALE;
+  fix->erel[b.j] += b.erel;
+}
+
+void PairDLSM::finish_force_pass(const BondTally &tally)
+{
+  ereleased += tally.ereleased;
+  pvector[0] = 0.5 * tally.nintact2;
+  pvector[1] = 0.5 * tally.nbroken2;
+  pvector[2] = nsingular;
+  pvector[3] = ereleased;
+}
+
+// the energy and virial of one bond (del = x_i - x_j), for a thread: the threaded variant
+// tallies into thr; this one has a single thread and ignores it
+void PairDLSM::tally_bond_thr(int i, int j, int nlocal, double energy, const double *F,
+                              const double *del, ThrData * /*thr*/)
+{
+  ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, F[0], F[1], F[2], del[0], del[1], del[2]);
 }
 
 /* ----------------------------------------------------------------------
@@ -970,11 +1056,12 @@ template <int COMPACT> void PairDLSM::eval_flags(int brk)
    communication is needed. Broken pairs keep a compression-only contact.
 ------------------------------------------------------------------------- */
 
-template <int EVFLAG, int SHEAR, int BREAK, int COMPACT> void PairDLSM::eval()
+template <int EVFLAG, int SHEAR, int BREAK, int COMPACT>
+void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally,
+                    std::vector<PartnerBreak> *log, ThrData *thr)
 {
   // per-atom rows of LAMMPS's arrays are contiguous: flat views, one load less per partner
   const double *_noalias const x = atom->x[0];
-  double *_noalias const f = atom->f[0];
   const double *_noalias const eps = strain;
   const int *type = atom->type;
   const tagint *tag = atom->tag;
@@ -986,8 +1073,9 @@ template <int EVFLAG, int SHEAR, int BREAK, int COMPACT> void PairDLSM::eval()
   const double *tab = fix->dirtab.data();
   // bond counts in halves: a bond to a ghost is half this rank's
   bigint nintact2 = 0, nbroken2 = 0;
+  double erel = 0.0;
 
-  for (int i = 0; i < nlocal; i++) {
+  for (int i = from; i < to; i++) {
     const int itype = type[i];
     const double *kni = kn[itype];
     const double *ksi = ks[itype];
@@ -1045,18 +1133,20 @@ template <int EVFLAG, int SHEAR, int BREAK, int COMPACT> void PairDLSM::eval()
           const int broken = SHEAR ? FixDLSMBonds::JUST_BROKEN : FixDLSMBonds::BROKEN;
           st[m] = broken;
           fitid[i] = FIT_STALE;
-          if (jowned) {
-            state[j][fix->find_partner(j, tag[i])] = broken;
-            fitid[j] = FIT_STALE;
-          }
           // the spring energy beyond what the contact keeps is released; half of it is
           // booked on each atom (the other half of a bond to a ghost on the other rank)
           const double c = DLSM::contact_deformation(un);
           const double e = DLSM::spring_energy(kn_ij, un * un - c * c) +
               DLSM::spring_energy(SHEAR ? ksi[jtype] : 0.0, us2);
           fix->erel[i] += 0.5 * e;
-          if (jowned) fix->erel[j] += 0.5 * e;
-          ereleased += 0.5 * share * e;
+          if (jowned) {
+            const PartnerBreak b = {j, tag[i], static_cast<signed char>(broken), 0.5 * e};
+            if (log)
+              log->push_back(b);
+            else
+              apply_partner_break(b);
+          }
+          erel += 0.5 * share * e;
         }
       }
       if (intact) {
@@ -1087,7 +1177,13 @@ template <int EVFLAG, int SHEAR, int BREAK, int COMPACT> void PairDLSM::eval()
         f[3 * j + 1] -= F[1];
         f[3 * j + 2] -= F[2];
       }
-      if (EVFLAG) ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, F[0], F[1], F[2], -dx[0], -dx[1], -dx[2]);
+      if (EVFLAG) {
+        if (thr) {
+          const double del[3] = {-dx[0], -dx[1], -dx[2]};
+          tally_bond_thr(i, j, nlocal, energy, F, del, thr);
+        } else
+          ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, F[0], F[1], F[2], -dx[0], -dx[1], -dx[2]);
+      }
     }
     // stop at the first non-finite force instead of propagating it (one test per atom)
     if (!std::isfinite(fi0 + fi1 + fi2))
@@ -1100,10 +1196,9 @@ template <int EVFLAG, int SHEAR, int BREAK, int COMPACT> void PairDLSM::eval()
     f[3 * i + 2] += fi2;
   }
 
-  pvector[0] = 0.5 * nintact2;
-  pvector[1] = 0.5 * nbroken2;
-  pvector[2] = nsingular;
-  pvector[3] = ereleased;
+  tally.nintact2 += nintact2;
+  tally.nbroken2 += nbroken2;
+  tally.ereleased += erel;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -20,12 +20,15 @@ PairStyle(dlsm,PairDLSM);
 
 #include <climits>
 #include <cstdint>
+#include <vector>
 
 namespace DLSM {
 class FitTable;
 }
 
 namespace LAMMPS_NS {
+
+class ThrData;
 
 class PairDLSM : public Pair {
  public:
@@ -107,7 +110,7 @@ class PairDLSM : public Pair {
   int *fitid;
   static constexpr int FIT_STALE = -1;
   DLSM::FitTable *fits;
-  int setup_fits;          // 1 if the last strain pass was a set-up one (see strain_pass)
+  int setup_fits;          // 1 if the last strain pass was a set-up one (see strain_mode)
   int maxpartner_cache;
   bigint cache_ncalls;     // neighbor->ncalls when jlocal was built
   int cache_epoch;         // fix->epoch then
@@ -122,11 +125,57 @@ class PairDLSM : public Pair {
   void derive_constants();
   double strength_of(const double *, const double *) const;
   void update_cache();
+  // the partner indices of the owned atoms [from, to) (update_cache)
+  void cache_range(int from, int to);
+  virtual void cache_atoms();
   double measure_critical_timestep();
-  void compute_strain();
-  template <int COMPACT> void strain_pass();
-  template <int COMPACT> void eval_flags(int);
-  template <int EVFLAG, int SHEAR, int BREAK, int COMPACT> void eval();
+
+  // pass 1, the strains. The settings of one pass (strain_mode(): once per pass)
+  struct StrainMode {
+    bool keep_just_broken;    // set-up: bonds broken at the last force pass still count
+    bool trust_kept;          // a kept fit that counts all bonds needs no state checks
+  };
+  virtual void compute_strain();
+  StrainMode strain_mode();
+  // an atom whose fit needs a new entry of the shared table: its fit matrix (Voigt order)
+  struct DeferredFit {
+    int i;
+    int nbond;
+    double A[6];
+  };
+  // the strains of the owned atoms k in [from, to) (atom ids[k], or k without ids); returns
+  // the number of singular fits. With defer, an atom whose fit needs a new table entry is
+  // appended to it, without a strain (the table is not changed: threads may share it);
+  // once its entry is made, a second visit gives the strain
+  bigint strain_range(const StrainMode &, int from, int to, const int *ids,
+                      std::vector<DeferredFit> *defer);
+  template <int COMPACT>
+  bigint strain_range(const StrainMode &, int from, int to, const int *ids,
+                      std::vector<DeferredFit> *defer);
+
+  // pass 2, the forces. Totals of a pass over some owned atoms (bond counts in halves)
+  struct BondTally {
+    bigint nintact2 = 0, nbroken2 = 0;
+    double ereleased = 0.0;
+  };
+  // a bond broken from atom i's end: what changes at its owned partner j
+  struct PartnerBreak {
+    int j;
+    tagint itag;
+    signed char state;
+    double erel;    // j's share of the released energy
+  };
+  void force_range(int from, int to, double *f, BondTally &, std::vector<PartnerBreak> *log,
+                   ThrData *thr);
+  void apply_partner_break(const PartnerBreak &);
+  void finish_force_pass(const BondTally &);
+  virtual void tally_bond_thr(int i, int j, int nlocal, double energy, const double *F,
+                              const double *del, ThrData *thr);
+  template <int COMPACT>
+  void eval_flags(int from, int to, double *f, BondTally &, std::vector<PartnerBreak> *,
+                  ThrData *);
+  template <int EVFLAG, int SHEAR, int BREAK, int COMPACT>
+  void eval(int from, int to, double *f, BondTally &, std::vector<PartnerBreak> *, ThrData *);
 };
 
 }    // namespace LAMMPS_NS
