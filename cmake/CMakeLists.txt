@@ -134,10 +134,13 @@ add_dependencies(dlsmplugin_mismatch lammps)
 # (LD_PRELOAD), so only the package is instrumented and LAMMPS needs no second build
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(DLSM_SANITIZE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_library(dlsm_objects_asan OBJECT ${DLSM_SOURCES} ${DLSM_SOURCE_DIR}/dlsmplugin.cpp)
+  # (with pair_style dlsm/omp: its host lmp_plain has the OPENMP package)
+  add_library(dlsm_objects_asan OBJECT ${DLSM_SOURCES} ${DLSM_OMP_SOURCES} ${DLSM_SOURCE_DIR}/dlsmplugin.cpp)
   set_target_properties(dlsm_objects_asan PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_include_directories(dlsm_objects_asan PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC} ${LAMMPS_STYLES})
-  target_compile_definitions(dlsm_objects_asan PRIVATE ${_lmp_defs} OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_include_directories(dlsm_objects_asan PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC} ${LAMMPS_STYLES}
+    ${LAMMPS_SRC}/OPENMP)
+  target_compile_definitions(dlsm_objects_asan PRIVATE ${_lmp_defs} OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX
+    DLSM_PLUGIN_OMP)
   target_compile_options(dlsm_objects_asan PRIVATE ${DLSM_SANITIZE} -O1 -g)
   target_link_libraries(dlsm_objects_asan PRIVATE Eigen3::Eigen MPI::MPI_CXX OpenMP::OpenMP_CXX)
   target_compile_features(dlsm_objects_asan PRIVATE cxx_std_17)

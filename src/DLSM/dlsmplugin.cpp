@@ -23,6 +23,11 @@
 #include "fix_dlsm_bonds.h"
 #include "fix_dlsm_damp.h"
 #include "pair_dlsm.h"
+// the threaded variant only where the host LAMMPS has the OPENMP package (the sanitizer build,
+// for lmp_plain); the plugin itself leaves it out, so that it loads into any LAMMPS
+#ifdef DLSM_PLUGIN_OMP
+#include "pair_dlsm_omp.h"
+#endif
 
 #include <cstdio>
 #include <cstring>
@@ -52,6 +57,13 @@ static Pair *pair_dlsm_creator(LAMMPS *lmp)
 {
   return new PairDLSM(lmp);
 }
+
+#ifdef DLSM_PLUGIN_OMP
+static Pair *pair_dlsm_omp_creator(LAMMPS *lmp)
+{
+  return new PairDLSMOMP(lmp);
+}
+#endif
 
 template <class T> static Fix *fix_creator(LAMMPS *lmp, int argc, char **argv)
 {
@@ -94,6 +106,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.info = "distinct lattice spring model pair style";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_dlsm_creator;
   (*register_plugin)(&plugin, lmp);
+#ifdef DLSM_PLUGIN_OMP
+  plugin.name = "dlsm/omp";
+  plugin.info = "distinct lattice spring model pair style, OpenMP threads";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_dlsm_omp_creator;
+  (*register_plugin)(&plugin, lmp);
+#endif
 
   plugin.style = "fix";
   plugin.name = "dlsm/damp";
