@@ -973,17 +973,22 @@ const double *PairDLSM::strain_of_owned()
 
 void PairDLSM::compute(int eflag, int vflag)
 {
+  begin_compute(eflag, vflag);
+  BondTally tally;
+  force_range(0, atom->nlocal, atom->f[0], tally, nullptr, nullptr);
+  finish_force_pass(tally);
+}
+
+// what a force computation does before the force pass: the tallies' set-up, the partner
+// indices after reneighboring, and with shear springs the strain pass and the ghosts' strains
+void PairDLSM::begin_compute(int eflag, int vflag)
+{
   ev_init(eflag, vflag);
   update_cache();
-
   if (shear_active) {
     compute_strain();
     comm->forward_comm(this);
   }
-
-  BondTally tally;
-  force_range(0, atom->nlocal, atom->f[0], tally, nullptr, nullptr);
-  finish_force_pass(tally);
 }
 
 // the force pass over the owned atoms [from, to), adding to f (3 per atom); with log, the

@@ -153,6 +153,8 @@ class PairDLSM : public Pair {
   bigint strain_range(const StrainMode &, int from, int to, const int *ids,
                       std::vector<DeferredFit> *defer);
 
+  void begin_compute(int eflag, int vflag);
+
   // pass 2, the forces. Totals of a pass over some owned atoms (bond counts in halves)
   struct BondTally {
     bigint nintact2 = 0, nbroken2 = 0;

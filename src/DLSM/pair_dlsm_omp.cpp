@@ -49,13 +49,7 @@ PairDLSMOMP::PairDLSMOMP(LAMMPS *lmp) : PairDLSM(lmp), ThrOMP(lmp, THR_PAIR)
 
 void PairDLSMOMP::compute(int eflag, int vflag)
 {
-  ev_init(eflag, vflag);
-  update_cache();
-
-  if (shear_active) {
-    compute_strain();
-    comm->forward_comm(this);
-  }
+  begin_compute(eflag, vflag);
 
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
