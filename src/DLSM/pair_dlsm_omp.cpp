@@ -18,8 +18,8 @@
      deferred, their entries made on one thread, and their strains then
      computed on their threads again;
    - force pass: forces go to the thread's force array (fix omp reduces
-     them); of a bond that breaks, the changes at an owned partner in
-     another thread's range are logged and made after the loop.
+     them); of a bond that breaks, the changes at its owned partner (which
+     may be in another thread's range) are logged and made after the loop.
 ------------------------------------------------------------------------- */
 
 #include "pair_dlsm_omp.h"
@@ -37,6 +37,8 @@
 #include "omp_compat.h"
 
 using namespace LAMMPS_NS;
+
+static constexpr size_t KEEP_DEFERRED = 4096;    // deferred fits kept allocated, per thread
 
 /* ---------------------------------------------------------------------- */
 
@@ -138,6 +140,12 @@ void PairDLSMOMP::compute_strain()
     // a fit made in step 2 is kept, so none is deferred again; should one be, it is made here
     for (int t = 0; t < nthreads; t++)
       for (const auto &d : deferred[t]) nsing += strain_range(mode, 0, 1, &d.i, nullptr);
+    // reneighboring defers every atom (68 B each): such buffers are given back
+    for (int t = 0; t < nthreads; t++)
+      if (revisit[t].capacity() > KEEP_DEFERRED) {
+        std::vector<DeferredFit>().swap(deferred[t]);
+        std::vector<int>().swap(revisit[t]);
+      }
   }
   nsingular = nsing;
   strain_step = update->ntimestep;
