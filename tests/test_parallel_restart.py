@@ -263,3 +263,21 @@ def test_two_threads_equal_serial(growing_serial, np_):
     assert_same(growing_serial, r)
     # the virial, tallied per thread and summed by the OPENMP package
     assert abs(r["press"] - growing_serial["press"]) <= 1e-9 * abs(growing_serial["press"])
+
+
+def test_strain_compute_on_threads():
+    # with k_s = 0 (nu = 1/4) the force pass needs no strain, so compute dlsm/strain runs the
+    # strain pass itself: under dlsm/omp the threaded one (fits deferred and made on one thread).
+    # Two threads give the serial style's strains to the round-off of the positions (1e-9 of the
+    # largest strain), with the same bonds broken
+    script = GROWING_CRACK.replace("2.5 0.19 0.015", "2.5 0.25 0.015") + GROW + \
+        "compute eps all dlsm/strain\nrun 1000\n" + REPORT + \
+        "write_dump all custom strain.dump id c_eps[*] modify sort id format float %.17e\n"
+    serial = run_ok(script)
+    threads = run_ok(omp(script, 2))
+    assert "dlsm/omp" in threads.output
+    assert serial["broken"] > 200 and threads["broken"] == serial["broken"]
+    a, b = (np.loadtxt(r.workdir / "strain.dump", skiprows=9) for r in (serial, threads))
+    assert np.array_equal(a[:, 0], b[:, 0])
+    assert np.max(np.abs(a[:, 1:])) > 1e-3
+    assert np.max(np.abs(a[:, 1:] - b[:, 1:])) <= 1e-9 * np.max(np.abs(a[:, 1:]))
