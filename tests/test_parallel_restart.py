@@ -6,6 +6,8 @@ split by write_restart/read_restart, and the plugin loaded into a LAMMPS without
 must agree: the broken-bond count exactly, energies and positions to 1e-9 relative (the runs
 differ only in the order of floating-point sums).
 """
+import re
+
 import numpy as np
 import pytest
 
@@ -235,13 +237,14 @@ def test_sorting_and_balancing_keep_bonds_and_results(serial, extra):
 
 def omp(script, threads, suffix=True):
     """The script on the given number of OpenMP threads per rank: through LAMMPS's suffix
-    mechanism (every style with an /omp variant, fix nve/omp too), or with only the pair style
-    (and the compute that names it) renamed to dlsm/omp."""
+    mechanism (every style with an /omp variant, fix nve/omp too), or with only the package's
+    styles renamed (pair dlsm/omp, the compute that names it, fix dlsm/damp/omp)."""
     head = f"package omp {threads}\n"
     if suffix:
         return head + "suffix omp\n" + script
     return head + script.replace("pair_style dlsm 1.5", "pair_style dlsm/omp 1.5") \
-        .replace("compute b all pair dlsm", "compute b all pair dlsm/omp")
+        .replace("compute b all pair dlsm", "compute b all pair dlsm/omp") \
+        .replace(" dlsm/damp ", " dlsm/damp/omp ")
 
 
 def test_one_thread_is_the_serial_style(growing_serial):
@@ -281,3 +284,21 @@ def test_strain_compute_on_threads():
     assert np.array_equal(a[:, 0], b[:, 0])
     assert np.max(np.abs(a[:, 1:])) > 1e-3
     assert np.max(np.abs(a[:, 1:] - b[:, 1:])) <= 1e-9 * np.max(np.abs(a[:, 1:]))
+
+
+def test_damped_crack_on_threads():
+    # the damped (quasi-static) form of the growing crack: fix dlsm/damp/omp damps each thread's
+    # atoms. One thread: the serial run bit for bit, the damping work included; two threads:
+    # to 1e-9, as above
+    damped = GROWING_CRACK + GROW + "fix damp mobile dlsm/damp 0.3\ninfo fixes\n" + \
+        f"run {GROW_STEPS}\n" + REPORT + 'print "RESULT work $(f_damp:%.16e)"\n'
+    serial = run_ok(damped)
+    assert serial["broken"] > 100 and serial["work"] > 0.0    # energy removed
+    one = run_ok(omp(damped, 1, suffix=False))
+    two = run_ok(omp(damped, 2))
+    for r in (one, two):
+        assert re.search(r"damp, +style = dlsm/damp/omp,", r.output)    # info fixes
+    assert one.results == serial.results
+    assert np.array_equal(positions(one), positions(serial))
+    assert_same(serial, two)
+    assert abs(two["work"] - serial["work"]) <= 1e-9 * abs(serial["work"])

@@ -26,6 +26,7 @@
 // the threaded variant only where the host LAMMPS has the OPENMP package (the sanitizer build,
 // for lmp_plain); the plugin itself leaves it out, so that it loads into any LAMMPS
 #ifdef DLSM_PLUGIN_OMP
+#include "fix_dlsm_damp_omp.h"
 #include "pair_dlsm_omp.h"
 #endif
 
@@ -118,6 +119,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.info = "DLSM local non-viscous damping";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_creator<FixDLSMDamp>;
   (*register_plugin)(&plugin, lmp);
+#ifdef DLSM_PLUGIN_OMP
+  plugin.name = "dlsm/damp/omp";
+  plugin.info = "DLSM local non-viscous damping, OpenMP threads";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_creator<FixDLSMDampOMP>;
+  (*register_plugin)(&plugin, lmp);
+#endif
 
   plugin.name = "DLSM/BONDS";
   plugin.info = "DLSM persistent bond store (internal)";

@@ -65,13 +65,18 @@ void FixDLSMDamp::min_setup(int vflag)
 
 void FixDLSMDamp::post_force(int /*vflag*/)
 {
+  add_work(damp_range(0, atom->nlocal));
+}
+
+// damps the owned atoms [from, to) of the group; returns the power of the damping forces
+double FixDLSMDamp::damp_range(int from, int to)
+{
   double **f = atom->f;
   double **v = atom->v;
   const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
   double power = 0.0;
 
-  for (int i = 0; i < nlocal; i++) {
+  for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit)) continue;
     for (int k = 0; k < 3; k++) {
       const double fd = DLSM::damping_force(f[i][k], v[i][k], chi);
@@ -79,6 +84,11 @@ void FixDLSMDamp::post_force(int /*vflag*/)
       power += fd * v[i][k];
     }
   }
+  return power;
+}
+
+void FixDLSMDamp::add_work(double power)
+{
   // the damping forces do work -chi |f| |v| <= 0 on the particles
   if (!update->setupflag) work -= power * update->dt;
 }

@@ -34,6 +34,9 @@ class FixDLSMDamp : public Fix {
   double chi;          // damping constant, 0 <= chi < 1
   double work;         // energy removed by damping so far (this rank)
   int ilevel_respa;
+
+  double damp_range(int from, int to);
+  void add_work(double power);
 };
 
 }    // namespace LAMMPS_NS
