@@ -58,7 +58,8 @@ set(LAMMPS_STYLES ${CMAKE_BINARY_DIR}/lammps/styles)
 file(GLOB DLSM_SOURCES CONFIGURE_DEPENDS ${DLSM_SOURCE_DIR}/[^.]*.cpp)
 list(FILTER DLSM_SOURCES EXCLUDE REGEX "dlsmplugin\\.cpp$")
 # the OPENMP variants (*_omp.cpp) build on LAMMPS's OPENMP package: built into lmp only, so the
-# plugin loads into any LAMMPS of the same version, with or without OPENMP
+# plugin loads into any LAMMPS of the same version built with OpenMP, with or without the
+# OPENMP package
 set(DLSM_OMP_SOURCES ${DLSM_SOURCES})
 list(FILTER DLSM_OMP_SOURCES INCLUDE REGEX "_omp\\.cpp$")
 list(FILTER DLSM_SOURCES EXCLUDE REGEX "_omp\\.cpp$")

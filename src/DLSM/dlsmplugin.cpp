@@ -23,8 +23,9 @@
 #include "fix_dlsm_bonds.h"
 #include "fix_dlsm_damp.h"
 #include "pair_dlsm.h"
-// the threaded variant only where the host LAMMPS has the OPENMP package (the sanitizer build,
-// for lmp_plain); the plugin itself leaves it out, so that it loads into any LAMMPS
+// the threaded variants only where the host LAMMPS has the OPENMP package (the sanitizer build,
+// for lmp_plain); the plugin itself leaves them out, so that it also loads into a LAMMPS without
+// that package
 #ifdef DLSM_PLUGIN_OMP
 #include "fix_dlsm_damp_omp.h"
 #include "pair_dlsm_omp.h"
