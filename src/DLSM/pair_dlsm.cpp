@@ -1183,11 +1183,12 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
         f[3 * j + 2] -= F[2];
       }
       if (EVFLAG) {
-        if (thr) {
-          const double del[3] = {-dx[0], -dx[1], -dx[2]};
+        const double del[3] = {-dx[0], -dx[1], -dx[2]};
+        // a thread tallies through the threaded variant; one thread calls this class's directly
+        if (thr)
           tally_bond_thr(i, j, nlocal, energy, F, del, thr);
-        } else
-          ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, F[0], F[1], F[2], -dx[0], -dx[1], -dx[2]);
+        else
+          PairDLSM::tally_bond_thr(i, j, nlocal, energy, F, del, nullptr);
       }
     }
     // stop at the first non-finite force instead of propagating it (one test per atom)
