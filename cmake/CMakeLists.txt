@@ -77,30 +77,27 @@ file(WRITE ${DLSM_STYLES}/lmpinstalledpkgs.h.tmp "${_pkgs}")
 execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different ${DLSM_STYLES}/lmpinstalledpkgs.h.tmp
   ${DLSM_STYLES}/lmpinstalledpkgs.h)
 
-# the package as an object library, shared by lmp and the plugin
-add_library(dlsm_objects OBJECT ${DLSM_SOURCES})
-set_target_properties(dlsm_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(dlsm_objects PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC})
-target_compile_definitions(dlsm_objects PRIVATE ${_lmp_defs})
-target_link_libraries(dlsm_objects PRIVATE Eigen3::Eigen MPI::MPI_CXX OpenMP::OpenMP_CXX)
-target_compile_definitions(dlsm_objects PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
-# the bond loops are short fixed-size loops: -O3 unrolls and vectorises them (GCC 12);
-# -fno-math-errno lets sqrt be one instruction (the package never reads errno)
-if(CMAKE_BUILD_TYPE MATCHES "Rel" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(dlsm_objects PRIVATE -O3 -fno-math-errno)
-endif()
-target_compile_features(dlsm_objects PRIVATE cxx_std_17)
-add_dependencies(dlsm_objects lammps)
+# an object library of package sources, compiled as the released package is: LAMMPS's
+# definitions, its OpenMP flags, and -O3 (the bond loops are short fixed-size loops: -O3
+# unrolls and vectorises them, GCC 12; -fno-math-errno lets sqrt be one instruction, the
+# package never reads errno)
+function(dlsm_objects_of target)
+  add_library(${target} OBJECT ${ARGN})
+  target_include_directories(${target} PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC})
+  target_compile_definitions(${target} PRIVATE ${_lmp_defs} OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_link_libraries(${target} PRIVATE Eigen3::Eigen MPI::MPI_CXX OpenMP::OpenMP_CXX)
+  if(CMAKE_BUILD_TYPE MATCHES "Rel" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -O3 -fno-math-errno)
+  endif()
+  target_compile_features(${target} PRIVATE cxx_std_17)
+  add_dependencies(${target} lammps)
+endfunction()
 
-add_library(dlsm_omp_objects OBJECT ${DLSM_OMP_SOURCES})
-target_include_directories(dlsm_omp_objects PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC} ${LAMMPS_SRC}/OPENMP)
-target_compile_definitions(dlsm_omp_objects PRIVATE ${_lmp_defs} OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
-target_link_libraries(dlsm_omp_objects PRIVATE Eigen3::Eigen MPI::MPI_CXX OpenMP::OpenMP_CXX)
-if(CMAKE_BUILD_TYPE MATCHES "Rel" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(dlsm_omp_objects PRIVATE -O3 -fno-math-errno)
-endif()
-target_compile_features(dlsm_omp_objects PRIVATE cxx_std_17)
-add_dependencies(dlsm_omp_objects lammps)
+# the package, shared by lmp and the plugin; its OPENMP variants, for lmp
+dlsm_objects_of(dlsm_objects ${DLSM_SOURCES})
+set_target_properties(dlsm_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+dlsm_objects_of(dlsm_omp_objects ${DLSM_OMP_SOURCES})
+target_include_directories(dlsm_omp_objects PRIVATE ${LAMMPS_SRC}/OPENMP)
 
 # the LAMMPS files that include the style headers of the kinds DLSM adds (pair: force.cpp,
 # fix and compute: modify.cpp, command: input.cpp, the style lists: lammps.cpp)
