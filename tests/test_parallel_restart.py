@@ -235,6 +235,10 @@ def test_sorting_and_balancing_keep_bonds_and_results(serial, extra):
 
 # ---- threads: pair_style dlsm/omp (LAMMPS's OPENMP package)
 
+# the pair style LAMMPS made, as its neighbor-list summary names it (the input echo does not)
+OMP_PAIR = "pair dlsm/omp, occasional"
+
+
 def omp(script, threads, suffix=True):
     """The script on the given number of OpenMP threads per rank: through LAMMPS's suffix
     mechanism (every style with an /omp variant, fix nve/omp too), or with only the package's
@@ -251,7 +255,7 @@ def test_one_thread_is_the_serial_style(growing_serial):
     # one thread: the same sums in the same order (fits that need a new entry of the shared
     # table get it in a second visit, with the same bits), so the same run bit for bit
     r = run_ok(omp(GROWING_CRACK + GROW + f"run {GROW_STEPS}\n" + REPORT, 1, suffix=False))
-    assert "dlsm/omp" in r.output
+    assert OMP_PAIR in r.output
     assert r.results == growing_serial.results    # pe, ke, press (16 digits), intact, broken
     assert np.array_equal(positions(r), positions(growing_serial))
 
@@ -262,7 +266,7 @@ def test_two_threads_equal_serial(growing_serial, np_):
     # thread: the runs differ in the order of floating-point sums only, as MPI decompositions
     # do (the 1e-9 of assert_same), and every bond breaks as in the serial run
     r = run_ok(omp(GROWING_CRACK + GROW + f"run {GROW_STEPS}\n" + REPORT, 2), np=np_)
-    assert "dlsm/omp" in r.output
+    assert OMP_PAIR in r.output
     assert_same(growing_serial, r)
     # the virial, tallied per thread and summed by the OPENMP package
     assert abs(r["press"] - growing_serial["press"]) <= 1e-9 * abs(growing_serial["press"])
@@ -278,7 +282,7 @@ def test_strain_compute_on_threads():
         "write_dump all custom strain.dump id c_eps[*] modify sort id format float %.17e\n"
     serial = run_ok(script)
     threads = run_ok(omp(script, 2))
-    assert "dlsm/omp" in threads.output
+    assert OMP_PAIR in threads.output
     assert serial["broken"] > 200 and threads["broken"] == serial["broken"]
     a, b = (np.loadtxt(r.workdir / "strain.dump", skiprows=9) for r in (serial, threads))
     assert np.array_equal(a[:, 0], b[:, 0])
@@ -297,6 +301,7 @@ def test_damped_crack_on_threads():
     one = run_ok(omp(damped, 1, suffix=False))
     two = run_ok(omp(damped, 2))
     for r in (one, two):
+        assert OMP_PAIR in r.output
         assert re.search(r"damp, +style = dlsm/damp/omp,", r.output)    # info fixes
     assert one.results == serial.results
     assert np.array_equal(positions(one), positions(serial))
