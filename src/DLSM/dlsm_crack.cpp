@@ -57,6 +57,10 @@ void DLSMCrack::command(int narg, char **arg)
       if (narg < 2) utils::missing_cmd_args(FLERR, "dlsm_crack polygon", error);
       const int nv = utils::inumeric(FLERR, arg[1], false, lmp);
       if (nv < 3) error->all(FLERR, "dlsm_crack polygon needs at least 3 vertices, got {}", nv);
+      // (before 3 nv coordinates are counted or stored: nv may be any integer)
+      if (nv > (narg - 2) / 3)
+        error->all(FLERR, "dlsm_crack polygon: {} vertices need {} coordinates, got {}", nv,
+                   3 * (bigint) nv, narg - 2);
       nvalues = 3 * nv;
       first = 2;
     }
@@ -114,6 +118,14 @@ void DLSMCrack::command(int narg, char **arg)
                  "their mean plane)", worst + 1, dmax);
   }
   double a[3] = {v[0], v[1], 0.0}, b[3] = {v[2], v[3], 0.0};
+  // a crack of no extent would cut nothing
+  if (shape == "segment" && a[0] == b[0] && a[1] == b[1])
+    error->all(FLERR, "dlsm_crack segment: the two end points are the same point");
+  if (shape == "rect") {
+    const DLSM::Vec3 u(v[3], v[4], v[5]), w(v[6], v[7], v[8]);
+    if (!(u.cross(w).norm() > 0.0))
+      error->all(FLERR, "dlsm_crack rect: the edge vectors span no area (zero or parallel)");
+  }
 
   // local decisions, as (lower tag, higher tag) pairs
 

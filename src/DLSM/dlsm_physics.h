@@ -94,6 +94,12 @@ inline double normal_deformation(double r, double l0)
   return r - l0;
 }
 
+// squared length of a vector (the same operations wherever a bond length is needed)
+inline double length2(const double *v)
+{
+  return v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+}
+
 /* Strains are stored as the six Voigt-ordered tensor components
    (xx yy zz xy xz yz); the off-diagonal ones are tensor, not engineering,
    components.                                                            */
@@ -302,6 +308,12 @@ inline bool solve_strain(const StrainFit &fit, int dim, double *eps)
 
 enum Failure { FAIL_NORMAL = 0, FAIL_NORMAL_SHEAR = 1 };
 
+// the normal criterion alone, from the bond's length r and reference length l0
+inline bool normal_fails(double r, double l0, double Un)
+{
+  return normal_deformation(r, l0) > Un;
+}
+
 inline bool bond_fails(double un, double us_mag, double Un, double Us, Failure mode)
 {
   if (un > Un) return true;
@@ -327,10 +339,20 @@ inline double spring_energy(double k, double d2)
 /* local non-viscous damping (paper Eq. 12): the force added to a force
    component f with velocity component v, -chi |f| sgn(v), sgn(0) = 0     */
 
+inline int velocity_sign(double v)
+{
+  return (v > 0.0) - (v < 0.0);
+}
+
+// the same with the sign s = sgn(v) given (-1, 0 or 1)
+inline double damping_force_of_sign(double f, int s, double chi)
+{
+  return -chi * std::fabs(f) * s;
+}
+
 inline double damping_force(double f, double v, double chi)
 {
-  const double sgn = (v > 0.0) - (v < 0.0);
-  return -chi * std::fabs(f) * sgn;
+  return damping_force_of_sign(f, velocity_sign(v), chi);
 }
 
 /* heterogeneity (paper Eqs. 17-18): the ultimate deformation of a bond is

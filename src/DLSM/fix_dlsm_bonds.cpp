@@ -12,9 +12,14 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "dlsm_checksum.h"
+#include "force.h"
 #include "memory.h"
+#include "pair_dlsm.h"
 
+#include <algorithm>
 #include <array>
+#include <climits>
 #include <cmath>
 #include <map>
 
@@ -324,16 +329,36 @@ int FixDLSMBonds::unpack_exchange(int nlocal, double *buf)
   return m;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   restart data, checked when read: a format tag, then each record (the
+   global one, one per atom) ends with its checksum (DLSM::fnv1a over its
+   values), and every value is checked against what the store can hold, so
+   a corrupted file stops with an error instead of a crash or a quiet change
+------------------------------------------------------------------------- */
+
+// global record: format tag, created, maxpartner, heterogeneous, compact, table entries, the
+// table (MAXDIR entries of 4 values, unused ones zero: a fixed size, so that no count read
+// from the file decides how far it is read), checksum
+static constexpr double RESTART_FORMAT = 20261216.0;    // the format's date
+static constexpr int GLOBAL_HEAD = 6;
+static constexpr int GLOBAL_SIZE = GLOBAL_HEAD + 4 * FixDLSMBonds::MAXDIR + 1;
+
+static std::uint64_t checksum_of(const double *v, int n)
+{
+  return DLSM::fnv1a(v, n * sizeof(double));
+}
 
 void FixDLSMBonds::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    // created, maxpartner, heterogeneous, compact, table entries, then the table
-    std::vector<double> list = {(double) created, (double) maxpartner, (double) heterogeneous,
-                                (double) compact, (double) (dirtab.size() / 4)};
-    list.insert(list.end(), dirtab.begin(), dirtab.end());
-    int size = list.size() * sizeof(double);
+    std::vector<double> list(GLOBAL_SIZE, 0.0);
+    const double head[GLOBAL_HEAD] = {RESTART_FORMAT,  (double) created, (double) maxpartner,
+                                      (double) heterogeneous, (double) compact,
+                                      (double) (dirtab.size() / 4)};
+    std::copy(head, head + GLOBAL_HEAD, list.begin());
+    std::copy(dirtab.begin(), dirtab.end(), list.begin() + GLOBAL_HEAD);
+    list[GLOBAL_SIZE - 1] = DLSM::checksum_as_double(checksum_of(list.data(), GLOBAL_SIZE - 1));
+    int size = GLOBAL_SIZE * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(list.data(), sizeof(double), list.size(), fp);
   }
@@ -341,23 +366,43 @@ void FixDLSMBonds::write_restart(FILE *fp)
 
 /* ---------------------------------------------------------------------- */
 
+// a value of a restart record that must be an integer in [lo, hi]
+static bool integer_in(double v, double lo, double hi)
+{
+  return v >= lo && v <= hi && v == std::floor(v);
+}
+
 void FixDLSMBonds::restart(char *buf)
 {
   auto list = (double *) buf;
+  if (list[0] != RESTART_FORMAT)
+    error->all(FLERR, "Fix {}: the restart file {} holds no bond store of format {:.0f} (corrupted, "
+               "or written by another version of the DLSM package)", style,
+               restart_file_name(), RESTART_FORMAT);
+  if (DLSM::checksum_of_double(list[GLOBAL_SIZE - 1]) != checksum_of(list, GLOBAL_SIZE - 1))
+    error->all(FLERR, "Fix {}: the global bond data in restart file {} fail their checksum (the "
+               "file is corrupted)", style, restart_file_name());
+  const int ntab = static_cast<int>(list[5]);
+  if (!(integer_in(list[1], 0, 1) && integer_in(list[2], 1, INT_MAX / (VALUES_PER_BOND + 1)) &&
+        integer_in(list[3], 0, 1) && integer_in(list[4], 0, 1) && integer_in(list[5], 0, MAXDIR)))
+    error->all(FLERR, "Fix {}: invalid global bond data in restart file {}", style,
+               restart_file_name());
   created = 0;
-  const int compact_flag = static_cast<int>(list[3]);
-  if (compact_flag) dirtab.assign(list + 5, list + 5 + 4 * static_cast<int>(list[4]));
-  set_maxpartner(static_cast<int>(list[1]), static_cast<int>(list[2]), compact_flag);
-  created = static_cast<int>(list[0]);
+  const int compact_flag = static_cast<int>(list[4]);
+  if (compact_flag) dirtab.assign(list + GLOBAL_HEAD, list + GLOBAL_HEAD + 4 * ntab);
+  set_maxpartner(static_cast<int>(list[2]), static_cast<int>(list[3]), compact_flag);
+  created = static_cast<int>(list[1]);
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixDLSMBonds::pack_restart(int i, double *buf)
 {
-  // buf[0] = the size of this block, so other fixes can skip it; then the exchange layout
-  const int m = 1 + pack_exchange(i, buf + 1);
+  // buf[0] = the size of this block, so other fixes can skip it; then the exchange layout,
+  // then the checksum of all before it
+  const int m = 1 + pack_exchange(i, buf + 1) + 1;
   buf[0] = m;
+  buf[m - 1] = DLSM::checksum_as_double(checksum_of(buf, m - 1));
   return m;
 }
 
@@ -366,23 +411,80 @@ int FixDLSMBonds::pack_restart(int i, double *buf)
 void FixDLSMBonds::unpack_restart(int nlocal, int nth)
 {
   double **extra = atom->extra;
+  const int ncol = atom->nextra_store;
+  const tagint itag = atom->tag[nlocal];
+  auto corrupted = [&](const char *what) {
+    error->one(FLERR, "Fix {}: bond data of atom {} in restart file {} {} (the file is corrupted)",
+               style, itag, restart_file_name(), what);
+  };
   int m = 0;
-  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
+  for (int i = 0; i < nth; i++) {
+    if (!integer_in(extra[nlocal][m], 1, ncol - m)) corrupted("cannot be found");
+    m += static_cast<int>(extra[nlocal][m]);
+  }
+  if (m >= ncol) corrupted("cannot be found");
   double *buf = &extra[nlocal][m];
-  unpack_exchange(nlocal, buf);
+  // the block's size and partner count first, so nothing is read beyond the block
+  if (!(integer_in(buf[0], 1 + PER_ATOM + 1, MIN(ncol - m, maxsize_restart())) &&
+        buf[0] == size_of_block(static_cast<int>(buf[1]))))
+    corrupted("have an invalid size");
+  const int size = static_cast<int>(buf[0]);
+  if (DLSM::checksum_of_double(buf[size - 1]) != checksum_of(buf, size - 1))
+    corrupted("fail their checksum");
+  if (!block_valid(buf + 1)) corrupted("hold an impossible value");
+  unpack_exchange(nlocal, buf + 1);
+}
+
+// the restart block of an atom with n partners, if 0 <= n <= maxpartner, else -1
+int FixDLSMBonds::size_of_block(int n) const
+{
+  return (n >= 0 && n <= maxpartner) ? 1 + PER_ATOM + VALUES_PER_BOND * n + 1 : -1;
+}
+
+// an atom's data in the exchange layout (pack_exchange) as read: values the store can hold
+// and the model can make
+bool FixDLSMBonds::block_valid(const double *b) const
+{
+  const int n = static_cast<int>(b[0]);
+  const tagint self = (tagint) ubuf(b[1]).i;
+  if (!(std::isfinite(b[2]) && b[2] >= 0.0)) return false;    // released energy
+  for (int k = 0; k < n; k++) {
+    const double *v = b + PER_ATOM + VALUES_PER_BOND * k;
+    const tagint ptag = (tagint) ubuf(v[0]).i;
+    if (ptag < 1 || ptag > atom->map_tag_max || ptag == self) return false;
+    if (compact) {
+      if (!integer_in(v[1], 0, dirtab.size() / 4 - 1.0) || v[2] != 0.0 || v[3] != 0.0) return false;
+    } else if (!(std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]) &&
+                 v[1] * v[1] + v[2] * v[2] + v[3] * v[3] > 0.0))
+      return false;
+    if (!(v[4] == INTACT || v[4] == BROKEN || v[4] == JUST_BROKEN)) return false;
+    if (!(std::isfinite(v[5]) && v[5] > 0.0 && (heterogeneous || v[5] == 1.0))) return false;
+  }
+  return true;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixDLSMBonds::size_restart(int i)
 {
-  return 1 + PER_ATOM + VALUES_PER_BOND * npartner[i];
+  return size_of_block(npartner[i]);
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixDLSMBonds::maxsize_restart()
 {
-  return 1 + PER_ATOM + VALUES_PER_BOND * maxpartner;
+  return size_of_block(maxpartner);
+}
+
+/* ----------------------------------------------------------------------
+   the restart file the data came from, for messages: pair_style dlsm
+   records it when it reads its own part of the file
+------------------------------------------------------------------------- */
+
+std::string FixDLSMBonds::restart_file_name() const
+{
+  auto pair = dynamic_cast<PairDLSM *>(force->pair_match("^dlsm", 0));
+  if (pair && !pair->restart_file().empty()) return pair->restart_file();
+  return "(read_restart)";
 }

@@ -21,6 +21,7 @@ FixStyle(DLSM/BONDS,FixDLSMBonds);
 #include <array>
 #include <cmath>
 #include <map>
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -121,6 +122,8 @@ class FixDLSMBonds : public Fix {
 
   // index of tag in the partner list of local atom i, -1 if absent
   int find_partner(int i, tagint tag) const;
+  // the restart file the store was read from (for messages)
+  std::string restart_file_name() const;
 
  private:
   int nmax;
@@ -130,6 +133,8 @@ class FixDLSMBonds : public Fix {
   int diroverflow;                                     // more candidates than a table can hold
   DirKey direction_key(double *v, int &flipped) const;
   void set_strides();
+  int size_of_block(int npartner) const;
+  bool block_valid(const double *) const;
   template <typename T> void grow_rows(Rows<T> &, int, const char *);
   template <typename T> void destroy_rows(Rows<T> &);
 };

@@ -36,7 +36,7 @@ void FixDLSMDampOMP::post_force(int /*vflag*/)
   {
     int ifrom, ito, tid;
     loop_setup_thr(ifrom, ito, tid, nlocal, nthreads);
-    power += damp_range(ifrom, ito);
+    power += damp_range(ifrom, ito, RECORD);
   }
-  add_work(power);
+  end_post_force(power);
 }

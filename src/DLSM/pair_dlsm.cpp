@@ -21,27 +21,32 @@
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
+#include "dlsm_checksum.h"
 #include "dlsm_fit_table.h"
 #include "dlsm_physics.h"
 #include "error.h"
 #include "fix_dlsm_bonds.h"
 #include "force.h"
+#include "input.h"
 #include "lattice.h"
 #include "memory.h"
 #include "modify.h"
 #include "my_page.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "potential_file_reader.h"
 #include "update.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
+#include <map>
 #include <cstring>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -50,6 +55,8 @@ static constexpr int NSTRAIN = 6;    // strain components per atom
 static const char *const FIX_ID = FixDLSMBonds::ID;
 static constexpr double BIG = 1.0e300;
 static constexpr double OWNED_HEADROOM = 0.02;    // spare rows of the owned-atom arrays
+// below this fraction of the square of its limit a bond's squared length cannot fail
+static constexpr double NEAR_LIMIT = 1.0 - 1.0e-12;
 
 /* ---------------------------------------------------------------------- */
 
@@ -59,7 +66,7 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
     Unstrain(nullptr), kn(nullptr), ks(nullptr), density(nullptr), alpha(0.0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
     nmax_own(0), strain(nullptr), jlocal(nullptr), nend(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
-    first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0)
+    first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0), dtcrit_signature(0), measuring_dt(false), normal_break_active(0), un_all(-1.0), nentries(0), nnotintact(0)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -234,6 +241,64 @@ static void type_range(const char *file, int line, const char *str, int ntypes, 
   }
 }
 
+/* ----------------------------------------------------------------------
+   a potential file of materials (rank 0): one per line, name E nu density
+   Un d0, every value checked; errors name the file, the line and the field
+------------------------------------------------------------------------- */
+
+static std::map<std::string, std::array<double, 5>> read_material_file(const std::string &file,
+                                                                       LAMMPS *lmp)
+{
+  static constexpr const char *FIELDS[6] = {"name", "E", "nu", "density", "Un", "d0"};
+  Error *error = lmp->error;
+  FILE *fp = utils::open_potential(file, lmp, nullptr);
+  if (!fp)
+    error->one(FLERR, "Pair coeff dlsm: cannot open potential file {}: {}", file,
+               utils::getsyserror());
+  std::map<std::string, std::array<double, 5>> materials;
+  std::map<std::string, int> line_of;
+  static constexpr int MAXLINE = 4096;
+  char buf[MAXLINE];
+  int lineno = 0;
+  while (utils::fgets_trunc(buf, MAXLINE, fp)) {
+    lineno++;
+    const auto words = utils::split_words(utils::trim_comment(buf));
+    if (words.empty()) continue;
+    if (words.size() != 6)
+      error->one(FLERR,
+                 "Pair coeff dlsm: potential file {} line {}: expected 6 words (name E nu density "
+                 "Un d0), got {}",
+                 file, lineno, words.size());
+    std::array<double, 5> v;
+    for (int k = 0; k < 5; k++) {
+      if (!utils::is_double(words[k + 1]))
+        error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: {} is not a number: {}", file,
+                   lineno, FIELDS[k + 1], words[k + 1]);
+      v[k] = std::strtod(words[k + 1].c_str(), nullptr);    // (overflow: inf, refused below)
+      if (!std::isfinite(v[k]))
+        error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: {} is not finite: {}", file,
+                   lineno, FIELDS[k + 1], words[k + 1]);
+    }
+    auto bad = [&](int k, const char *allowed) {
+      error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: {} must be {}, got {}", file,
+                 lineno, FIELDS[k + 1], allowed, words[k + 1]);
+    };
+    if (!(v[0] > 0.0)) bad(0, "> 0");
+    if (!(v[1] > -1.0 && v[1] < 0.5)) bad(1, "in (-1, 0.5)");
+    if (!(v[2] > 0.0)) bad(2, "> 0");
+    if (!(v[3] >= 0.0)) bad(3, ">= 0 (0: never breaks)");
+    if (!(v[4] >= 0.0)) bad(4, ">= 0 (0: Un is absolute)");
+    const auto seen = line_of.find(words[0]);
+    if (seen != line_of.end())
+      error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: material {} is already defined "
+                 "on line {}", file, lineno, words[0], seen->second);
+    line_of[words[0]] = lineno;
+    materials[words[0]] = v;
+  }
+  fclose(fp);
+  return materials;
+}
+
 void PairDLSM::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
@@ -287,22 +352,14 @@ void PairDLSM::coeff(int narg, char **arg)
     std::vector<double> mat((ntypes + 1) * NVAL, 0.0);
     std::string missing;
     if (comm->me == 0) {
-      PotentialFileReader reader(lmp, arg[2], "dlsm");
-      char *line;
-      std::vector<int> found(ntypes + 1, 0);
-      while ((line = reader.next_line(NVAL + 1))) {
-        ValueTokenizer values(line);
-        const std::string name = values.next_string();
-        double v[NVAL];
-        for (double &vk : v) vk = values.next_double();
-        for (int i = 1; i <= ntypes; i++)
-          if (name == arg[2 + i]) {
-            for (int k = 0; k < NVAL; k++) mat[i * NVAL + k] = v[k];
-            found[i] = 1;
-          }
+      const auto materials = read_material_file(arg[2], lmp);
+      for (int i = 1; i <= ntypes; i++) {
+        const auto it = materials.find(arg[2 + i]);
+        if (it == materials.end())
+          missing += std::string(" ") + arg[2 + i];
+        else
+          for (int k = 0; k < NVAL; k++) mat[i * NVAL + k] = it->second[k];
       }
-      for (int i = 1; i <= ntypes; i++)
-        if (!found[i]) missing += std::string(" ") + arg[2 + i];
     }
     int nmissing = missing.size();
     MPI_Bcast(&nmissing, 1, MPI_INT, 0, world);
@@ -409,9 +466,12 @@ void PairDLSM::setup()
   cache_ncalls = -1;
   update_cache();
 
-  // the stable time step of the actual lattice, measured once per pair definition
-  if (dtcrit_measured <= 0.0) {
+  // the stable time step of the actual lattice, measured again only when what it depends on
+  // changed since (a new pair_coeff, pair_style, mass, atom types or masses set between runs)
+  const std::uint64_t signature = timestep_signature();
+  if (dtcrit_measured <= 0.0 || signature != dtcrit_signature) {
     dtcrit_measured = measure_critical_timestep();
+    dtcrit_signature = signature;
     if (comm->me == 0)
       utils::logmesg(lmp, "pair dlsm: critical time step {:.6g} (highest lattice frequency, power "
                      "iteration; the Gershgorin bounds above are {:.3g} of it)\n",
@@ -422,6 +482,34 @@ void PairDLSM::setup()
                "Pair style dlsm: timestep {} is above the critical time step {:.6g} of the springs; "
                "reduce it (timestep command)",
                update->dt, dtcrit_measured);
+}
+
+/* ----------------------------------------------------------------------
+   checksum of what the critical time step depends on: the spring constants,
+   the per-type masses and each atom's type and per-atom mass (any order, any
+   rank count). Bonds only break after they were made, which lowers the
+   lattice's frequencies: a measurement stays a safe limit then; new bonds
+   (build_bonds) measure again.
+------------------------------------------------------------------------- */
+
+std::uint64_t PairDLSM::timestep_signature() const
+{
+  const int ntypes = atom->ntypes;
+  std::uint64_t h = DLSM::fnv1a(&shear_active, sizeof shear_active);
+  for (int i = 1; i <= ntypes; i++) {
+    h = DLSM::fnv1a(kn[i] + 1, ntypes * sizeof(double), h);
+    h = DLSM::fnv1a(ks[i] + 1, ntypes * sizeof(double), h);
+  }
+  if (atom->mass) h = DLSM::fnv1a(atom->mass + 1, ntypes * sizeof(double), h);
+  std::uint64_t atoms = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    std::uint64_t a = DLSM::fnv1a(&atom->tag[i], sizeof(tagint));
+    a = DLSM::fnv1a(&atom->type[i], sizeof(int), a);
+    if (atom->rmass_flag) a = DLSM::fnv1a(&atom->rmass[i], sizeof(double), a);
+    atoms += DLSM::set_term(a);
+  }
+  MPI_Allreduce(&atoms, &all, 1, MPI_UINT64_T, MPI_SUM, world);
+  return DLSM::fnv1a(&all, sizeof all, h);
 }
 
 /* ----------------------------------------------------------------------
@@ -447,6 +535,7 @@ double PairDLSM::measure_critical_timestep()
   // x - x0, and M^-1 K u in f, as the iteration is indifferent to the scale of u; the
   // forces f0 at x0 are kept only where they are not negligible (below)
   std::vector<double> x0(3 * nlocal), f0;
+  measuring_dt = true;
   auto mass = [&](int i) {
     return (atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]]) / force->ftm2v;
   };
@@ -520,6 +609,7 @@ double PairDLSM::measure_critical_timestep()
   comm->forward_comm();
   for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
   strain_step = -1;
+  measuring_dt = false;
   return (lambda > 0.0) ? 2.0 / std::sqrt(lambda) : BIG;
 }
 
@@ -593,6 +683,7 @@ void PairDLSM::build_bonds()
     fix->selftag[i] = tag[i];
   }
   fix->created = 1;
+  dtcrit_measured = 0.0;    // new bonds: the critical time step is measured again
   // the list is not used again: give its pages back (MyPage::init frees them and keeps one)
   // and its per-atom arrays (NeighList::grow makes them anew if it is ever built again)
   for (int t = 0; t < comm->nthreads; t++) list->ipage[t].init(list->oneatom, list->pgsize);
@@ -706,6 +797,8 @@ void PairDLSM::derive_constants()
   double dtcrit = BIG;
   shear_active = 0;
   break_active = 0;
+  normal_break_active = 0;
+  un_all = -2.0;    // (none seen yet)
   std::string summary;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
@@ -717,6 +810,8 @@ void PairDLSM::derive_constants()
       if (Unstrain[i][j] > 0.0) Un[i][j] = Un[j][i] = Unstrain[i][j] * dsize;
       if (std::isfinite(Un[i][j]) || (failure == DLSM::FAIL_NORMAL_SHEAR && std::isfinite(Us[i][j])))
         break_active = 1;
+      if (std::isfinite(Un[i][j])) normal_break_active = 1;
+      un_all = (un_all == -2.0 || un_all == Un[i][j]) ? Un[i][j] : -1.0;
       const double m = atom->rmass_flag ? mmin : MIN(mass[i], mass[j]);
       // a = f / m * ftm2v: the time step of a mass m / ftm2v in the run's units
       const double dt_ij = DLSM::critical_timestep(m / force->ftm2v, kn[i][j], ks[i][j], nbfull);
@@ -782,7 +877,10 @@ void PairDLSM::update_cache()
 {
   grow_work();
   if (cache_ncalls == neighbor->ncalls && cache_epoch == fix->epoch) return;
-  cache_atoms();
+  const bigint nmissing = cache_atoms();
+  bigint nmissing_all = 0;
+  MPI_Allreduce(&nmissing, &nmissing_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nmissing_all) missing_partner_error();
   cache_ncalls = neighbor->ncalls;
   cache_epoch = fix->epoch;
   strain_step = -1;
@@ -791,20 +889,60 @@ void PairDLSM::update_cache()
   for (int i = 0; i < nlocal; i++) fitid[i] = FIT_STALE;
   fits->clear();
 
-  // the released energy of the atoms this rank owns now
+  // the released energy and the bond entries of the atoms this rank owns now: every bond has
+  // an entry at each end, so half the entries count the bonds on any number of ranks and
+  // whichever periodic images the ends see of each other
   ereleased = 0.0;
-  for (int i = 0; i < nlocal; i++) ereleased += fix->erel[i];
+  nentries = nnotintact = 0;
+  for (int i = 0; i < nlocal; i++) {
+    ereleased += fix->erel[i];
+    nentries += fix->npartner[i];
+    for (int m = 0; m < fix->npartner[i]; m++)
+      if (fix->state[i][m] != FixDLSMBonds::INTACT) nnotintact++;
+  }
 }
 
-void PairDLSM::cache_atoms()
+bigint PairDLSM::cache_atoms()
 {
-  cache_range(0, atom->nlocal);
+  return cache_range(0, atom->nlocal);
 }
 
-void PairDLSM::cache_range(int from, int to)
+// an intact bond whose partner is on no rank within reach: the first such bond (of the lowest
+// atom ID) on all ranks, and why (collective)
+void PairDLSM::missing_partner_error()
+{
+  tagint mine[2] = {MAXTAGINT, MAXTAGINT}, first[2];
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < fix->npartner[i]; m++)
+      if (jlocal_of(i)[m] == ABSENT && fix->state[i][m] == FixDLSMBonds::INTACT &&
+          atom->tag[i] < mine[0]) {
+        mine[0] = atom->tag[i];
+        mine[1] = fix->partner[i][m];
+      }
+  MPI_Allreduce(&mine[0], &first[0], 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (mine[0] != first[0]) mine[1] = MAXTAGINT;
+  MPI_Allreduce(&mine[1], &first[1], 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  bigint nlocal = atom->nlocal, nall = 0;
+  MPI_Allreduce(&nlocal, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nall < atom->natoms)
+    error->all(FLERR,
+               "Pair style dlsm: intact bond partner {} of atom {} is lost: {} of {} atoms are "
+               "gone (through a non-periodic 'f' boundary?); use boundary s or m, or a larger box",
+               first[1], first[0], atom->natoms - nall, atom->natoms);
+  error->all(FLERR,
+             "Pair style dlsm: intact bond partner {} of atom {} is not on this rank (fix {}); "
+             "increase the ghost cutoff with comm_modify cutoff",
+             first[1], first[0], FIX_ID);
+}
+
+// returns the number of intact bonds whose partner is not within reach (marked ABSENT)
+bigint PairDLSM::cache_range(int from, int to)
 {
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
+  const double *x = atom->x[0];
+  const double cutsq_neigh = neighbor->cutneighmax * neighbor->cutneighmax;
+  bigint nmissing = 0;
   for (int i = from; i < to; i++) {
     if (fix->npartner[i] > 0 && fix->selftag[i] != tag[i])
       error->one(FLERR,
@@ -816,11 +954,19 @@ void PairDLSM::cache_range(int from, int to)
       int j = atom->map(fix->partner[i][m]);
       if (j >= 0) j = domain->closest_image(i, j);
       if (j < 0) j = ABSENT;
-      if (j == ABSENT && fix->state[i][m] == FixDLSMBonds::INTACT)
-        error->one(FLERR,
-                   "Pair style dlsm: intact bond partner {} of atom {} is not on this rank (fix {}); "
-                   "increase the ghost cutoff with comm_modify cutoff",
-                   fix->partner[i][m], tag[i], FIX_ID);
+      const bool intact = fix->state[i][m] == FixDLSMBonds::INTACT;
+      if (j == ABSENT && intact) nmissing++;
+      // two owned ends must see each other (one computes the bond for both): they may not
+      // where the nearest image is beyond the ghost cutoff and so only one end has it
+      if (intact && j >= 0 && j < nlocal) {
+        const double dx = x[3 * j] - x[3 * i], dy = x[3 * j + 1] - x[3 * i + 1],
+                     dz = x[3 * j + 2] - x[3 * i + 2];
+        if (dx * dx + dy * dy + dz * dz >= cutsq_neigh && domain->closest_image(j, i) != i)
+          error->one(FLERR,
+                     "Pair style dlsm: intact bond of atoms {} and {} is longer than the ghost "
+                     "cutoff across a periodic boundary (its ends see different images)",
+                     tag[i], tag[j]);
+      }
       // a bond of two owned atoms is computed once, from the lower tag: the other end's
       // entry is marked, so the force pass skips it without looking at tags
       if (j >= 0 && j < nlocal && tag[j] < tag[i]) j |= SKIP_BIT;
@@ -828,6 +974,7 @@ void PairDLSM::cache_range(int from, int to)
       if (j >= 0 || j == ABSENT) nend[i] = MIN(m + 1, NEND_ALL);
     }
   }
+  return nmissing;
 }
 
 /* ----------------------------------------------------------------------
@@ -858,12 +1005,20 @@ PairDLSM::StrainMode PairDLSM::strain_mode()
 bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const int *ids,
                               std::vector<DeferredFit> *defer)
 {
-  if (fix->compact) return strain_range<1>(mode, from, to, ids, defer);
-  return strain_range<0>(mode, from, to, ids, defer);
+  const bool check = normal_break_active && !measuring_dt;
+  if (fix->compact)
+    return check ? strain_range<1, 1>(mode, from, to, ids, defer)
+                 : strain_range<1, 0>(mode, from, to, ids, defer);
+  return check ? strain_range<0, 1>(mode, from, to, ids, defer)
+               : strain_range<0, 0>(mode, from, to, ids, defer);
 }
 
-// COMPACT: reference vectors are entries of the shared direction table, else full per bond
-template <int COMPACT>
+// COMPACT: reference vectors are entries of the shared direction table, else full per bond.
+// BREAK_FIRST: a bond whose normal deformation is beyond its ultimate value counts in no fit:
+// the force pass of the same computation breaks it by the same test (DLSM::normal_fails), so
+// the surviving springs' shear forces do not carry its deformation (the paper's order: failed
+// springs are removed, then the forces of the others are applied)
+template <int COMPACT, int BREAK_FIRST>
 bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const int *ids,
                               std::vector<DeferredFit> *defer)
 {
@@ -875,6 +1030,7 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
   const auto &ref = fix->ref;
   const auto &dir = fix->dir;
   const double *tab = fix->dirtab.data();
+  const int *type = atom->type;
   const bool keep_just_broken = mode.keep_just_broken;
   const bool trust_kept = mode.trust_kept;
   bigint nsing = 0;
@@ -895,40 +1051,63 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
     signed char *st = state[i];
     // D = sum dx (x) dX, row-major
     double D[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    auto add_bond = [&](int m) {
-      const double *xj = &x[3 * (jl[m] & ~SKIP_BIT)];
+    // adds bond m to D and returns its reference vector; none (BREAK_FIRST) if it fails
+    auto add_bond = [&](int m) -> const double * {
+      const int j = jl[m] & ~SKIP_BIT;
+      const double *xj = &x[3 * j];
       const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
       const double dx[3] = {xj[0] - xi0, xj[1] - xi1, xj[2] - xi2};
+      if (BREAK_FIRST) {
+        const double l0 = COMPACT ? dX[3] : std::sqrt(DLSM::length2(dX));
+        const double u = fix->strength_of(i, m) * (un_all >= 0.0 ? un_all : Un[type[i]][type[j]]);
+        // (the square root only near the limit: within a relative 1e-12 of it)
+        const double r2 = DLSM::length2(dx), lim = l0 + u;
+        if (r2 > NEAR_LIMIT * lim * lim && DLSM::normal_fails(std::sqrt(r2), l0, u)) return nullptr;
+      }
       for (int r = 0; r < 3; r++)
         for (int c = 0; c < 3; c++) D[3 * r + c] += dx[r] * dX[c];
       return dX;
     };
 
-    if (trust_kept && fitid[i] >= 0 && fits->nbond(fitid[i]) == np) {
-      for (int m = 0; m < np; m++) add_bond(m);    // all bonds intact, A^-1 kept
-    } else {
+    // all bonds intact, A^-1 kept (with BREAK_FIRST: unless one fails now)
+    bool kept = trust_kept && fitid[i] >= 0 && fits->nbond(fitid[i]) == np;
+    if (kept)
+      for (int m = 0; m < np; m++)
+        if (!add_bond(m)) {
+          kept = false;
+          fitid[i] = FIT_STALE;
+          for (double &v : D) v = 0.0;
+          break;
+        }
+    if (!kept) {
       // A = sum dX (x) dX changes only when a bond breaks: accumulated only when stale
       bool stale = fitid[i] == FIT_STALE;
       double A[NSTRAIN] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
       int nbond = 0;
+      // the kept A holds a bond that no longer counts: start the atom again, with a new A
+      auto restart_stale = [&](int &m) {
+        stale = true;
+        for (double &v : A) v = 0.0;
+        for (double &v : D) v = 0.0;
+        nbond = 0;
+        m = -1;
+      };
       for (int m = 0; m < np; m++) {
         const int s = st[m];
         if (s != FixDLSMBonds::INTACT) {
           if (s == FixDLSMBonds::BROKEN) continue;
           if (!keep_just_broken) {    // JUST_BROKEN, a step ago: now BROKEN
             st[m] = FixDLSMBonds::BROKEN;
-            if (!stale) {    // the kept A still holds this bond: start the atom again
-              stale = true;
-              for (double &v : A) v = 0.0;
-              for (double &v : D) v = 0.0;
-              nbond = 0;
-              m = -1;
-            }
+            if (!stale) restart_stale(m);
             continue;
           }
           if (jl[m] == ABSENT) continue;    // a just-broken partner already out of reach
         }
         const double *dX = add_bond(m);
+        if (!dX) {    // (BREAK_FIRST) fails in this computation
+          if (!stale) restart_stale(m);
+          continue;
+        }
         if (stale) {
           DLSM::add_reference(A, dX);
           nbond++;
@@ -1007,7 +1186,10 @@ template <int COMPACT>
 void PairDLSM::eval_flags(int from, int to, double *f, BondTally &tally,
                           std::vector<PartnerBreak> *log, ThrData *thr)
 {
-  const int brk = break_active && !update->setupflag;
+  // bonds break in set-up force computations too (a bond stretched beyond its ultimate value
+  // between runs acts as broken from the first force on), but never under the small
+  // displacements of the time-step measurement
+  const int brk = break_active && !measuring_dt;
   auto run = [&](auto evf, auto shr, auto brkf) {
     eval<decltype(evf)::value, decltype(shr)::value, decltype(brkf)::value, COMPACT>(
         from, to, f, tally, log, thr);
@@ -1032,7 +1214,9 @@ void PairDLSM::eval_flags(int from, int to, double *f, BondTally &tally,
 // the other end of a bond that broke: its entry, its fit and its share of the released energy
 void PairDLSM::apply_partner_break(const PartnerBreak &b)
 {
-  fix->state[b.j][fix->find_partner(b.j, b.itag)] = b.state;
+  signed char &st = fix->state[b.j][fix->find_partner(b.j, b.itag)];
+  if (st == FixDLSMBonds::INTACT) nnotintact++;
+  st = b.state;
   fitid[b.j] = FIT_STALE;
   fix->erel[b.j] += b.erel;
 }
@@ -1040,8 +1224,9 @@ void PairDLSM::apply_partner_break(const PartnerBreak &b)
 void PairDLSM::finish_force_pass(const BondTally &tally)
 {
   ereleased += tally.ereleased;
-  pvector[0] = 0.5 * tally.nintact2;
-  pvector[1] = 0.5 * tally.nbroken2;
+  nnotintact += tally.nbreak;
+  pvector[0] = 0.5 * (nentries - nnotintact);
+  pvector[1] = 0.5 * nnotintact;
   pvector[2] = nsingular;
   pvector[3] = ereleased;
 }
@@ -1076,8 +1261,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
   const auto &ref = fix->ref;
   const auto &dir = fix->dir;
   const double *tab = fix->dirtab.data();
-  // bond counts in halves: a bond to a ghost is half this rank's
-  bigint nintact2 = 0, nbroken2 = 0;
+  bigint nbreak = 0;    // entries of the atoms [from, to) that broke
   double erel = 0.0;
 
   for (int i = from; i < to; i++) {
@@ -1096,15 +1280,12 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
 
     for (int m = 0; m < mend; m++) {
       const int j = jl[m];
-      if (j < 0) {    // computed from the other end (SKIP_BIT), or a broken partner that drifted away
-        if (j == ABSENT) nbroken2++;
-        continue;
-      }
+      if (j < 0) continue;    // computed from the other end (SKIP_BIT), or a broken partner away
       const bool jowned = j < nlocal;
       const int share = jowned ? 2 : 1;           // halves of this bond owned here
 
       const double dx[3] = {x[3 * j] - xi0, x[3 * j + 1] - xi1, x[3 * j + 2] - xi2};
-      const double r = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
+      const double r = std::sqrt(DLSM::length2(dx));
       const double rinv = 1.0 / r;
       const double n[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
       // the table holds each entry's length; full vectors give it by a square root
@@ -1137,6 +1318,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
           // without, no force depends on a fit
           const int broken = SHEAR ? FixDLSMBonds::JUST_BROKEN : FixDLSMBonds::BROKEN;
           st[m] = broken;
+          nbreak++;
           fitid[i] = FIT_STALE;
           // the spring energy beyond what the contact keeps is released; half of it is
           // booked on each atom (the other half of a bond to a ghost on the other rank)
@@ -1165,13 +1347,11 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
           for (int k = 0; k < 3; k++) F[k] = fn * n[k];
           if (EVFLAG && eflag_either) energy = DLSM::spring_energy(kn_ij, un * un);
         }
-        nintact2 += share;
       } else {
         const double c = DLSM::contact_deformation(un);
         const double fn = kn_ij * c;
         for (int k = 0; k < 3; k++) F[k] = fn * n[k];
         if (EVFLAG && eflag_either) energy = DLSM::spring_energy(kn_ij, c * c);
-        nbroken2 += share;
       }
 
       fi0 += F[0];
@@ -1202,8 +1382,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
     f[3 * i + 2] += fi2;
   }
 
-  tally.nintact2 += nintact2;
-  tally.nbroken2 += nbroken2;
+  tally.nbreak += nbreak;
   tally.ereleased += erel;
 }
 
@@ -1228,71 +1407,105 @@ void PairDLSM::unpack_forward_comm(int n, int first, double *buf)
     for (int k = 0; k < NSTRAIN; k++) strain[NSTRAIN * i + k] = buf[m++];
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   restart: a format tag, the settings, the coefficients, and the checksum
+   of all of it (DLSM::fnv1a); what is read is checked like the commands'
+   arguments, so a corrupted file stops with an error naming it
+------------------------------------------------------------------------- */
+
+static constexpr int RESTART_FORMAT = 20261216;    // the format's date
+
+// the settings in their restart order: their addresses and sizes (one list for write and read)
+std::vector<std::pair<void *, size_t>> PairDLSM::restart_settings()
+{
+  return {{&rbond, sizeof(double)},     {&shearflag, sizeof(int)}, {&failure, sizeof(int)},
+          {&model, sizeof(int)},        {&thick, sizeof(double)},  {&vuser, sizeof(double)},
+          {&vpart, sizeof(double)},     {&weibull_m, sizeof(double)},
+          {&weibull_seed, sizeof(int)}};
+}
 
 void PairDLSM::write_restart_settings(FILE *fp)
 {
-  fwrite(&rbond, sizeof(double), 1, fp);
-  fwrite(&shearflag, sizeof(int), 1, fp);
-  fwrite(&failure, sizeof(int), 1, fp);
-  fwrite(&model, sizeof(int), 1, fp);
-  fwrite(&thick, sizeof(double), 1, fp);
-  fwrite(&vuser, sizeof(double), 1, fp);
-  fwrite(&vpart, sizeof(double), 1, fp);
-  fwrite(&weibull_m, sizeof(double), 1, fp);
-  fwrite(&weibull_seed, sizeof(int), 1, fp);
+  std::uint64_t h = DLSM::FNV_OFFSET;
+  write_restart_settings(fp, h);
+}
+
+void PairDLSM::write_restart_settings(FILE *fp, std::uint64_t &h)
+{
+  fwrite(&RESTART_FORMAT, sizeof(int), 1, fp);
+  for (const auto &v : restart_settings()) {
+    fwrite(v.first, v.second, 1, fp);
+    h = DLSM::fnv1a(v.first, v.second, h);
+  }
 }
 
 void PairDLSM::read_restart_settings(FILE *fp)
 {
-  if (comm->me == 0) {
-    utils::sfread(FLERR, &rbond, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &shearflag, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &failure, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &model, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &thick, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &vuser, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &vpart, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &weibull_m, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &weibull_seed, sizeof(int), 1, fp, nullptr, error);
-  }
-  MPI_Bcast(&rbond, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&shearflag, 1, MPI_INT, 0, world);
-  MPI_Bcast(&failure, 1, MPI_INT, 0, world);
-  MPI_Bcast(&model, 1, MPI_INT, 0, world);
-  MPI_Bcast(&thick, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&vuser, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&vpart, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&weibull_m, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&weibull_seed, 1, MPI_INT, 0, world);
+  std::uint64_t h = DLSM::FNV_OFFSET;
+  read_restart_settings(fp, h);
 }
 
-/* ---------------------------------------------------------------------- */
+// (all ranks; rank 0 reads)
+void PairDLSM::read_restart_settings(FILE *fp, std::uint64_t &h)
+{
+  // the restart file being read, for messages (here and in the bond store's)
+  if (input->command && strcmp(input->command, "read_restart") == 0 && input->narg > 0)
+    restart_file_ = input->arg[0];
+  int format = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &format, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&format, 1, MPI_INT, 0, world);
+  if (format != RESTART_FORMAT)
+    error->all(FLERR, "Pair style dlsm: restart file {} holds no dlsm settings of format {} "
+               "(corrupted, or written by another version of the DLSM package)",
+               restart_file_, RESTART_FORMAT);
+  for (const auto &v : restart_settings()) {
+    if (comm->me == 0) {
+      utils::sfread(FLERR, v.first, v.second, 1, fp, nullptr, error);
+      h = DLSM::fnv1a(v.first, v.second, h);
+    }
+    MPI_Bcast(v.first, v.second, MPI_BYTE, 0, world);
+  }
+}
 
 void PairDLSM::write_restart(FILE *fp)
 {
-  write_restart_settings(fp);
+  std::uint64_t h = DLSM::FNV_OFFSET;
+  write_restart_settings(fp, h);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      h = DLSM::fnv1a(&setflag[i][j], sizeof(int), h);
       if (setflag[i][j]) {
         double v[5] = {E[i][j], nu[i][j], Un[i][j], Us[i][j], Unstrain[i][j]};
         fwrite(v, sizeof(double), 5, fp);
+        h = DLSM::fnv1a(v, sizeof(v), h);
       }
     }
+  fwrite(&h, sizeof(h), 1, fp);
 }
 
 void PairDLSM::read_restart(FILE *fp)
 {
-  read_restart_settings(fp);
+  std::uint64_t h = DLSM::FNV_OFFSET;
+  read_restart_settings(fp, h);
   allocate();
+  int ok = 1;    // (rank 0)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
-      if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      if (comm->me == 0) {
+        utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+        h = DLSM::fnv1a(&setflag[i][j], sizeof(int), h);
+      }
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j] != 0 && setflag[i][j] != 1)
+        error->all(FLERR, "Pair style dlsm: restart file {} is corrupted (coefficients of types "
+                   "{} {})", restart_file_, i, j);
       if (setflag[i][j]) {
         double v[5];
-        if (comm->me == 0) utils::sfread(FLERR, v, sizeof(double), 5, fp, nullptr, error);
+        if (comm->me == 0) {
+          utils::sfread(FLERR, v, sizeof(double), 5, fp, nullptr, error);
+          h = DLSM::fnv1a(v, sizeof(v), h);
+        }
         MPI_Bcast(v, 5, MPI_DOUBLE, 0, world);
         E[i][j] = v[0];
         nu[i][j] = v[1];
@@ -1301,6 +1514,37 @@ void PairDLSM::read_restart(FILE *fp)
         Unstrain[i][j] = v[4];
       }
     }
+  if (comm->me == 0) {
+    std::uint64_t stored = 0;
+    utils::sfread(FLERR, &stored, sizeof(stored), 1, fp, nullptr, error);
+    ok = stored == h;
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (!ok)
+    error->all(FLERR, "Pair style dlsm: the settings in restart file {} fail their checksum (the "
+               "file is corrupted)", restart_file_);
+  check_restart_values();
+}
+
+// what a restart file gave: the values the commands would accept
+void PairDLSM::check_restart_values()
+{
+  const auto ultimate_ok = [](double u) { return u > 0.0; };    // (inf: unbreakable)
+  bool ok = rbond > 0.0 && std::isfinite(rbond) && (shearflag == 0 || shearflag == 1) &&
+      (failure == DLSM::FAIL_NORMAL || failure == DLSM::FAIL_NORMAL_SHEAR) &&
+      (model == DLSM::SOLID3D || model == DLSM::PLANE_STRESS || model == DLSM::PLANE_STRAIN) &&
+      thick > 0.0 && std::isfinite(thick) && vuser >= 0.0 && std::isfinite(vuser) &&
+      vpart >= 0.0 && std::isfinite(vpart) && weibull_m >= 0.0 && std::isfinite(weibull_m) &&
+      weibull_seed >= 0;
+  for (int i = 1; i <= atom->ntypes && ok; i++)
+    for (int j = i; j <= atom->ntypes && ok; j++)
+      if (setflag[i][j])
+        ok = E[i][j] > 0.0 && std::isfinite(E[i][j]) && nu[i][j] > -1.0 && nu[i][j] < 0.5 &&
+            ultimate_ok(Un[i][j]) && ultimate_ok(Us[i][j]) && Unstrain[i][j] >= 0.0 &&
+            std::isfinite(Unstrain[i][j]);
+  if (!ok)
+    error->all(FLERR, "Pair style dlsm: restart file {} holds values no input could give (the "
+               "file is corrupted)", restart_file_);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -19,6 +19,8 @@ PairStyle(dlsm,PairDLSM);
 #include "pair.h"
 
 #include <climits>
+#include <string>
+#include <utility>
 #include <cstdint>
 #include <vector>
 
@@ -58,6 +60,8 @@ class PairDLSM : public Pair {
   // computed on demand when the force pass did not need it
   // (NSTRAIN = 6 values per atom, in local atom order)
   const double *strain_of_owned();
+  // the restart file the model was read from, if any (for messages)
+  const std::string &restart_file() const { return restart_file_; }
 
  protected:
   // settings
@@ -83,6 +87,8 @@ class PairDLSM : public Pair {
   double dsize;            // particle size: the shortest reference bond (distance)
   int shear_active;        // shear springs on and some ks != 0
   int break_active;        // some pair can break
+  int normal_break_active; // some pair can break by its normal deformation (finite Un)
+  double un_all;           // the Un of every pair of types where they are all the same, else -1
   bigint nsingular;        // # of owned particles whose strain fit was singular (last pass)
   double ereleased;        // energy released by bonds broken so far (this rank's share)
 
@@ -118,6 +124,16 @@ class PairDLSM : public Pair {
   int first_setup;         // 1 until the set-up summary was printed
   double dtcrit_bound;     // Gershgorin lower bound of the critical time step (time)
   double dtcrit_measured;  // critical time step from the highest lattice frequency (time)
+  std::uint64_t dtcrit_signature;    // timestep_signature() when it was measured
+  bool measuring_dt;       // in measure_critical_timestep(): no bond breaks
+  // bond entries of the owned atoms (each bond has one at each end), and those not intact
+  bigint nentries, nnotintact;
+
+  std::string restart_file_;
+  std::vector<std::pair<void *, size_t>> restart_settings();
+  void write_restart_settings(FILE *, std::uint64_t &checksum);
+  void read_restart_settings(FILE *, std::uint64_t &checksum);
+  void check_restart_values();
 
   void allocate();
   void grow_work();
@@ -125,10 +141,13 @@ class PairDLSM : public Pair {
   void derive_constants();
   double strength_of(const double *, const double *) const;
   void update_cache();
-  // the partner indices of the owned atoms [from, to) (update_cache)
-  void cache_range(int from, int to);
-  virtual void cache_atoms();
+  // the partner indices of the owned atoms [from, to) (update_cache); return the number of
+  // intact bonds whose partner is out of reach
+  bigint cache_range(int from, int to);
+  virtual bigint cache_atoms();
+  void missing_partner_error();
   double measure_critical_timestep();
+  std::uint64_t timestep_signature() const;
 
   // pass 1, the strains. The settings of one pass (strain_mode(): once per pass)
   struct StrainMode {
@@ -149,15 +168,15 @@ class PairDLSM : public Pair {
   // once its entry is made, a second visit gives the strain
   bigint strain_range(const StrainMode &, int from, int to, const int *ids,
                       std::vector<DeferredFit> *defer);
-  template <int COMPACT>
+  template <int COMPACT, int BREAK_FIRST>
   bigint strain_range(const StrainMode &, int from, int to, const int *ids,
                       std::vector<DeferredFit> *defer);
 
   void begin_compute(int eflag, int vflag);
 
-  // pass 2, the forces. Totals of a pass over some owned atoms (bond counts in halves)
+  // pass 2, the forces. Totals of a pass over some owned atoms
   struct BondTally {
-    bigint nintact2 = 0, nbroken2 = 0;
+    bigint nbreak = 0;    // bond entries of these atoms that broke
     double ereleased = 0.0;
   };
   // a bond broken from atom i's end: what changes at its owned partner j

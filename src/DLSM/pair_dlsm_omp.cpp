@@ -57,11 +57,11 @@ void PairDLSMOMP::compute(int eflag, int vflag)
   const int nall = nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
   if ((int) partner_breaks.size() < nthreads) partner_breaks.resize(nthreads);
-  bigint nintact2 = 0, nbroken2 = 0;
+  bigint nbreak = 0;
   double erel = 0.0;
 
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag) reduction(+ : nintact2, nbroken2, erel)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag) reduction(+ : nbreak, erel)
 #endif
   {
     int ifrom, ito, tid;
@@ -73,8 +73,7 @@ void PairDLSMOMP::compute(int eflag, int vflag)
     BondTally tally;
     partner_breaks[tid].clear();
     force_range(ifrom, ito, thr->get_f()[0], tally, &partner_breaks[tid], thr);
-    nintact2 += tally.nintact2;
-    nbroken2 += tally.nbroken2;
+    nbreak += tally.nbreak;
     erel += tally.ereleased;
 
     thr->timer(Timer::PAIR);
@@ -84,8 +83,7 @@ void PairDLSMOMP::compute(int eflag, int vflag)
   for (int t = 0; t < nthreads; t++)
     for (const auto &b : partner_breaks[t]) apply_partner_break(b);
   BondTally total;
-  total.nintact2 = nintact2;
-  total.nbroken2 = nbroken2;
+  total.nbreak = nbreak;
   total.ereleased = erel;
   finish_force_pass(total);
 }
@@ -153,18 +151,20 @@ void PairDLSMOMP::compute_strain()
 
 /* ---------------------------------------------------------------------- */
 
-void PairDLSMOMP::cache_atoms()
+bigint PairDLSMOMP::cache_atoms()
 {
   const int nlocal = atom->nlocal;
   const int nthreads = comm->nthreads;
+  bigint nmissing = 0;
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE
+#pragma omp parallel LMP_DEFAULT_NONE reduction(+ : nmissing)
 #endif
   {
     int ifrom, ito, tid;
     loop_setup_thr(ifrom, ito, tid, nlocal, nthreads);
-    cache_range(ifrom, ito);
+    nmissing += cache_range(ifrom, ito);
   }
+  return nmissing;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -32,7 +32,7 @@ class PairDLSMOMP : public PairDLSM, public ThrOMP {
 
  protected:
   void compute_strain() override;
-  void cache_atoms() override;
+  bigint cache_atoms() override;
   void tally_bond_thr(int, int, int, double, const double *, const double *, ThrData *) override;
 
  private:
