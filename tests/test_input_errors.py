@@ -235,3 +235,80 @@ print "RESULT f2 $(c_fs:%.16e)"
     ref = run(script.replace(f"newton {newton}", "newton on"), np=1)
     assert r.rc == 0 and ref.rc == 0
     assert abs(r["pe"] / ref["pe"] - 1) < 1e-12 and abs(r["f2"] / ref["f2"] - 1) < 1e-12
+
+
+# potential files with one fault each: the error names the file, the line and the field
+HEADER = "# DATE: 2026-12-16 UNITS: si CONTRIBUTOR: test\n# name E nu density Un d0\n"
+BAD_FILES = {
+    "missing column": ("good 1.0e9 0.2 2.0e3 1.0e-6 1.0e-3\nrock 1.0e9 0.2 2.0e3 1.0e-6\n",
+                       "bad.dlsm line 4: expected 6 words (name E nu density Un d0), got 5"),
+    "extra column": ("rock 1.0e9 0.2 2.0e3 1.0e-6 1.0e-3 7\n", "line 3: expected 6 words"),
+    "word for a number": ("rock 1.0e9 0.2 heavy 1.0e-6 1.0e-3\n",
+                          "bad.dlsm line 3: density is not a number: heavy"),
+    "nan": ("rock 1.0e9 0.2 2.0e3 nan 1.0e-3\n", "line 3: Un is not a number: nan"),
+    "overflow": ("rock 1.0e999 0.2 2.0e3 1.0e-6 1.0e-3\n", "line 3: E is not finite: 1.0e999"),
+    "negative Un": ("rock 1.0e9 0.2 2.0e3 -1.0e-6 1.0e-3\n",
+                    "line 3: Un must be >= 0 (0: never breaks), got -1.0e-6"),
+    "negative density": ("rock 1.0e9 0.2 -2.0e3 1.0e-6 1.0e-3\n", "line 3: density must be > 0, got -2.0e3"),
+    "negative d0": ("rock 1.0e9 0.2 2.0e3 1.0e-6 -1\n", "line 3: d0 must be >= 0 (0: Un is absolute), got -1"),
+    "nu out of range": ("rock 1.0e9 0.5 2.0e3 1.0e-6 1.0e-3\n", "line 3: nu must be in (-1, 0.5), got 0.5"),
+    "zero E": ("rock 0 0.2 2.0e3 1.0e-6 1.0e-3\n", "line 3: E must be > 0, got 0"),
+    "duplicate name": ("rock 1.0e9 0.2 2.0e3 1.0e-6 1.0e-3\n# again\nrock 2.0e9 0.2 2.0e3 1.0e-6 1.0e-3\n",
+                       "bad.dlsm line 5: material rock is already defined on line 3"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BAD_FILES))
+def test_bad_potential_file(name):
+    body, message = BAD_FILES[name]
+    r = run(BASE.replace("units lj", "units si") + "pair_style dlsm 1.5\npair_coeff * * bad.dlsm rock rock\n",
+            files={"bad.dlsm": HEADER + body})
+    assert r.rc != 0 and message in (r.error() or ""), f"{name}: {r.error()}"
+
+
+def test_missing_potential_file_is_named():
+    r = run(BASE.replace("units lj", "units si") + "pair_style dlsm 1.5\n"
+            "pair_coeff * * nowhere.dlsm rock rock\n")
+    assert "cannot open potential file nowhere.dlsm" in (r.error() or "")
+
+
+CRACK_CASES = {
+    "zero-length segment": ("dlsm_crack segment 1 1 1 1", "the two end points are the same point", BASE2D),
+    "zero-area rect": ("dlsm_crack rect 1 1 1 1 0 0 2 0 0", "the edge vectors span no area (zero or parallel)",
+                       BASE),
+    "rect without extent": ("dlsm_crack rect 1 1 1 0 0 0 0 1 0", "the edge vectors span no area", BASE),
+    # N far beyond the coordinates given (3 N overflowed an int and was allocated)
+    "huge polygon": ("dlsm_crack polygon 1000000000 0 0 0 1 0 0 0 1 0",
+                     "polygon: 1000000000 vertices need 3000000000 coordinates, got 9", BASE),
+}
+
+
+@pytest.mark.parametrize("name", sorted(CRACK_CASES))
+def test_crack_without_extent(name):
+    line, message, base = CRACK_CASES[name]
+    r = run(base + GOOD_PAIR + "timestep 0.01\nrun 0\n" + line + "\n")
+    assert r.rc != 0 and message in (r.error() or ""), f"{name}: {r.error()}"
+
+
+def test_bond_longer_than_the_ghost_cutoff():
+    # one unbreakable bond on one rank, its end moved to the far side of the periodic box:
+    # one end sees the other's periodic image, the other its owned copy, 5.9 mm apart
+    # (ghost cutoff 2.5 mm); the bond's force would be applied twice or not at all
+    r = run("""
+units si
+atom_modify map array
+boundary p f f
+region box block 0 0.01 0 0.01 0 0.01
+create_box 1 box
+create_atoms 1 single 0.004 0.005 0.005
+create_atoms 1 single 0.005 0.005 0.005
+mass 1 1.0e-6
+pair_style dlsm 0.0015 volume 1.0e-9
+pair_coeff * * 1.0e9 0.25 none
+timestep 1.0e-9
+run 0
+set atom 2 x 0.0099
+run 0
+""")
+    assert "intact bond of atoms 2 and 1 is longer than the ghost cutoff across a periodic boundary" \
+        in (r.error() or ""), r.output[-1500:]

@@ -247,3 +247,22 @@ def test_damped_run_continues_on_two_ranks():
         a = np.array([[float(v) for v in line.split()] for line in atom_lines(straight)])
         b = np.array([[float(v) for v in line.split()] for line in atom_lines(other)])
         assert np.max(np.abs(a[:, 1:4] - b[:, 1:4])) < 1e-9 * 12
+
+
+# --- the examples' logs -----------------------------------------------------------------------
+
+def test_examples_flush_their_thermo_output():
+    # a long example run that is killed (SIGKILL, a queue's time limit) keeps the thermo
+    # history it printed: each example input sets thermo_modify flush yes after its last
+    # thermo_style (which resets thermo_modify), so LAMMPS writes each thermo line at once
+    from lmp import ROOT
+    inputs = sorted((ROOT / "examples").glob("*/in.*"))
+    assert len(inputs) >= 4
+    for path in inputs:
+        lines = [line.split("#")[0].split() for line in path.read_text().splitlines()]
+        styles = [k for k, w in enumerate(lines) if w[:1] == ["thermo_style"]]
+        if not styles:
+            continue
+        flushed = [k for k, w in enumerate(lines) if w[:1] == ["thermo_modify"] and
+                   any(w[i] == "flush" and w[i + 1] == "yes" for i in range(len(w) - 1))]
+        assert flushed and max(flushed) > max(styles), path

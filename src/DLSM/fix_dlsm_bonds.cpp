@@ -13,7 +13,6 @@
 #include "comm.h"
 #include "error.h"
 #include "dlsm_checksum.h"
-#include "force.h"
 #include "memory.h"
 #include "pair_dlsm.h"
 
@@ -484,7 +483,5 @@ int FixDLSMBonds::maxsize_restart()
 
 std::string FixDLSMBonds::restart_file_name() const
 {
-  auto pair = dynamic_cast<PairDLSM *>(force->pair_match("^dlsm", 0));
-  if (pair && !pair->restart_file().empty()) return pair->restart_file();
-  return "(read_restart)";
+  return PairDLSM::restart_file_of(lmp);
 }

@@ -21,6 +21,7 @@
 #include "dlsm_physics.h"
 #include "error.h"
 #include "memory.h"
+#include "pair_dlsm.h"
 #include "update.h"
 
 #include <cmath>
@@ -41,8 +42,15 @@ static inline int sign_of_code(unsigned char code, int k)
   return (code / POW3[k]) % 3 - 1;
 }
 
-// the global restart record: sign_step, vsum_end (bits), vsum_valid, the work W
-static constexpr int NGLOBAL = 4;
+// the global restart record: sign_step, vsum_end (bits), vsum_valid, the work W, then the
+// checksum of the four; the per-atom one: its size, the sign code, their checksum
+static constexpr int NGLOBAL = 5;
+static constexpr int NPERATOM = 3;
+
+static std::uint64_t checksum_of(const double *v, int n)
+{
+  return DLSM::fnv1a(v, n * sizeof(double));
+}
 
 /* ---------------------------------------------------------------------- */
 
@@ -249,8 +257,9 @@ void FixDLSMDamp::write_restart(FILE *fp)
   }
   const double W = compute_scalar();
   if (comm->me == 0) {
-    const double list[NGLOBAL] = {(double) sign_step, DLSM::checksum_as_double(vsum_end),
-                                  (double) vsum_valid, W};
+    double list[NGLOBAL] = {(double) sign_step, DLSM::checksum_as_double(vsum_end),
+                            (double) vsum_valid, W, 0.0};
+    list[NGLOBAL - 1] = DLSM::checksum_as_double(checksum_of(list, NGLOBAL - 1));
     int size = NGLOBAL * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(list, sizeof(double), NGLOBAL, fp);
@@ -261,8 +270,10 @@ void FixDLSMDamp::restart(char *buf)
 {
   double list[NGLOBAL];
   std::memcpy(list, buf, sizeof(list));
-  if (!(std::isfinite(list[0]) && std::isfinite(list[3]) && (list[2] == 0.0 || list[2] == 1.0)))
-    error->all(FLERR, "Fix dlsm/damp: corrupted global data in the restart file");
+  if (DLSM::checksum_of_double(list[NGLOBAL - 1]) != checksum_of(list, NGLOBAL - 1) ||
+      !(std::isfinite(list[0]) && std::isfinite(list[3]) && (list[2] == 0.0 || list[2] == 1.0)))
+    error->all(FLERR, "Fix dlsm/damp: corrupted global data in restart file {}",
+               PairDLSM::restart_file_of(lmp));
   sign_step = (bigint) list[0];
   vsum_end = DLSM::checksum_of_double(list[1]);
   vsum_valid = (int) list[2];
@@ -272,29 +283,38 @@ void FixDLSMDamp::restart(char *buf)
 int FixDLSMDamp::pack_restart(int i, double *buf)
 {
   // buf[0] = the size of this block, so other fixes can skip it
-  buf[0] = 2;
+  buf[0] = NPERATOM;
   buf[1] = sgn[i];
-  return 2;
+  buf[2] = DLSM::checksum_as_double(checksum_of(buf, NPERATOM - 1));
+  return NPERATOM;
 }
 
 void FixDLSMDamp::unpack_restart(int nlocal, int nth)
 {
   double **extra = atom->extra;
   int m = 0;
-  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  const double code = extra[nlocal][m + 1];
-  if (!(extra[nlocal][m] == 2.0 && code >= 0.0 && code <= UNKNOWN && code == std::floor(code)))
-    error->one(FLERR, "Fix dlsm/damp: corrupted per-atom data of atom {} in the restart file",
-               atom->tag[nlocal]);
+  const int ncol = atom->nextra_store;
+  bool ok = true;
+  for (int i = 0; i < nth && ok; i++) {
+    const double size = extra[nlocal][m];
+    ok = size >= 1.0 && size <= ncol - m - NPERATOM && size == std::floor(size);
+    if (ok) m += static_cast<int>(size);
+  }
+  const double *b = &extra[nlocal][m];
+  const double code = ok ? b[1] : -1.0;
+  ok = ok && b[0] == NPERATOM && DLSM::checksum_of_double(b[2]) == checksum_of(b, NPERATOM - 1);
+  if (!(ok && code >= 0.0 && code <= UNKNOWN && code == std::floor(code)))
+    error->one(FLERR, "Fix dlsm/damp: corrupted per-atom data of atom {} in restart file {}",
+               atom->tag[nlocal], PairDLSM::restart_file_of(lmp));
   sgn[nlocal] = static_cast<unsigned char>(code);
 }
 
 int FixDLSMDamp::size_restart(int /*i*/)
 {
-  return 2;
+  return NPERATOM;
 }
 
 int FixDLSMDamp::maxsize_restart()
 {
-  return 2;
+  return NPERATOM;
 }

@@ -1526,6 +1526,13 @@ void PairDLSM::read_restart(FILE *fp)
   check_restart_values();
 }
 
+std::string PairDLSM::restart_file_of(LAMMPS *lmp)
+{
+  auto pair = dynamic_cast<PairDLSM *>(lmp->force->pair_match("^dlsm", 0));
+  if (pair && !pair->restart_file().empty()) return pair->restart_file();
+  return "(read_restart)";
+}
+
 // what a restart file gave: the values the commands would accept
 void PairDLSM::check_restart_values()
 {

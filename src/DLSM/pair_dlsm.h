@@ -62,6 +62,8 @@ class PairDLSM : public Pair {
   const double *strain_of_owned();
   // the restart file the model was read from, if any (for messages)
   const std::string &restart_file() const { return restart_file_; }
+  // the same for the package's fixes: the one pair_style dlsm recorded, if any
+  static std::string restart_file_of(class LAMMPS *);
 
  protected:
   // settings
