@@ -1005,7 +1005,8 @@ PairDLSM::StrainMode PairDLSM::strain_mode()
 bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const int *ids,
                               std::vector<DeferredFit> *defer)
 {
-  const bool check = normal_break_active && !measuring_dt;
+  // (set-up passes only: see BREAK_FIRST below)
+  const bool check = normal_break_active && !measuring_dt && update->setupflag;
   if (fix->compact)
     return check ? strain_range<1, 1>(mode, from, to, ids, defer)
                  : strain_range<1, 0>(mode, from, to, ids, defer);
@@ -1014,10 +1015,14 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
 }
 
 // COMPACT: reference vectors are entries of the shared direction table, else full per bond.
-// BREAK_FIRST: a bond whose normal deformation is beyond its ultimate value counts in no fit:
-// the force pass of the same computation breaks it by the same test (DLSM::normal_fails), so
-// the surviving springs' shear forces do not carry its deformation (the paper's order: failed
-// springs are removed, then the forces of the others are applied)
+// BREAK_FIRST (set-up computations): an intact bond whose normal deformation is beyond its
+// ultimate value counts in no fit; the force pass of the same computation breaks it by the
+// same test (DLSM::normal_fails), so the surviving springs' shear forces do not carry its
+// deformation. Such a bond comes from a change between runs (displace_atoms, set, change_box),
+// by any amount. Within a run a bond passes its limit by at most one step's increment and,
+// as in the paper's steps, counts in the fit of the step in which it breaks; that is also
+// what a continued run's set-up recomputes (the step's JUST_BROKEN bonds are not tested again,
+// its intact ones passed the test at the same positions)
 template <int COMPACT, int BREAK_FIRST>
 bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const int *ids,
                               std::vector<DeferredFit> *defer)
@@ -1051,13 +1056,14 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
     signed char *st = state[i];
     // D = sum dx (x) dX, row-major
     double D[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    // adds bond m to D and returns its reference vector; none (BREAK_FIRST) if it fails
-    auto add_bond = [&](int m) -> const double * {
+    // adds bond m to D and returns its reference vector; none if it fails the test (test:
+    // BREAK_FIRST and the bond intact)
+    auto add_bond = [&](int m, bool test) -> const double * {
       const int j = jl[m] & ~SKIP_BIT;
       const double *xj = &x[3 * j];
       const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
       const double dx[3] = {xj[0] - xi0, xj[1] - xi1, xj[2] - xi2};
-      if (BREAK_FIRST) {
+      if (BREAK_FIRST && test) {
         const double l0 = COMPACT ? dX[3] : std::sqrt(DLSM::length2(dX));
         const double u = fix->strength_of(i, m) * (un_all >= 0.0 ? un_all : Un[type[i]][type[j]]);
         // (the square root only near the limit: within a relative 1e-12 of it)
@@ -1069,17 +1075,10 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
       return dX;
     };
 
-    // all bonds intact, A^-1 kept (with BREAK_FIRST: unless one fails now)
-    bool kept = trust_kept && fitid[i] >= 0 && fits->nbond(fitid[i]) == np;
-    if (kept)
-      for (int m = 0; m < np; m++)
-        if (!add_bond(m)) {
-          kept = false;
-          fitid[i] = FIT_STALE;
-          for (double &v : D) v = 0.0;
-          break;
-        }
-    if (!kept) {
+    // (never in a set-up pass, so never with BREAK_FIRST)
+    if (trust_kept && fitid[i] >= 0 && fits->nbond(fitid[i]) == np) {
+      for (int m = 0; m < np; m++) add_bond(m, false);    // all bonds intact, A^-1 kept
+    } else {
       // A = sum dX (x) dX changes only when a bond breaks: accumulated only when stale
       bool stale = fitid[i] == FIT_STALE;
       double A[NSTRAIN] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
@@ -1103,7 +1102,7 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
           }
           if (jl[m] == ABSENT) continue;    // a just-broken partner already out of reach
         }
-        const double *dX = add_bond(m);
+        const double *dX = add_bond(m, s == FixDLSMBonds::INTACT);
         if (!dX) {    // (BREAK_FIRST) fails in this computation
           if (!stale) restart_stale(m);
           continue;
