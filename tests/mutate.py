@@ -1,0 +1,120 @@
+"""Mutation testing of the package: does the test suite catch plausible bugs?
+
+Each mutant is one small change of the source (a plausible bug). For each, the script clones
+the repository's committed state into a temporary directory, applies the change, builds
+(cmake/setup.sh --build-only: the package only, about a minute once LAMMPS is built), and runs
+the test suite until its first failure (pytest -x). A mutant is caught when a test fails, and
+survives when the whole suite passes. Not part of CI (about 2 to 8 minutes per mutant).
+
+    /usr/bin/python3 tests/mutate.py                      # every mutant, the whole suite
+    /usr/bin/python3 tests/mutate.py --list               # the mutants
+    /usr/bin/python3 tests/mutate.py --only damp-half-chi shear-failure-off
+    /usr/bin/python3 tests/mutate.py --tests test_sensitivity.py test_mechanics.py
+
+Exit status 1 if any mutant survives.
+"""
+import argparse
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+PAIR, PHYS = "src/DLSM/pair_dlsm.cpp", "src/DLSM/dlsm_physics.h"
+
+# name: (file, text, replacement); the text must occur exactly once in the file
+MUTANTS = {
+    # once missed by the suite (issue 12), now caught by tests/test_sensitivity.py
+    "shear-failure-off": (PHYS, "return mode == FAIL_NORMAL_SHEAR && us_mag > Us;", "return false;"),
+    "damage-over-capacity": ("src/DLSM/compute_dlsm_damage.cpp", "damage[i] = (double) nbroken / n;",
+                             "damage[i] = (double) nbroken / fix->maxpartner;"),
+    "strain-engineering-shear": (
+        "src/DLSM/compute_dlsm_strain.cpp",
+        "strain[i][k] = (mask[i] & groupbit) ? eps[NCOL * i + k] : 0.0;",
+        "strain[i][k] = (mask[i] & groupbit) ? (k < 3 ? 1.0 : 2.0) * eps[NCOL * i + k] : 0.0;"),
+    "damp-half-chi": ("src/DLSM/fix_dlsm_damp.cpp", "DLSM::damping_force_of_sign(f[i][k], s[k], chi)",
+                      "DLSM::damping_force_of_sign(f[i][k], s[k], 0.5 * chi)"),
+    "weibull-seed-ignored": (PAIR, "DLSM::point_uniform(q[0], q[1], q[2], weibull_seed)",
+                             "DLSM::point_uniform(q[0], q[1], q[2], 1)"),
+    "absent-broken-not-counted": (PAIR, "      if (fix->state[i][m] != FixDLSMBonds::INTACT) nnotintact++;",
+                                  "      if (fix->state[i][m] != FixDLSMBonds::INTACT && "
+                                  "jlocal_of(i)[m] != ABSENT) nnotintact++;"),
+    "crack-lattice-units-ignored": ("src/DLSM/dlsm_crack.cpp", "  if (lattice_units) {", "  if (false) {"),
+    # caught before
+    "shear-force-dropped": (PAIR, "DLSM::intact_bond_force(fn, ks_ij, l0, n, T, Tn, F);",
+                            "DLSM::intact_bond_force(fn, 0.0, l0, n, T, Tn, F);"),
+    "contact-sign-flipped": (PHYS, "return un < 0.0 ? un : 0.0;", "return un < 0.0 ? -un : 0.0;"),
+    "alpha-10-percent-off": (PAIR, "alpha = sall[0] / sall[1] / vpart;", "alpha = 1.1 * sall[0] / sall[1] / vpart;"),
+    "weibull-draw-skipped": (PAIR, "  return DLSM::weibull_from_uniform(", "  return 1.0 + 0.0 * DLSM::weibull_from_uniform("),
+    "shear-one-end-strain": (PAIR, "Tn = DLSM::bond_traction(epsi, &eps[NSTRAIN * j], n, T);",
+                             "Tn = DLSM::bond_traction(epsi, epsi, n, T);"),
+    "un-10-percent-low": (PAIR, "lambda * Un[itype][jtype],", "0.9 * lambda * Un[itype][jtype],"),
+    # the robustness fixes of issue 12 undone, one at a time
+    "timestep-never-renewed": (PAIR, "if (dtcrit_measured <= 0.0 || signature != dtcrit_signature) {",
+                               "if (dtcrit_measured <= 0.0) {"),
+    "damping-not-continued": ("src/DLSM/fix_dlsm_damp.cpp", "  if (!continues_last_step()) {", "  if (true) {"),
+    "no-break-in-setup": (PAIR, "const int brk = break_active && !measuring_dt;",
+                          "const int brk = break_active && !update->setupflag;"),
+    "no-break-first-in-setup": (PAIR, "const bool check = normal_break_active && !measuring_dt && update->setupflag;",
+                                "const bool check = false;"),
+    "atom-checksum-ignored": ("src/DLSM/fix_dlsm_bonds.cpp",
+                              "if (DLSM::checksum_of_double(buf[size - 1]) != checksum_of(buf, size - 1))",
+                              "if (false)"),
+    "counts-by-share": (PAIR, "          nbreak++;\n", "          nbreak += jowned ? 2 : 1;\n"),
+}
+
+
+def run_mutant(name, tests, keep):
+    path, text, replacement = MUTANTS[name]
+    work = Path(tempfile.mkdtemp(prefix=f"dlsm_mutant_{name}_"))
+    try:
+        subprocess.run(["git", "clone", "-q", str(ROOT), str(work / "repo")], check=True)
+        repo = work / "repo"
+        src = repo / path
+        code = src.read_text()
+        if code.count(text) != 1:
+            return "stale", f"{path}: the text to change occurs {code.count(text)} times"
+        src.write_text(code.replace(text, replacement))
+        build = subprocess.run(["bash", "cmake/setup.sh", "--build-only"], cwd=repo,
+                               capture_output=True, text=True)
+        if build.returncode != 0:
+            return "no-build", build.stdout[-500:] + build.stderr[-500:]
+        unit = subprocess.run([str(repo / "build" / "test_dlsm_physics")], capture_output=True, text=True)
+        if unit.returncode != 0:
+            return "caught", "by the unit tests"
+        p = subprocess.run(["/usr/bin/python3", "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider",
+                            *tests], cwd=repo / "tests", capture_output=True, text=True)
+        if p.returncode == 0:
+            return "SURVIVED", p.stdout.strip().splitlines()[-1]
+        failed = [line for line in p.stdout.splitlines() if line.startswith("FAILED")]
+        return "caught", failed[0] if failed else p.stdout.strip().splitlines()[-1]
+    finally:
+        if not keep:
+            shutil.rmtree(work, ignore_errors=True)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--only", nargs="+", choices=sorted(MUTANTS), help="these mutants")
+    ap.add_argument("--tests", nargs="+", default=[], help="pytest arguments (default: the suite)")
+    ap.add_argument("--list", action="store_true", help="list the mutants and stop")
+    ap.add_argument("--keep", action="store_true", help="keep the mutants' clones")
+    args = ap.parse_args()
+    if args.list:
+        for name, (path, _, _) in MUTANTS.items():
+            print(f"{name:32s} {path}")
+        return 0
+    survived = 0
+    for name in args.only or MUTANTS:
+        t0 = time.time()
+        verdict, detail = run_mutant(name, args.tests, args.keep)
+        survived += verdict != "caught"
+        print(f"{name:32s} {verdict:9s} {time.time() - t0:6.0f} s  {detail}", flush=True)
+    print(f"{len(args.only or MUTANTS) - survived} caught, {survived} not caught")
+    return 1 if survived else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
