@@ -28,6 +28,8 @@ PAIR, PHYS = "src/DLSM/pair_dlsm.cpp", "src/DLSM/dlsm_physics.h"
 MUTANTS = {
     # once missed by the suite (issue 12), now caught by tests/test_sensitivity.py
     "shear-failure-off": (PHYS, "return mode == FAIL_NORMAL_SHEAR && us_mag > Us;", "return false;"),
+    "shear-criterion-not-passed": (PAIR, "lambda * Us[itype][jtype], (DLSM::Failure) failure)",
+                                   "lambda * Us[itype][jtype], DLSM::FAIL_NORMAL)"),
     "damage-over-capacity": ("src/DLSM/compute_dlsm_damage.cpp", "damage[i] = (double) nbroken / n;",
                              "damage[i] = (double) nbroken / fix->maxpartner;"),
     "strain-engineering-shear": (
@@ -60,8 +62,7 @@ MUTANTS = {
     "no-break-first-in-setup": (PAIR, "const bool check = normal_break_active && !measuring_dt && update->setupflag;",
                                 "const bool check = false;"),
     "atom-checksum-ignored": ("src/DLSM/fix_dlsm_bonds.cpp",
-                              "if (DLSM::checksum_of_double(buf[size - 1]) != checksum_of(buf, size - 1))",
-                              "if (false)"),
+                              "if (!DLSM::sealed(buf, size))", "if (false)"),
     "counts-by-share": (PAIR, "          nbreak++;\n", "          nbreak += jowned ? 2 : 1;\n"),
 }
 

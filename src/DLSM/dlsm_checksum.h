@@ -34,6 +34,12 @@ inline std::uint64_t fnv1a(const void *data, std::size_t nbytes, std::uint64_t h
   return h;
 }
 
+// of n doubles (a restart record's values)
+inline std::uint64_t checksum_of(const double *v, int n)
+{
+  return fnv1a(v, n * sizeof(double));
+}
+
 // splitmix64's finaliser: spreads a record's checksum over all 64 bits before it is summed
 inline std::uint64_t set_term(std::uint64_t h)
 {
@@ -58,6 +64,18 @@ inline std::uint64_t checksum_of_double(double d)
   std::uint64_t h;
   std::memcpy(&h, &d, sizeof h);
   return h;
+}
+
+// a record of n doubles whose last value is the checksum of the others: seal() sets it,
+// sealed() tells whether the record is as sealed
+inline void seal(double *v, int n)
+{
+  v[n - 1] = checksum_as_double(checksum_of(v, n - 1));
+}
+
+inline bool sealed(const double *v, int n)
+{
+  return checksum_of_double(v[n - 1]) == checksum_of(v, n - 1);
 }
 
 }    // namespace DLSM

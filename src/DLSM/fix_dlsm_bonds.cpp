@@ -342,10 +342,6 @@ static constexpr double RESTART_FORMAT = 20261216.0;    // the format's date
 static constexpr int GLOBAL_HEAD = 6;
 static constexpr int GLOBAL_SIZE = GLOBAL_HEAD + 4 * FixDLSMBonds::MAXDIR + 1;
 
-static std::uint64_t checksum_of(const double *v, int n)
-{
-  return DLSM::fnv1a(v, n * sizeof(double));
-}
 
 void FixDLSMBonds::write_restart(FILE *fp)
 {
@@ -356,7 +352,7 @@ void FixDLSMBonds::write_restart(FILE *fp)
                                       (double) (dirtab.size() / 4)};
     std::copy(head, head + GLOBAL_HEAD, list.begin());
     std::copy(dirtab.begin(), dirtab.end(), list.begin() + GLOBAL_HEAD);
-    list[GLOBAL_SIZE - 1] = DLSM::checksum_as_double(checksum_of(list.data(), GLOBAL_SIZE - 1));
+    DLSM::seal(list.data(), GLOBAL_SIZE);
     int size = GLOBAL_SIZE * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(list.data(), sizeof(double), list.size(), fp);
@@ -378,7 +374,7 @@ void FixDLSMBonds::restart(char *buf)
     error->all(FLERR, "Fix {}: the restart file {} holds no bond store of format {:.0f} (corrupted, "
                "or written by another version of the DLSM package)", style,
                restart_file_name(), RESTART_FORMAT);
-  if (DLSM::checksum_of_double(list[GLOBAL_SIZE - 1]) != checksum_of(list, GLOBAL_SIZE - 1))
+  if (!DLSM::sealed(list, GLOBAL_SIZE))
     error->all(FLERR, "Fix {}: the global bond data in restart file {} fail their checksum (the "
                "file is corrupted)", style, restart_file_name());
   const int ntab = static_cast<int>(list[5]);
@@ -401,7 +397,7 @@ int FixDLSMBonds::pack_restart(int i, double *buf)
   // then the checksum of all before it
   const int m = 1 + pack_exchange(i, buf + 1) + 1;
   buf[0] = m;
-  buf[m - 1] = DLSM::checksum_as_double(checksum_of(buf, m - 1));
+  DLSM::seal(buf, m);
   return m;
 }
 
@@ -428,7 +424,7 @@ void FixDLSMBonds::unpack_restart(int nlocal, int nth)
         buf[0] == size_of_block(static_cast<int>(buf[1]))))
     corrupted("have an invalid size");
   const int size = static_cast<int>(buf[0]);
-  if (DLSM::checksum_of_double(buf[size - 1]) != checksum_of(buf, size - 1))
+  if (!DLSM::sealed(buf, size))
     corrupted("fail their checksum");
   if (!block_valid(buf + 1)) corrupted("hold an impossible value");
   unpack_exchange(nlocal, buf + 1);

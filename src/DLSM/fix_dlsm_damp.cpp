@@ -47,10 +47,6 @@ static inline int sign_of_code(unsigned char code, int k)
 static constexpr int NGLOBAL = 5;
 static constexpr int NPERATOM = 3;
 
-static std::uint64_t checksum_of(const double *v, int n)
-{
-  return DLSM::fnv1a(v, n * sizeof(double));
-}
 
 /* ---------------------------------------------------------------------- */
 
@@ -259,7 +255,7 @@ void FixDLSMDamp::write_restart(FILE *fp)
   if (comm->me == 0) {
     double list[NGLOBAL] = {(double) sign_step, DLSM::checksum_as_double(vsum_end),
                             (double) vsum_valid, W, 0.0};
-    list[NGLOBAL - 1] = DLSM::checksum_as_double(checksum_of(list, NGLOBAL - 1));
+    DLSM::seal(list, NGLOBAL);
     int size = NGLOBAL * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(list, sizeof(double), NGLOBAL, fp);
@@ -270,7 +266,7 @@ void FixDLSMDamp::restart(char *buf)
 {
   double list[NGLOBAL];
   std::memcpy(list, buf, sizeof(list));
-  if (DLSM::checksum_of_double(list[NGLOBAL - 1]) != checksum_of(list, NGLOBAL - 1) ||
+  if (!DLSM::sealed(list, NGLOBAL) ||
       !(std::isfinite(list[0]) && std::isfinite(list[3]) && (list[2] == 0.0 || list[2] == 1.0)))
     error->all(FLERR, "Fix dlsm/damp: corrupted global data in restart file {}",
                PairDLSM::restart_file_of(lmp));
@@ -285,7 +281,7 @@ int FixDLSMDamp::pack_restart(int i, double *buf)
   // buf[0] = the size of this block, so other fixes can skip it
   buf[0] = NPERATOM;
   buf[1] = sgn[i];
-  buf[2] = DLSM::checksum_as_double(checksum_of(buf, NPERATOM - 1));
+  DLSM::seal(buf, NPERATOM);
   return NPERATOM;
 }
 
@@ -302,7 +298,7 @@ void FixDLSMDamp::unpack_restart(int nlocal, int nth)
   }
   const double *b = &extra[nlocal][m];
   const double code = ok ? b[1] : -1.0;
-  ok = ok && b[0] == NPERATOM && DLSM::checksum_of_double(b[2]) == checksum_of(b, NPERATOM - 1);
+  ok = ok && b[0] == NPERATOM && DLSM::sealed(b, NPERATOM);
   if (!(ok && code >= 0.0 && code <= UNKNOWN && code == std::floor(code)))
     error->one(FLERR, "Fix dlsm/damp: corrupted per-atom data of atom {} in restart file {}",
                atom->tag[nlocal], PairDLSM::restart_file_of(lmp));

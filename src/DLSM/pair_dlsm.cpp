@@ -55,8 +55,6 @@ static constexpr int NSTRAIN = 6;    // strain components per atom
 static const char *const FIX_ID = FixDLSMBonds::ID;
 static constexpr double BIG = 1.0e300;
 static constexpr double OWNED_HEADROOM = 0.02;    // spare rows of the owned-atom arrays
-// below this fraction of the square of its limit a bond's squared length cannot fail
-static constexpr double NEAR_LIMIT = 1.0 - 1.0e-12;
 
 /* ---------------------------------------------------------------------- */
 
@@ -66,7 +64,7 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
     Unstrain(nullptr), kn(nullptr), ks(nullptr), density(nullptr), alpha(0.0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
     nmax_own(0), strain(nullptr), jlocal(nullptr), nend(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
-    first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0), dtcrit_signature(0), measuring_dt(false), normal_break_active(0), un_all(-1.0), nentries(0), nnotintact(0)
+    first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0), dtcrit_signature(0), measuring_dt(false), normal_break_active(0), nentries(0), nnotintact(0)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -798,7 +796,6 @@ void PairDLSM::derive_constants()
   shear_active = 0;
   break_active = 0;
   normal_break_active = 0;
-  un_all = -2.0;    // (none seen yet)
   std::string summary;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
@@ -811,7 +808,6 @@ void PairDLSM::derive_constants()
       if (std::isfinite(Un[i][j]) || (failure == DLSM::FAIL_NORMAL_SHEAR && std::isfinite(Us[i][j])))
         break_active = 1;
       if (std::isfinite(Un[i][j])) normal_break_active = 1;
-      un_all = (un_all == -2.0 || un_all == Un[i][j]) ? Un[i][j] : -1.0;
       const double m = atom->rmass_flag ? mmin : MIN(mass[i], mass[j]);
       // a = f / m * ftm2v: the time step of a mass m / ftm2v in the run's units
       const double dt_ij = DLSM::critical_timestep(m / force->ftm2v, kn[i][j], ks[i][j], nbfull);
@@ -1065,10 +1061,8 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
       const double dx[3] = {xj[0] - xi0, xj[1] - xi1, xj[2] - xi2};
       if (BREAK_FIRST && test) {
         const double l0 = COMPACT ? dX[3] : std::sqrt(DLSM::length2(dX));
-        const double u = fix->strength_of(i, m) * (un_all >= 0.0 ? un_all : Un[type[i]][type[j]]);
-        // (the square root only near the limit: within a relative 1e-12 of it)
-        const double r2 = DLSM::length2(dx), lim = l0 + u;
-        if (r2 > NEAR_LIMIT * lim * lim && DLSM::normal_fails(std::sqrt(r2), l0, u)) return nullptr;
+        const double u = fix->strength_of(i, m) * Un[type[i]][type[j]];
+        if (DLSM::normal_fails(std::sqrt(DLSM::length2(dx)), l0, u)) return nullptr;
       }
       for (int r = 0; r < 3; r++)
         for (int c = 0; c < 3; c++) D[3 * r + c] += dx[r] * dX[c];

@@ -90,7 +90,6 @@ class PairDLSM : public Pair {
   int shear_active;        // shear springs on and some ks != 0
   int break_active;        // some pair can break
   int normal_break_active; // some pair can break by its normal deformation (finite Un)
-  double un_all;           // the Un of every pair of types where they are all the same, else -1
   bigint nsingular;        // # of owned particles whose strain fit was singular (last pass)
   double ereleased;        // energy released by bonds broken so far (this rank's share)
 

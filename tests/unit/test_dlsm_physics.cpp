@@ -3,6 +3,7 @@
 // Each test checks a closed-form fact: Cauchy-Born energy of an isotropic lattice equals the
 // continuum energy; the strain fit is exact for affine fields; rigid rotations are strain-free.
 
+#include "dlsm_checksum.h"
 #include "dlsm_fit_table.h"
 #include "dlsm_physics.h"
 
@@ -434,4 +435,50 @@ TEST(FitTable, SharedEntriesAreEachParticlesOwnInverse)
   table.clear();
   EXPECT_EQ(table.size(), 0);
   EXPECT_EQ(table.find_or_add(face.A, face.nbond, 3), 0);
+}
+
+// checksums of restart records and of per-atom data (dlsm_checksum.h)
+
+TEST(Checksum, Fnv1aReferenceValues)
+{
+  // the published FNV-1a 64 test vectors: "" and "a"
+  EXPECT_EQ(DLSM::fnv1a("", 0), 0xcbf29ce484222325ULL);
+  EXPECT_EQ(DLSM::fnv1a("a", 1), 0xaf63dc4c8601ec8cULL);
+}
+
+TEST(Checksum, EveryFlippedBitOfARecordIsSeen)
+{
+  std::vector<double> rec = {20261216.0, 1.0, 18.0, 0.0, 1.0, 3.0, -0.5, 0.25, 0.0};
+  DLSM::seal(rec.data(), (int) rec.size());
+  ASSERT_TRUE(DLSM::sealed(rec.data(), (int) rec.size()));
+  auto *bytes = reinterpret_cast<unsigned char *>(rec.data());
+  for (size_t b = 0; b < rec.size() * sizeof(double); b++)
+    for (int bit = 0; bit < 8; bit++) {
+      bytes[b] ^= 1u << bit;
+      EXPECT_FALSE(DLSM::sealed(rec.data(), (int) rec.size())) << "byte " << b << " bit " << bit;
+      bytes[b] ^= 1u << bit;
+    }
+}
+
+TEST(Checksum, SetChecksumIgnoresOrderAndSplit)
+{
+  // the sum of set_term over records: the same for any order and any split into partial sums
+  // (ranks); a changed record changes it
+  std::vector<std::uint64_t> rec;
+  for (int k = 0; k < 50; k++) {
+    const double v = 0.1 * k - 2.0;
+    rec.push_back(DLSM::fnv1a(&v, sizeof v));
+  }
+  std::uint64_t all = 0, part1 = 0, part2 = 0, reversed = 0;
+  for (size_t k = 0; k < rec.size(); k++) {
+    all += DLSM::set_term(rec[k]);
+    (k % 3 ? part1 : part2) += DLSM::set_term(rec[k]);
+    reversed += DLSM::set_term(rec[rec.size() - 1 - k]);
+  }
+  EXPECT_EQ(all, part1 + part2);
+  EXPECT_EQ(all, reversed);
+  rec[7] ^= 1;
+  std::uint64_t changed = 0;
+  for (auto h : rec) changed += DLSM::set_term(h);
+  EXPECT_NE(all, changed);
 }
