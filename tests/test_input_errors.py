@@ -294,18 +294,8 @@ def test_bond_longer_than_the_ghost_cutoff():
     # one unbreakable bond on one rank, its end moved to the far side of the periodic box:
     # one end sees the other's periodic image, the other its owned copy, 5.9 mm apart
     # (ghost cutoff 2.5 mm); the bond's force would be applied twice or not at all
-    r = run("""
-units si
-atom_modify map array
-boundary p f f
-region box block 0 0.01 0 0.01 0 0.01
-create_box 1 box
-create_atoms 1 single 0.004 0.005 0.005
-create_atoms 1 single 0.005 0.005 0.005
-mass 1 1.0e-6
-pair_style dlsm 0.0015 volume 1.0e-9
-pair_coeff * * 1.0e9 0.25 none
-timestep 1.0e-9
+    from test_robustness import TWO_ACROSS
+    r = run(TWO_ACROSS.format(un="none") + """timestep 1.0e-9
 run 0
 set atom 2 x 0.0099
 run 0

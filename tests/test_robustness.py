@@ -96,7 +96,8 @@ print "RESULT ke $(ke:%.16e)"
 
 # --- broken-bond counts across periodic boundaries -------------------------------------------
 
-PAIR_ACROSS = """
+# two particles 1 mm apart, bonded, in a box periodic along x (10 mm); Un as given
+TWO_ACROSS = """
 units si
 atom_modify map array
 boundary p f f
@@ -106,8 +107,10 @@ create_atoms 1 single 0.004 0.005 0.005
 create_atoms 1 single 0.005 0.005 0.005
 mass 1 1.0e-6
 pair_style dlsm 0.0015 volume 1.0e-9
-pair_coeff * * 1.0e9 0.25 1.0e-5
-compute b all pair dlsm
+pair_coeff * * 1.0e9 0.25 {un}
+"""
+
+PAIR_ACROSS = TWO_ACROSS.format(un="1.0e-5") + """compute b all pair dlsm
 thermo_style custom step c_b[1] c_b[2]
 timestep 1.0e-9
 run 0
