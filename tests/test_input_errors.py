@@ -266,6 +266,18 @@ def test_bad_potential_file(name):
     assert r.rc != 0 and message in (r.error() or ""), f"{name}: {r.error()}"
 
 
+def test_unbreakable_material_is_warned_of():
+    # potentials/rock.dlsm has materials not yet calibrated for strength (Un = 0): a run with
+    # them never breaks a bond, and the set-up says so once per material
+    r = run(BASE.replace("units lj", "units si") + "pair_style dlsm 1.5\n"
+            f"pair_coeff * * {ROOT}/potentials/rock.dlsm toughness toughness\n")
+    assert r.output.count("WARNING: Pair coeff dlsm: material toughness in") == 1
+    assert "has Un = 0: its bonds never break (give it a strength to model fracture)" in r.output
+    r = run(BASE.replace("units lj", "units si") + "pair_style dlsm 1.5\n"
+            f"pair_coeff * * {ROOT}/potentials/rock.dlsm johnstone johnstone\n")
+    assert "never break" not in r.output
+
+
 def test_missing_potential_file_is_named():
     r = run(BASE.replace("units lj", "units si") + "pair_style dlsm 1.5\n"
             "pair_coeff * * nowhere.dlsm rock rock\n")

@@ -376,6 +376,17 @@ void PairDLSM::coeff(int narg, char **arg)
       density[i] = v[2];
       check_elastic(v[0], v[1], fmt::format("material {} in {}", arg[2 + i], arg[2]), error);
     }
+    // a material without a strength (Un = 0, e.g. one not yet calibrated) never breaks: said
+    // once per material, since a fracture run with it shows no crack
+    std::vector<std::string> unbreakable;
+    for (int i = 1; i <= ntypes; i++)
+      if (per_type[i].Un == 0.0 &&
+          std::find(unbreakable.begin(), unbreakable.end(), arg[2 + i]) == unbreakable.end()) {
+        unbreakable.emplace_back(arg[2 + i]);
+        if (comm->me == 0)
+          error->warning(FLERR, "Pair coeff dlsm: material {} in {} has Un = 0: its bonds never "
+                         "break (give it a strength to model fracture)", arg[2 + i], arg[2]);
+      }
     // cross pairs: mean E and nu, the weaker strength
     for (int i = 1; i <= atom->ntypes; i++)
       for (int j = i; j <= atom->ntypes; j++) {
