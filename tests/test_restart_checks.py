@@ -52,11 +52,11 @@ print "RESULT pe $(pe:%.17g)"
 """
 
 NTYPES = 2
-PAIR_FORMAT = struct.pack("<i", 20261216)
+PAIR_FORMAT = struct.pack("<i", 20261217)
 STORE_FORMAT = struct.pack("<d", 20261216.0)
 STORE_SIZE = 6 + 4 * 256 + 1            # doubles of the bond store's global record
-PAIR_SETTINGS = 56                      # bytes: rbond, shear, failure, model, thick, vuser,
-                                        # vpart, weibull m, seed (8+4+4+4+8+8+8+8+4)
+PAIR_SETTINGS = 60                      # bytes: rbond, shear, failure, model, thick, vuser,
+                                        # vpart, weibull m, seed, surface (8+4+4+4+8+8+8+8+4+4)
 
 
 def fnv1a(data):
@@ -145,7 +145,22 @@ def test_flipped_pair_settings(restart):
     r = read_back(workdir, flipped(data, L.pair[0] + 3))    # a byte of rbond
     assert "the settings in restart file c.restart fail their checksum" in (r.error() or "")
     r = read_back(workdir, flipped(data, L.pair[0] - 4))    # the format tag
-    assert "restart file c.restart holds no dlsm settings of format 20261216" in (r.error() or "")
+    assert "restart file c.restart holds no dlsm settings of format 20261217" in (r.error() or "")
+
+
+def test_atom_type_out_of_range(restart):
+    # LAMMPS's own per-atom data (tag, then type, each as an 8-byte integer) with a type beyond
+    # the box's 2: LAMMPS reads it unchecked, the pair's force pass would index beyond its arrays
+    workdir, data, _, _ = restart
+    c = bytearray(data)
+    for t in (1, 2):
+        at = c.find(struct.pack("<qq", 52, t))
+        if at >= 0:
+            c[at + 8:at + 16] = struct.pack("<q", 5)
+            break
+    assert at >= 0
+    r = read_back(workdir, c)
+    assert "Pair style dlsm: atom 52 has type 5, not in 1..2 (a corrupted restart file?)" in (r.error() or "")
 
 
 def test_edited_pair_values(restart):

@@ -86,6 +86,36 @@ inline Lame lame_from_elastic(double E, double nu, Model model)
   return {E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)), mu};
 }
 
+/* surface correction "mirror" (pair_style dlsm ... surface mirror). A particle at a free surface
+   lacks the bonds that would cross it; where a lacking bond's opposite, -n, is present, the
+   particle's half of that bond counts twice (weight 2, else 1), and a bond's springs are scaled
+   by the mean of its two ends' weights. Spring energies are even in n, so under any uniform
+   strain every particle that lacks no opposite pair stores exactly the bulk energy density
+   times its volume: the elastic constants of a plate of any number of lattice layers, and the
+   in-plane stiffness of any flat free surface, are those of the bulk. Lacking pairs (n and -n
+   both absent: edges and corners of a block, a single layer) cannot be mirrored.
+   code = number of ends whose opposite bond is absent (0, 1 or 2).                        */
+
+enum Surface { SURFACE_NONE = 0, SURFACE_MIRROR = 1 };
+
+// the weight of a particle's half of a bond: 2 where the particle has no bond opposite to it
+inline int mirror_weight(bool opposite_present)
+{
+  return opposite_present ? 1 : 2;
+}
+
+// the code of a bond from the weights of its two ends
+inline int surface_code(int weight_i, int weight_j)
+{
+  return (weight_i - 1) + (weight_j - 1);
+}
+
+// the spring factor of a code: the mean of the ends' weights, (w_i + w_j) / 2 = 1 + code / 2
+inline double surface_factor(int code)
+{
+  return 1.0 + 0.5 * code;
+}
+
 /* normal spring deformation (paper Eq. 1) from the current bond length r
    and the reference length l0: positive in tension (distance)            */
 

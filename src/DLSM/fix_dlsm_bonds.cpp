@@ -61,6 +61,7 @@ FixDLSMBonds::~FixDLSMBonds()
   destroy_rows(dir);
   destroy_rows(state);
   destroy_rows(strength);
+  destroy_rows(surf);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -68,7 +69,7 @@ FixDLSMBonds::~FixDLSMBonds()
 // slots per atom of the per-bond arrays, from maxpartner
 void FixDLSMBonds::set_strides()
 {
-  partner.stride = dir.stride = state.stride = strength.stride = maxpartner;
+  partner.stride = dir.stride = state.stride = strength.stride = surf.stride = maxpartner;
   ref.stride = 3 * maxpartner;
 }
 
@@ -105,6 +106,7 @@ void FixDLSMBonds::set_maxpartner(int n, int heterogeneous_flag, int compact_fla
   destroy_rows(dir);
   destroy_rows(state);
   destroy_rows(strength);
+  destroy_rows(surf);
   set_strides();
   int nmax_keep = nmax;
   nmax = 0;
@@ -212,6 +214,7 @@ void FixDLSMBonds::set_reference(int i, int m, const double *v)
   if (it == dircode.end())
     error->one(FLERR, "Fix {}: a bond vector is missing from the direction table", style);    // internal
   dir[i][m] = 2 * it->second + flipped;
+  surf[i][m] = 0;    // (uncorrected until pair_style dlsm sets it)
 }
 
 /* ---------------------------------------------------------------------- */
@@ -229,7 +232,7 @@ double FixDLSMBonds::memory_usage()
 {
   double bytes = (double) nmax * (sizeof(int) + sizeof(tagint) + sizeof(double));
   bytes += (double) nmax * maxpartner * (sizeof(tagint) + sizeof(signed char));
-  bytes += (double) nmax * maxpartner * (compact ? sizeof(unsigned char) : 3 * sizeof(double));
+  bytes += (double) nmax * maxpartner * (compact ? 2 * sizeof(unsigned char) : 3 * sizeof(double));
   if (strength) bytes += (double) nmax * maxpartner * sizeof(double);
   return bytes;
 }
@@ -242,9 +245,10 @@ void FixDLSMBonds::grow_arrays(int n)
   memory->grow(selftag, n, "dlsm/bonds:selftag");
   memory->grow(erel, n, "dlsm/bonds:erel");
   grow_rows(partner, n, "dlsm/bonds:partner");
-  if (compact)
+  if (compact) {
     grow_rows(dir, n, "dlsm/bonds:dir");
-  else
+    grow_rows(surf, n, "dlsm/bonds:surf");
+  } else
     grow_rows(ref, n, "dlsm/bonds:ref");
   grow_rows(state, n, "dlsm/bonds:state");
   if (heterogeneous) grow_rows(strength, n, "dlsm/bonds:strength");
@@ -260,9 +264,10 @@ void FixDLSMBonds::copy_arrays(int i, int j, int /*delflag*/)
   erel[j] = erel[i];
   for (int m = 0; m < npartner[i]; m++) {
     partner[j][m] = partner[i][m];
-    if (compact)
+    if (compact) {
       dir[j][m] = dir[i][m];
-    else {
+      surf[j][m] = surf[i][m];
+    } else {
       ref[j][3 * m] = ref[i][3 * m];
       ref[j][3 * m + 1] = ref[i][3 * m + 1];
       ref[j][3 * m + 2] = ref[i][3 * m + 2];
@@ -293,9 +298,9 @@ int FixDLSMBonds::pack_exchange(int i, double *buf)
   buf[m++] = erel[i];
   for (int n = 0; n < npartner[i]; n++) {
     buf[m++] = ubuf(partner[i][n]).d;
-    // compact: the table entry, then two unused slots (one layout for both)
+    // compact: the table entry, the surface code, an unused slot (one layout for both)
     buf[m++] = compact ? dir[i][n] : ref[i][3 * n];
-    buf[m++] = compact ? 0.0 : ref[i][3 * n + 1];
+    buf[m++] = compact ? surf[i][n] : ref[i][3 * n + 1];
     buf[m++] = compact ? 0.0 : ref[i][3 * n + 2];
     buf[m++] = state[i][n];
     buf[m++] = strength_of(i, n);
@@ -315,6 +320,7 @@ int FixDLSMBonds::unpack_exchange(int nlocal, double *buf)
     partner[nlocal][n] = (tagint) ubuf(buf[m++]).i;
     if (compact) {
       dir[nlocal][n] = static_cast<unsigned char>(buf[m]);
+      surf[nlocal][n] = static_cast<unsigned char>(buf[m + 1]);
       m += 3;
     } else {
       ref[nlocal][3 * n] = buf[m++];
@@ -448,7 +454,8 @@ bool FixDLSMBonds::block_valid(const double *b) const
     const tagint ptag = (tagint) ubuf(v[0]).i;
     if (ptag < 1 || ptag > atom->map_tag_max || ptag == self) return false;
     if (compact) {
-      if (!integer_in(v[1], 0, dirtab.size() / 4 - 1.0) || v[2] != 0.0 || v[3] != 0.0) return false;
+      if (!integer_in(v[1], 0, dirtab.size() / 4 - 1.0) || !integer_in(v[2], 0, 2) || v[3] != 0.0)
+        return false;
     } else if (!(std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]) &&
                  v[1] * v[1] + v[2] * v[2] + v[3] * v[3] > 0.0))
       return false;

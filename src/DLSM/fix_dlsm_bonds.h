@@ -115,6 +115,9 @@ class FixDLSMBonds : public Fix {
   int make_direction_table();
   void set_reference(int i, int m, const double *v);
   Rows<signed char> state;  // INTACT, BROKEN or JUST_BROKEN
+  // surface correction code of each bond (DLSM::surface_code; its springs are scaled by
+  // DLSM::surface_factor), set by pair_style dlsm surface mirror; compact storage only
+  Rows<unsigned char> surf;
   // factor on the ultimate deformations of each bond (heterogeneity); allocated only for a
   // heterogeneous model (empty: every factor is 1)
   Rows<double> strength;

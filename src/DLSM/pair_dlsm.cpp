@@ -60,8 +60,8 @@ static constexpr double OWNED_HEADROOM = 0.02;    // spare rows of the owned-ato
 
 PairDLSM::PairDLSM(LAMMPS *lmp) :
     Pair(lmp), rbond(0.0), shearflag(1), failure(DLSM::FAIL_NORMAL), model(DLSM::SOLID3D),
-    thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
-    Unstrain(nullptr), kn(nullptr), ks(nullptr), density(nullptr), alpha(0.0), vpart(0.0), dsize(0.0),
+    thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), surface(DLSM::SURFACE_NONE), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
+    Unstrain(nullptr), kn(nullptr), ks(nullptr), density(nullptr), alpha(0.0), nbond_lattice(0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
     nmax_own(0), strain(nullptr), jlocal(nullptr), nend(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
     first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0), dtcrit_signature(0), measuring_dt(false), normal_break_active(0), nentries(0), nnotintact(0)
@@ -71,7 +71,7 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
   manybody_flag = 1;
   no_virial_fdotr_compute = 1;    // forces on owned atoms only: tally explicitly
   one_coeff = 0;
-  comm_forward = NSTRAIN;
+  comm_forward = MAX(NSTRAIN, DIRWORDS);
 
   // extra quantities for compute pair: intact bonds, broken bonds, singular strain fits,
   // energy released by broken bonds
@@ -153,6 +153,7 @@ void PairDLSM::settings(int narg, char **arg)
   vuser = 0.0;
   weibull_m = 0.0;
   weibull_seed = 0;
+  surface = DLSM::SURFACE_NONE;
 
   int iarg = 1;
   while (iarg < narg) {
@@ -189,10 +190,17 @@ void PairDLSM::settings(int narg, char **arg)
       iarg++;
     } else if (key == "volume") {
       vuser = positive_value(FLERR, "volume", val, lmp);
+    } else if (key == "surface") {
+      if (val == "none")
+        surface = DLSM::SURFACE_NONE;
+      else if (val == "mirror")
+        surface = DLSM::SURFACE_MIRROR;
+      else
+        error->all(FLERR, "Pair style dlsm: unknown surface value {} (allowed: none, mirror)", val);
     } else {
       error->all(FLERR,
                  "Pair style dlsm: unknown keyword {} (allowed: shear, failure, plane, thickness, "
-                 "volume, weibull)",
+                 "volume, weibull, surface)",
                  key);
     }
     iarg += 2;
@@ -465,15 +473,21 @@ double PairDLSM::init_one(int i, int j)
 
 void PairDLSM::setup()
 {
+  // the force pass indexes the per-type arrays by atom type: a type out of range (a flipped
+  // byte in LAMMPS's own atom data of a restart file) stops here instead of reading beyond them
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->type[i] < 1 || atom->type[i] > atom->ntypes)
+      error->one(FLERR, "Pair style dlsm: atom {} has type {}, not in 1..{} (a corrupted restart "
+                 "file?)", atom->tag[i], atom->type[i], atom->ntypes);
   if (!fix->created) build_bonds();
+  cache_ncalls = -1;
+  update_cache();    // (the partners' local indices, for the surface codes)
   derive_constants();
   // a model without the strain pass (shear off now) never turns JUST_BROKEN into BROKEN
   if (!shear_active)
     for (int i = 0; i < atom->nlocal; i++)
       for (int m = 0; m < fix->npartner[i]; m++)
         if (fix->state[i][m] == FixDLSMBonds::JUST_BROKEN) fix->state[i][m] = FixDLSMBonds::BROKEN;
-  cache_ncalls = -1;
-  update_cache();
 
   // the stable time step of the actual lattice, measured again only when what it depends on
   // changed since (a new pair_coeff, pair_style, mass, atom types or masses set between runs)
@@ -763,8 +777,10 @@ void PairDLSM::derive_constants()
     vpart = cell / lat->nbasis * (dim == 2 ? thick : 1.0);
   }
 
-  // alpha over the fully coordinated particles (the interior of a lattice):
-  // sum over bonds, each counted once, of l0^2 / V
+  // alpha over the fully coordinated particles (the interior of a lattice): sum over bonds,
+  // each counted once, of l0^2 / V. A model with no such particle (a plate of a few layers)
+  // takes the lattice's own: the most coordinated particles of a two-layer sc plate have 13
+  // of the 18 bonds, and their alpha would make the springs 1.43 times too stiff
 
   int nb_local = 0;
   double dmin_local = BIG;
@@ -777,6 +793,8 @@ void PairDLSM::derive_constants()
   int nbfull = 0;
   MPI_Allreduce(&nb_local, &nbfull, 1, MPI_INT, MPI_MAX, world);
   MPI_Allreduce(&dmin_local, &dsize, 1, MPI_DOUBLE, MPI_MIN, world);
+  double suml2_lattice = 0.0;
+  nbond_lattice = (vuser > 0.0) ? 0 : lattice_bonds(suml2_lattice);
   double s[2] = {0.0, 0.0}, sall[2];
   for (int i = 0; i < nlocal; i++) {
     if (npartner[i] != nbfull) continue;
@@ -792,7 +810,16 @@ void PairDLSM::derive_constants()
   bigint nbond_all = 0;
   MPI_Allreduce(&nbond_local, &nbond_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (nbond_all == 0) error->all(FLERR, "Pair style dlsm: the model has no bonds");
-  alpha = sall[0] / sall[1] / vpart;
+  const bool thin = nbond_lattice > nbfull;    // no particle has all the lattice's bonds
+  alpha = thin ? 0.5 * suml2_lattice / vpart : sall[0] / sall[1] / vpart;
+  if (thin && surface == DLSM::SURFACE_NONE && comm->me == 0 && first_setup)
+    error->warning(FLERR,
+                   "Pair style dlsm: no particle has all {} bonds of the lattice (at most {}: a "
+                   "plate of few layers?); its in-plane stiffness lacks the bonds beyond its faces "
+                   "(use pair_style dlsm ... surface mirror)",
+                   nbond_lattice, nbfull);
+
+  if (surface == DLSM::SURFACE_MIRROR) surface_codes();
 
   // spring constants, failure thresholds, and the stable time step
 
@@ -804,6 +831,7 @@ void PairDLSM::derive_constants()
   double mmin = BIG;
   if (atom->rmass_flag) MPI_Allreduce(&mmin_local, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
   double dtcrit = BIG;
+  const double spring_sum = max_spring_sum();
   shear_active = 0;
   break_active = 0;
   normal_break_active = 0;
@@ -821,7 +849,7 @@ void PairDLSM::derive_constants()
       if (std::isfinite(Un[i][j])) normal_break_active = 1;
       const double m = atom->rmass_flag ? mmin : MIN(mass[i], mass[j]);
       // a = f / m * ftm2v: the time step of a mass m / ftm2v in the run's units
-      const double dt_ij = DLSM::critical_timestep(m / force->ftm2v, kn[i][j], ks[i][j], nbfull);
+      const double dt_ij = DLSM::critical_timestep(m / force->ftm2v, kn[i][j], ks[i][j], spring_sum);
       dtcrit = MIN(dtcrit, dt_ij);
       summary += fmt::format("  types {} {}: E {:.6g} nu {:.6g} kn {:.6g} ks {:.6g} Un {:.6g} "
                              "dt bound {:.6g}\n",
@@ -840,15 +868,135 @@ void PairDLSM::derive_constants()
                          mass[i], i, density[i] * vpart);
     utils::logmesg(lmp,
                    "pair dlsm: {} bonds, {:.4g} bonds per particle (max {}), particle size {:.6g}, "
-                   "volume per particle {:.6g}, alpha {:.6g}, shear springs {}, "
-                   "{}\n{}",
+                   "volume per particle {:.6g}, alpha {:.6g}{}, shear springs {}, "
+                   "{}, surface {}\n{}",
                    nbond_all / 2, (double) nbond_all / atom->natoms, nbfull, dsize, vpart, alpha,
-                   shear_active ? "on" : "off", break_active ? "breakable" : "unbreakable", summary);
+                   thin ? fmt::format(" (of the lattice's {} bonds per site)", nbond_lattice) : "",
+                   shear_active ? "on" : "off", break_active ? "breakable" : "unbreakable",
+                   surface == DLSM::SURFACE_MIRROR ? "mirror" : "none", summary);
   }
   // the shear failure criterion needs the strain pass even where ks = 0 (nu = 1/4)
   if (failure == DLSM::FAIL_NORMAL_SHEAR) shear_active = 1;
   first_setup = 0;
   dtcrit_bound = dtcrit;
+}
+
+/* ----------------------------------------------------------------------
+   bonds per site of the lattice (domain->lattice) within rbond, and the sum of their squared
+   lengths over the basis atoms' means (distance^2, each bond counted at both ends); 0 without
+   a lattice. The cells within reach: rbond over the smallest height of the cell, plus one
+------------------------------------------------------------------------- */
+
+int PairDLSM::lattice_bonds(double &suml2) const
+{
+  suml2 = 0.0;
+  Lattice *lat = domain->lattice;
+  if (!lat || lat->style == Lattice::NONE) return 0;
+  const int dim = domain->dimension;
+  double c[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (auto &p : c) lat->lattice2box(p[0], p[1], p[2]);
+  DLSM::Vec3 e[3];
+  for (int k = 0; k < 3; k++) e[k] = DLSM::Vec3(c[k + 1][0] - c[0][0], c[k + 1][1] - c[0][1],
+                                                 c[k + 1][2] - c[0][2]);
+  const double cell = std::fabs(e[0].dot(e[1].cross(e[2])));
+  int reach[3] = {0, 0, 0};
+  for (int k = 0; k < dim; k++) {
+    const double height = cell / e[(k + 1) % 3].cross(e[(k + 2) % 3]).norm();
+    reach[k] = static_cast<int>(std::ceil(rbond / height)) + 1;
+  }
+  const double rbsq = rbond * rbond;
+  int nmax_bonds = 0;
+  for (int b = 0; b < lat->nbasis; b++) {
+    double o[3] = {lat->basis[b][0], lat->basis[b][1], lat->basis[b][2]};
+    lat->lattice2box(o[0], o[1], o[2]);
+    int nb = 0;
+    double l2 = 0.0;
+    for (int q = 0; q < lat->nbasis; q++)
+      for (int i = -reach[0]; i <= reach[0]; i++)
+        for (int j = -reach[1]; j <= reach[1]; j++)
+          for (int k = -reach[2]; k <= reach[2]; k++) {
+            double p[3] = {i + lat->basis[q][0], j + lat->basis[q][1], k + lat->basis[q][2]};
+            lat->lattice2box(p[0], p[1], p[2]);
+            const double d[3] = {p[0] - o[0], p[1] - o[1], p[2] - o[2]};
+            const double r2 = DLSM::length2(d);
+            if (r2 > 0.0 && r2 < rbsq) {
+              nb++;
+              l2 += r2;
+            }
+          }
+    nmax_bonds = MAX(nmax_bonds, nb);
+    suml2 += l2 / lat->nbasis;
+  }
+  return nmax_bonds;
+}
+
+/* ----------------------------------------------------------------------
+   surface mirror: the code of each bond of the owned atoms from which bond directions its two
+   ends have (DLSM::surface_code). Every entry counts, intact or broken: the correction is
+   that of the model as its bonds were made, so bonds broken later (and cracks cut by
+   dlsm_crack) leave it as it is. Needs the compact storage (a lattice's few directions).
+------------------------------------------------------------------------- */
+
+void PairDLSM::surface_codes()
+{
+  if (!fix->compact)
+    error->all(FLERR, "Pair style dlsm: surface mirror needs a lattice packing, whose bonds have "
+               "at most {} directions; these bonds have more (an irregular or perturbed packing)",
+               FixDLSMBonds::MAXDIR);
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int *npartner = fix->npartner;
+  auto has = [&](int i, int code) { return (dirmask[DIRWORDS * i + code / 32] >> (code % 32)) & 1U; };
+  dirmask.assign((size_t) DIRWORDS * nall, 0U);
+  for (int i = 0; i < nlocal; i++)
+    for (int m = 0; m < npartner[i]; m++) {
+      const int code = fix->dir[i][m];
+      dirmask[DIRWORDS * i + code / 32] |= 1U << (code % 32);
+    }
+  comm_dirmask = true;
+  comm->forward_comm(this);
+  comm_dirmask = false;
+
+  // a particle with all the lattice's bonds has the opposite of each (entry 2c+1 is the
+  // negative of 2c): else the packing is not a lattice whose sites are centres of symmetry
+  int asymmetric = 0;
+  for (int i = 0; i < nlocal; i++) {
+    const int *jl = jlocal_of(i);
+    for (int m = 0; m < npartner[i]; m++) {
+      const int code = fix->dir[i][m];
+      const int wi = DLSM::mirror_weight(has(i, code ^ 1));
+      if (npartner[i] == nbond_lattice && wi != 1) asymmetric = 1;
+      int j = jl[m];
+      if (j != ABSENT) j &= ~SKIP_BIT;
+      // a partner on no rank (its bond is broken and never computed) keeps its own weight out
+      const int wj = (j == ABSENT) ? 1 : DLSM::mirror_weight(has(j, code));
+      fix->surf[i][m] = DLSM::surface_code(wi, wj);
+    }
+  }
+  int any = 0;
+  MPI_Allreduce(&asymmetric, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any)
+    error->all(FLERR, "Pair style dlsm: surface mirror needs a lattice whose sites are centres of "
+               "symmetry (sc, fcc, bcc, hex); a particle with all {} bonds lacks the opposite of "
+               "one", nbond_lattice);
+  dirmask.clear();
+  dirmask.shrink_to_fit();
+}
+
+/* the largest sum over one particle's bonds of their spring factors (the number of bonds
+   without a surface correction): the Gershgorin bound of the stable time step            */
+
+double PairDLSM::max_spring_sum() const
+{
+  double smax = 0.0, sall = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double sum = fix->npartner[i];
+    if (surface == DLSM::SURFACE_MIRROR)
+      for (int m = 0; m < fix->npartner[i]; m++) sum += DLSM::surface_factor(fix->surf[i][m]) - 1.0;
+    smax = MAX(smax, sum);
+  }
+  MPI_Allreduce(&smax, &sall, 1, MPI_DOUBLE, MPI_MAX, world);
+  return sall;
 }
 
 /* ----------------------------------------------------------------------
@@ -1265,6 +1413,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
   const auto &ref = fix->ref;
   const auto &dir = fix->dir;
   const double *tab = fix->dirtab.data();
+  const bool mirror = COMPACT && surface == DLSM::SURFACE_MIRROR;
   bigint nbreak = 0;    // entries of the atoms [from, to) that broke
   double erel = 0.0;
 
@@ -1276,6 +1425,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
     const double *epsi = SHEAR ? &eps[NSTRAIN * i] : nullptr;
     const double *refi = COMPACT ? nullptr : ref[i];
     const unsigned char *diri = COMPACT ? dir[i] : nullptr;
+    const unsigned char *surfi = mirror ? fix->surf[i] : nullptr;
     const int *jl = jlocal_of(i);
     signed char *st = state[i];
     // the entries after mend are all computed from the other end
@@ -1296,7 +1446,9 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
       const double l0 = COMPACT ? dX[3] : std::sqrt(dX[0] * dX[0] + dX[1] * dX[1] + dX[2] * dX[2]);
       const int jtype = type[j];
-      const double kn_ij = kni[jtype];
+      // the springs of a bond at a surface, scaled by the correction (surface mirror)
+      const double scale = mirror ? DLSM::surface_factor(surfi[m]) : 1.0;
+      const double kn_ij = scale * kni[jtype], ks_ij = scale * ksi[jtype];
       const double un = DLSM::normal_deformation(r, l0);
       double F[3];
       double energy = 0.0;
@@ -1328,7 +1480,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
           // booked on each atom (the other half of a bond to a ghost on the other rank)
           const double c = DLSM::contact_deformation(un);
           const double e = DLSM::spring_energy(kn_ij, un * un - c * c) +
-              DLSM::spring_energy(SHEAR ? ksi[jtype] : 0.0, us2);
+              DLSM::spring_energy(SHEAR ? ks_ij : 0.0, us2);
           fix->erel[i] += 0.5 * e;
           if (jowned) {
             const PartnerBreak b = {j, tag[i], static_cast<signed char>(broken), 0.5 * e};
@@ -1343,7 +1495,6 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       if (intact) {
         const double fn = kn_ij * un;
         if (SHEAR) {
-          const double ks_ij = ksi[jtype];
           DLSM::intact_bond_force(fn, ks_ij, l0, n, T, Tn, F);
           if (EVFLAG && eflag_either)
             energy = DLSM::spring_energy(kn_ij, un * un) + DLSM::spring_energy(ks_ij, shear2());
@@ -1395,6 +1546,11 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
 int PairDLSM::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   int m = 0;
+  if (comm_dirmask) {    // 32 bits per value: exact in a double
+    for (int ii = 0; ii < n; ii++)
+      for (int k = 0; k < DIRWORDS; k++) buf[m++] = dirmask[DIRWORDS * list[ii] + k];
+    return m;
+  }
   for (int ii = 0; ii < n; ii++) {
     const double *s = &strain[NSTRAIN * list[ii]];
     for (int k = 0; k < NSTRAIN; k++) buf[m++] = s[k];
@@ -1407,6 +1563,12 @@ int PairDLSM::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
 void PairDLSM::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_dirmask) {
+    for (int i = first; i < first + n; i++)
+      for (int k = 0; k < DIRWORDS; k++)
+        dirmask[DIRWORDS * i + k] = static_cast<std::uint32_t>(buf[m++]);
+    return;
+  }
   for (int i = first; i < first + n; i++)
     for (int k = 0; k < NSTRAIN; k++) strain[NSTRAIN * i + k] = buf[m++];
 }
@@ -1417,7 +1579,7 @@ void PairDLSM::unpack_forward_comm(int n, int first, double *buf)
    arguments, so a corrupted file stops with an error naming it
 ------------------------------------------------------------------------- */
 
-static constexpr int RESTART_FORMAT = 20261216;    // the format's date
+static constexpr int RESTART_FORMAT = 20261217;    // the format's tag (a date, raised at each change)
 
 // the settings in their restart order: their addresses and sizes (one list for write and read)
 std::vector<std::pair<void *, size_t>> PairDLSM::restart_settings()
@@ -1425,7 +1587,7 @@ std::vector<std::pair<void *, size_t>> PairDLSM::restart_settings()
   return {{&rbond, sizeof(double)},     {&shearflag, sizeof(int)}, {&failure, sizeof(int)},
           {&model, sizeof(int)},        {&thick, sizeof(double)},  {&vuser, sizeof(double)},
           {&vpart, sizeof(double)},     {&weibull_m, sizeof(double)},
-          {&weibull_seed, sizeof(int)}};
+          {&weibull_seed, sizeof(int)}, {&surface, sizeof(int)}};
 }
 
 void PairDLSM::write_restart_settings(FILE *fp)
@@ -1546,7 +1708,7 @@ void PairDLSM::check_restart_values()
       (model == DLSM::SOLID3D || model == DLSM::PLANE_STRESS || model == DLSM::PLANE_STRAIN) &&
       thick > 0.0 && std::isfinite(thick) && vuser >= 0.0 && std::isfinite(vuser) &&
       vpart >= 0.0 && std::isfinite(vpart) && weibull_m >= 0.0 && std::isfinite(weibull_m) &&
-      weibull_seed >= 0;
+      weibull_seed >= 0 && (surface == DLSM::SURFACE_NONE || surface == DLSM::SURFACE_MIRROR);
   for (int i = 1; i <= atom->ntypes && ok; i++)
     for (int j = i; j <= atom->ntypes && ok; j++)
       if (setflag[i][j])

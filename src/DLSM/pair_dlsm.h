@@ -50,6 +50,7 @@ class PairDLSM : public Pair {
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
 
+  // forward communication of the strains, or (surface_codes) of the bond directions present
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
 
@@ -75,6 +76,7 @@ class PairDLSM : public Pair {
   double vuser;      // volume (3D) or area (2D) per particle given by the user, 0 if none
   double weibull_m;  // Weibull shape of the bond strengths, 0 = homogeneous
   int weibull_seed;  // seed of the bond strengths
+  int surface;       // DLSM::Surface: the correction of free surfaces
 
   // per type pair
   double **E, **nu;        // Young's modulus (pressure), Poisson's ratio
@@ -85,6 +87,7 @@ class PairDLSM : public Pair {
 
   // derived at set-up
   double alpha;            // geometry coefficient sum(l0^2) / V (1/distance)
+  int nbond_lattice;       // bonds per site of the lattice within rbond, 0 without a lattice
   double vpart;            // volume per particle (distance^3)
   double dsize;            // particle size: the shortest reference bond (distance)
   int shear_active;        // shear springs on and some ks != 0
@@ -140,6 +143,12 @@ class PairDLSM : public Pair {
   void grow_work();
   void build_bonds();
   void derive_constants();
+  int lattice_bonds(double &suml2) const;
+  void surface_codes();
+  double max_spring_sum() const;
+  std::vector<std::uint32_t> dirmask;    // per atom (owned and ghost) DIRWORDS words
+  static constexpr int DIRWORDS = 8;     // 32 directions per word, FixDLSMBonds::MAXDIR in all
+  bool comm_dirmask = false;             // forward_comm() sends dirmask, not strain
   double strength_of(const double *, const double *) const;
   void update_cache();
   // the partner indices of the owned atoms [from, to) (update_cache); return the number of

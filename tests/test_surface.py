@@ -1,0 +1,206 @@
+"""Free surfaces: pair_style dlsm ... surface mirror (and the lattice's alpha for thin models).
+
+A particle at a free surface lacks the bonds that would cross it. With surface mirror a bond
+whose opposite is lacking at one of its ends counts twice at that end (DLSM::surface_factor):
+spring energies are even in the bond direction, so under any uniform strain every particle
+whose lacking bonds all have their opposites stores the bulk energy density times its volume.
+A plate of N sc layers, periodic in its plane, is such a body for every N >= 2: it must give
+the continuum's plane-stress response exactly (to the geometric non-linearity of the strain),
+and its energy under any uniform strain must be W(e) * natoms * V. Free edges (where a bond and
+its opposite are both lacking) are not corrected: a free plate is measured in its gauge
+section against E and nu within 1 % and 0.01, the goal the correction is for.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from lmp import lame, run, run_ok
+
+E = 1.0
+STRAIN = 1.0e-6
+# the energy and stresses of springs strained by e have relative terms of order e beyond the
+# linear response (bond lengths are not linear in the displacement): 1e-6 strain, 2e-5 bound
+TOL = 2.0e-5
+NUS = [0.0, 0.1, 0.19, 0.21, 0.25, 0.3]
+
+
+def plate_script(layers, nu, surface, shear="yes", deform="", processors=""):
+    """A plate of `layers` sc layers, periodic in x and y, free in z (a fixed boundary with room:
+    change_box's remap would also move atoms along a shrink-wrapped dimension)."""
+    return f"""
+units lj
+atom_modify map array
+boundary p p f
+{processors}
+lattice sc 1.0
+region box prism 0 6 0 6 -1 {layers} 0 0 0
+region plate prism 0 6 0 6 -0.5 {layers - 0.5} 0 0 0
+create_box 1 box
+create_atoms 1 region plate
+mass 1 1.0
+pair_style dlsm 1.5 shear {shear} surface {surface}
+pair_coeff * * {E} {nu} none
+thermo_style custom step pe pxx pyy pzz pxy vol
+thermo_modify format float %.16g
+run 0
+{deform}
+"""
+
+
+def relaxed_plate(layers, nu, surface, np_=1, **kw):
+    """In-plane strain exx = STRAIN (eyy = 0), the plate relaxed (FIRE: the paper's shear force
+    is not an energy gradient, so cg's line search can stop early); returns the stresses
+    sxx, syy of the body, whose volume is natoms particle volumes (1 here)."""
+    deform = f"""
+change_box all x scale {1 + STRAIN} remap units box
+min_style fire
+timestep 0.2
+minimize 0 1e-13 100000 100000
+print "RESULT sxx $(-pxx*vol/atoms:%.16e)"
+print "RESULT syy $(-pyy*vol/atoms:%.16e)"
+print "RESULT layers $(count(all)/36)"
+"""
+    return run_ok(plate_script(layers, nu, surface, deform=deform, **kw), np=np_)
+
+
+def plane_stress(sxx, syy):
+    """E and nu of an isotropic plate in plane stress with exx = STRAIN, eyy = 0:
+    sxx = E/(1-nu^2) STRAIN, syy = nu sxx."""
+    nu = syy / sxx
+    return sxx * (1 - nu * nu) / STRAIN, nu
+
+
+@pytest.mark.parametrize("layers", [2, 3, 4, 10])
+@pytest.mark.parametrize("nu", NUS)
+def test_plate_in_plane_constants_exact(layers, nu):
+    r = relaxed_plate(layers, nu, "mirror")
+    assert r["layers"] == layers
+    Em, num = plane_stress(r["sxx"], r["syy"])
+    assert abs(Em / E - 1) < TOL * 3, f"{layers} layers, nu {nu}: E {Em}"
+    assert abs(num - nu) < TOL * 3, f"{layers} layers, nu {nu}: nu {num}"
+
+
+def test_plate_of_twenty_layers_and_without_shear_springs():
+    r = relaxed_plate(20, 0.21, "mirror")
+    Em, num = plane_stress(r["sxx"], r["syy"])
+    assert abs(Em / E - 1) < 3 * TOL and abs(num - 0.21) < 3 * TOL
+    # without shear springs the sc lattice is the nu = 1/4 solid
+    r = relaxed_plate(2, 0.25, "mirror", shear="no")
+    Em, num = plane_stress(r["sxx"], r["syy"])
+    assert abs(Em / E - 1) < 3 * TOL and abs(num - 0.25) < 3 * TOL
+
+
+@pytest.mark.parametrize("layers", [2, 4])
+def test_plate_on_four_ranks(layers):
+    one = relaxed_plate(layers, 0.21, "mirror")
+    four = relaxed_plate(layers, 0.21, "mirror", np_=4, processors="processors 2 2 1")
+    for k in ("sxx", "syy"):
+        # the same relaxed state (FIRE to a force norm of 1e-13 against forces of 1e-7)
+        assert abs(four[k] - one[k]) < 1e-6 * abs(one["sxx"]), k
+    Em, num = plane_stress(four["sxx"], four["syy"])
+    assert abs(Em / E - 1) < 3 * TOL and abs(num - 0.21) < 3 * TOL
+
+
+def test_uncorrected_plate_is_measurably_off():
+    """The scene is sensitive to what the correction restores: without it a two-layer plate
+    (alpha of the lattice, 13 of 18 bonds per particle) is far softer than the continuum."""
+    r = relaxed_plate(2, 0.21, "none")
+    Em, num = plane_stress(r["sxx"], r["syy"])
+    assert Em / E < 0.9 and num - 0.21 > 0.02, (Em, num)
+    assert "no particle has all 18 bonds of the lattice" in r.output
+
+
+def energy_density(nu, e):
+    """W = lambda/2 tr(e)^2 + mu e:e of the 3D solid (e: xx yy zz xy xz yz, tensor shears)."""
+    lam, mu = lame(E, nu)
+    tr = e[0] + e[1] + e[2]
+    ee = e[0] ** 2 + e[1] ** 2 + e[2] ** 2 + 2 * (e[3] ** 2 + e[4] ** 2 + e[5] ** 2)
+    return 0.5 * lam * tr * tr + mu * ee
+
+
+# a general uniform strain: box scale and tilt for the in-plane part, a displacement linear in
+# z for the rest (a displacement gradient H with H_zx = H_zy = 0 keeps the plate periodic)
+H = {"xx": 0.7, "yy": -0.4, "xy": 0.9, "xz": -0.5, "yz": 0.6, "zz": 0.8}
+
+
+@pytest.mark.parametrize("layers", [2, 3])
+@pytest.mark.parametrize("nu", [0.0, 0.19, 0.3])
+def test_energy_of_any_uniform_strain_is_the_bulk_energy(layers, nu):
+    s = {k: v * STRAIN for k, v in H.items()}
+    deform = f"""
+change_box all x scale {1 + s['xx']} y scale {1 + s['yy']} xy final {6 * s['xy']} remap units box
+variable ux atom {s['xz']}*z
+variable uy atom {s['yz']}*z
+variable uz atom {s['zz']}*z
+displace_atoms all move v_ux v_uy v_uz units box
+run 0
+print "RESULT pe $(pe*atoms:%.16e)"
+print "RESULT n $(atoms)"
+"""
+    # strain = sym(H): tensor shears are half the gradient's off-diagonal terms
+    e = [s["xx"], s["yy"], s["zz"], s["xy"] / 2, s["xz"] / 2, s["yz"] / 2]
+    want = energy_density(nu, e) * 36 * layers
+    r = run_ok(plate_script(layers, nu, "mirror", deform=deform))
+    assert abs(r["pe"] / want - 1) < TOL, (r["pe"], want)
+    r0 = run_ok(plate_script(layers, nu, "none", deform=deform))
+    assert r0["pe"] / want < 0.95, "the uncorrected plate should lack energy"
+
+
+def test_bulk_is_unchanged_by_the_correction():
+    """A fully periodic lattice has no surface: mirror and none give the same bits."""
+    script = """
+units lj
+atom_modify map array
+boundary p p p
+lattice sc 1.0
+region box prism 0 5 0 5 0 5 0 0 0
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm 1.5 surface {s}
+pair_coeff * * 1.0 0.21 none
+fix 1 all nve
+timestep 0.02
+thermo_style custom step pe ke
+thermo_modify format float %.17g
+run 0
+change_box all x scale 1.001 xy final 0.002 remap units box
+velocity all create 0.001 877 loop geom
+run 50
+print "RESULT pe $(pe:%.17g)"
+print "RESULT ke $(ke:%.17g)"
+"""
+    a = run_ok(script.replace("{s}", "none"))
+    b = run_ok(script.replace("{s}", "mirror"))
+    assert a["pe"] == b["pe"] and a["ke"] == b["ke"]
+
+
+SMALL = """
+units lj
+atom_modify map array
+boundary p p p
+lattice {lattice} 1.0
+region box block 0 4 0 4 0 4
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+{prep}
+pair_style dlsm {rbond} surface mirror
+pair_coeff * * 1.0 0.2 none
+run 0
+"""
+
+
+def test_mirror_needs_a_lattice_packing():
+    r = run(SMALL.format(lattice="sc", rbond=1.5,
+                         prep="displace_atoms all random 0.05 0.05 0.05 77 units box"))
+    assert ("surface mirror needs a lattice packing, whose bonds have at most 256 directions; "
+            "these bonds have more (an irregular or perturbed packing)") in (r.error() or "")
+
+
+def test_mirror_needs_sites_that_are_centres_of_symmetry():
+    # diamond: the 4 nearest neighbours of a site have no opposites
+    r = run(SMALL.format(lattice="diamond", rbond=1.0, prep=""))    # (a = 2: nearest 0.87)
+    assert ("surface mirror needs a lattice whose sites are centres of symmetry (sc, fcc, bcc, "
+            "hex); a particle with all 4 bonds lacks the opposite of one") in (r.error() or "")
