@@ -99,19 +99,21 @@ inline Lame lame_from_elastic(double E, double nu, Model model)
 enum Surface { SURFACE_NONE = 0, SURFACE_MIRROR = 1 };
 
 // the weight of a particle's half of a bond: 2 where the particle has no bond opposite to it
-inline int mirror_weight(bool opposite_present)
+constexpr int mirror_weight(bool opposite_present)
 {
   return opposite_present ? 1 : 2;
 }
 
 // the code of a bond from the weights of its two ends
-inline int surface_code(int weight_i, int weight_j)
+constexpr int surface_code(int weight_i, int weight_j)
 {
   return (weight_i - 1) + (weight_j - 1);
 }
 
+static constexpr int NSURFACE_CODES = 3;
+
 // the spring factor of a code: the mean of the ends' weights, (w_i + w_j) / 2 = 1 + code / 2
-inline double surface_factor(int code)
+constexpr double surface_factor(int code)
 {
   return 1.0 + 0.5 * code;
 }

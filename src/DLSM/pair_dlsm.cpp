@@ -61,7 +61,7 @@ static constexpr double OWNED_HEADROOM = 0.02;    // spare rows of the owned-ato
 PairDLSM::PairDLSM(LAMMPS *lmp) :
     Pair(lmp), rbond(0.0), shearflag(1), failure(DLSM::FAIL_NORMAL), model(DLSM::SOLID3D),
     thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), surface(DLSM::SURFACE_NONE), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
-    Unstrain(nullptr), kn(nullptr), ks(nullptr), density(nullptr), alpha(0.0), nbond_lattice(0), vpart(0.0), dsize(0.0),
+    Unstrain(nullptr), kn(nullptr), ks(nullptr), knsurf(nullptr), kssurf(nullptr), density(nullptr), alpha(0.0), nbond_lattice(0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
     nmax_own(0), strain(nullptr), jlocal(nullptr), nend(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
     first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0), dtcrit_signature(0), measuring_dt(false), normal_break_active(0), nentries(0), nnotintact(0)
@@ -99,6 +99,8 @@ PairDLSM::~PairDLSM()
     memory->destroy(Us);
     memory->destroy(Unstrain);
     memory->destroy(kn);
+    memory->destroy(knsurf);
+    memory->destroy(kssurf);
     memory->destroy(ks);
     memory->destroy(density);
   }
@@ -123,6 +125,8 @@ void PairDLSM::allocate()
   memory->create(Unstrain, n, n, "pair:Unstrain");
   memory->create(kn, n, n, "pair:kn");
   memory->create(ks, n, n, "pair:ks");
+  memory->create(knsurf, n, DLSM::NSURFACE_CODES * n, "pair:knsurf");
+  memory->create(kssurf, n, DLSM::NSURFACE_CODES * n, "pair:kssurf");
   memory->create(density, n, "pair:density");
   for (int i = 0; i < n; i++) density[i] = 0.0;
 }
@@ -842,6 +846,11 @@ void PairDLSM::derive_constants()
       const auto k = DLSM::springs_from_elastic(E[i][j], nu[i][j], alpha, (DLSM::Model) model);
       kn[i][j] = kn[j][i] = k.kn / force->nktv2p;
       ks[i][j] = ks[j][i] = shearflag ? k.ks / force->nktv2p : 0.0;
+      for (int c = 0; c < DLSM::NSURFACE_CODES; c++) {
+        const double fc = DLSM::surface_factor(c);
+        knsurf[i][DLSM::NSURFACE_CODES * j + c] = knsurf[j][DLSM::NSURFACE_CODES * i + c] = fc * kn[i][j];
+        kssurf[i][DLSM::NSURFACE_CODES * j + c] = kssurf[j][DLSM::NSURFACE_CODES * i + c] = fc * ks[i][j];
+      }
       if (ks[i][j] != 0.0) shear_active = 1;
       if (Unstrain[i][j] > 0.0) Un[i][j] = Un[j][i] = Unstrain[i][j] * dsize;
       if (std::isfinite(Un[i][j]) || (failure == DLSM::FAIL_NORMAL_SHEAR && std::isfinite(Us[i][j])))
@@ -1328,10 +1337,14 @@ void PairDLSM::begin_compute(int eflag, int vflag)
 void PairDLSM::force_range(int from, int to, double *f, BondTally &tally,
                            std::vector<PartnerBreak> *log, ThrData *thr)
 {
-  if (fix->compact)
-    eval_flags<1>(from, to, f, tally, log, thr);
-  else
+  // storage kind: 0 per-bond vectors, 1 the direction table, 2 the table with the surface
+  // correction (compiled apart, so that a model without it does not pay for its factors)
+  if (!fix->compact)
     eval_flags<0>(from, to, f, tally, log, thr);
+  else if (surface == DLSM::SURFACE_MIRROR)
+    eval_flags<2>(from, to, f, tally, log, thr);
+  else
+    eval_flags<1>(from, to, f, tally, log, thr);
 }
 
 template <int COMPACT>
@@ -1413,7 +1426,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
   const auto &ref = fix->ref;
   const auto &dir = fix->dir;
   const double *tab = fix->dirtab.data();
-  const bool mirror = COMPACT && surface == DLSM::SURFACE_MIRROR;
+  constexpr bool mirror = COMPACT == 2;    // (the surface correction: see force_range)
   bigint nbreak = 0;    // entries of the atoms [from, to) that broke
   double erel = 0.0;
 
@@ -1421,6 +1434,9 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
     const int itype = type[i];
     const double *kni = kn[itype];
     const double *ksi = ks[itype];
+    // with the correction, the stiffnesses of each partner type and surface code
+    const double *knsi = mirror ? knsurf[itype] : nullptr;
+    const double *kssi = mirror ? kssurf[itype] : nullptr;
     const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
     const double *epsi = SHEAR ? &eps[NSTRAIN * i] : nullptr;
     const double *refi = COMPACT ? nullptr : ref[i];
@@ -1447,8 +1463,9 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       const double l0 = COMPACT ? dX[3] : std::sqrt(dX[0] * dX[0] + dX[1] * dX[1] + dX[2] * dX[2]);
       const int jtype = type[j];
       // the springs of a bond at a surface, scaled by the correction (surface mirror)
-      const double scale = mirror ? DLSM::surface_factor(surfi[m]) : 1.0;
-      const double kn_ij = scale * kni[jtype], ks_ij = scale * ksi[jtype];
+      const int ks_at = mirror ? DLSM::NSURFACE_CODES * jtype + surfi[m] : 0;
+      const double kn_ij = mirror ? knsi[ks_at] : kni[jtype];
+      const double ks_ij = mirror ? kssi[ks_at] : ksi[jtype];
       const double un = DLSM::normal_deformation(r, l0);
       double F[3];
       double energy = 0.0;

@@ -83,6 +83,8 @@ class PairDLSM : public Pair {
   double **Un, **Us;       // ultimate normal / shear deformations (distance), inf: unbreakable
   double **Unstrain;       // critical bond strain (Un = Unstrain * particle size) or 0
   double **kn, **ks;       // spring stiffnesses (force/distance)
+  // the same times DLSM::surface_factor(c), at [i][NSURFACE_CODES * j + c] (surface mirror)
+  double **knsurf, **kssurf;
   double *density;         // per type, from a potential file (mass/volume), 0 if not given
 
   // derived at set-up
