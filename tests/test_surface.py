@@ -204,3 +204,130 @@ def test_mirror_needs_sites_that_are_centres_of_symmetry():
     r = run(SMALL.format(lattice="diamond", rbond=1.0, prep=""))    # (a = 2: nearest 0.87)
     assert ("surface mirror needs a lattice whose sites are centres of symmetry (sc, fcc, bcc, "
             "hex); a particle with all 4 bonds lacks the opposite of one") in (r.error() or "")
+
+
+# ---- free plates: the gauge section of a plate pulled by forces on its end layers
+
+SIG = 1.0e-5    # the applied stress (E = 1): strains of 1e-5
+
+
+def gauge_strains(r, xlen):
+    """exx and eyy of the middle 40 % of a plate's length: least-squares fit of the
+    displacements of its particles (linear in x, y, z) between the two dumps."""
+    a, b = (np.loadtxt(r.workdir / name, skiprows=9) for name in ("ref.dump", "def.dump"))
+    x, u = a[:, 1:4], b[:, 1:4] - a[:, 1:4]
+    m = (x[:, 0] > 0.3 * xlen) & (x[:, 0] < 0.7 * xlen)
+    A = np.c_[x[m], np.ones(m.sum())]
+    return (np.linalg.lstsq(A, u[m, 0], rcond=None)[0][0],
+            np.linalg.lstsq(A, u[m, 1], rcond=None)[0][1])
+
+
+PULL = """
+region lft block INF {left} INF INF INF INF units box
+region rgt block {right} INF INF INF INF INF units box
+group lft region lft
+group rgt region rgt
+# the total force sigma * section on each end, shared by its particles
+fix 1 lft addforce $(-{force}/count(lft):%.16g) 0 0
+fix 2 rgt addforce $({force}/count(rgt):%.16g) 0 0
+fix_modify 1 energy yes
+fix_modify 2 energy yes
+{extra}
+min_style fire
+timestep 0.5
+run 0
+write_dump all custom ref.dump id x y z modify sort id format float %.16g
+minimize 0 1e-13 200000 200000
+write_dump all custom def.dump id x y z modify sort id format float %.16g
+"""
+
+
+def free_sc_plate(nu, lx=40, ly=20, layers=2):
+    return f"""
+units lj
+atom_modify map array
+boundary s s s
+lattice sc 1.0
+region box block -0.5 {lx - 0.5} -0.5 {ly - 0.5} -0.5 {layers - 0.5}
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm 1.5 surface mirror
+pair_coeff * * {E} {nu} none
+""" + PULL.format(left=0.5, right=lx - 1.5, force=SIG * ly * layers, extra="")
+
+
+def free_hex_plate(nu, lx=40, ly=20, t=2.0):
+    # hex lattice of density 1 (area 1 per particle): spacing a, rows sqrt(3)/2 a apart
+    a = math.sqrt(2 / math.sqrt(3))
+    h = math.sqrt(3) / 2 * a
+    nx, ny = round(lx / a), round(ly / h)
+    return f"""
+units lj
+dimension 2
+atom_modify map array
+boundary s s p
+lattice hex 1.0
+region box block -0.25 {nx - 0.25} -0.25 {ny / 2 - 0.25} -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm {1.1 * a} plane stress thickness {t} surface mirror
+pair_coeff * * {E} {nu} none
+""" + PULL.format(left=0.3 * a, right=(nx - 1) * a - 0.3 * a, force=SIG * ny * h * t,
+                  extra="fix 2d all enforce2d")
+
+
+@pytest.mark.parametrize("nu", [0.21, 0.25])
+def test_free_two_layer_plate_and_the_2d_plate_of_it(nu):
+    """The paper's plate (two sc layers, free edges) and the 2d hex plane-stress plate of the
+    same size and thickness, pulled along their length: both give E within 1 % and nu within
+    0.01 in their gauge section (the sc plate's free edges, where a bond and its opposite
+    are both lacking, are its only error), and the same strains to 1 %."""
+    sc = run_ok(free_sc_plate(nu))
+    hx = run_ok(free_hex_plate(nu))
+    (exx, eyy), (hxx, hyy) = gauge_strains(sc, 40), gauge_strains(hx, 40)
+    for name, (a, b) in (("sc", (exx, eyy)), ("hex", (hxx, hyy))):
+        assert abs(SIG / a / E - 1) < 0.01, f"{name}: E {SIG / a}"
+        assert abs(-b / a - nu) < 0.01, f"{name}: nu {-b / a}"
+    assert abs(exx / hxx - 1) < 0.01 and abs(eyy - hyy) < 0.01 * abs(hxx)
+
+
+# ---- the correction through MPI, restarts and threads: the torn block of
+# test_parallel_restart (free y faces and a notch: many corrected bonds)
+
+def torn():
+    from test_parallel_restart import SETUP
+    return SETUP.replace("pair_style dlsm 1.5\n", "pair_style dlsm 1.5 surface mirror\n")
+
+
+def test_mirror_through_ranks_restarts_and_threads():
+    from test_parallel_restart import NSTEPS, REPORT, RUN, assert_same, omp
+    serial = run_ok(torn() + RUN.format(n=NSTEPS) + REPORT)
+    plain = run_ok(torn().replace(" surface mirror", "") + RUN.format(n=NSTEPS) + REPORT)
+    assert serial["broken"] > 20
+    assert abs(serial["pe"] - plain["pe"]) > 1e-3 * abs(plain["pe"])    # the factors act
+    assert_same(serial, run_ok(torn() + RUN.format(n=NSTEPS) + REPORT, np=4))
+    first = run_ok(torn() + RUN.format(n=NSTEPS // 2) + "write_restart half.restart\n", np=2)
+    resumed = run_ok("read_restart half.restart\ncompute b all pair dlsm\n"
+                     "neighbor 0.3 bin\nneigh_modify every 1 delay 0 check yes\n"
+                     + RUN.format(n=NSTEPS // 2) + REPORT, workdir=first.workdir)
+    assert "surface mirror" in resumed.output    # the setting came from the file
+    assert_same(serial, resumed)
+    assert_same(serial, run_ok(omp(torn() + RUN.format(n=NSTEPS) + REPORT, 2)))
+
+
+def test_critical_time_step_sees_the_factors():
+    """In a two-layer plate every bond between the layers counts twice: the highest lattice
+    frequency rises, and the measured step (power iteration over the force pass) with it; the
+    Gershgorin bound, summing the factors, stays below the measured step."""
+    import re
+
+    def steps(surface):
+        r = run_ok(plate_script(2, 0.21, surface))
+        m = re.search(r"critical time step (\S+) .* bounds above are (\S+) of it", r.output)
+        return float(m.group(1)), float(m.group(2))
+
+    (dt_none, ratio_none), (dt_mirror, ratio_mirror) = steps("none"), steps("mirror")
+    assert dt_mirror < 0.95 * dt_none
+    assert ratio_none <= 1.0 and ratio_mirror <= 1.0

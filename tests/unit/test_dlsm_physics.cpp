@@ -144,6 +144,81 @@ TEST(CauchyBorn, SimpleCubic18IsIsotropic)
   }
 }
 
+/* surface mirror: a particle whose lacking bonds all have their opposites (a flat face, two
+   faces of a thin plate, the hex lattice's edge) stores the bulk energy density times its
+   volume under any uniform strain when each present bond's half counts mirror_weight() times;
+   a particle lacking a bond and its opposite (an edge) does not. The energy of particle i is
+   half its bonds' energies, each weighted by its own end's weight.                        */
+
+static double weighted_particle_energy(const std::vector<Vec3> &present, const Springs &k,
+                                       const Mat3 &eps)
+{
+  double w = 0.0;
+  for (const auto &b : present) {
+    bool opposite = false;
+    for (const auto &c : present) opposite = opposite || (b + c).norm() < 1e-12;
+    const double l0 = b.norm();
+    const Vec3 n = b / l0;
+    const double un = l0 * n.dot(eps * n);
+    const Vec3 us = shear_of(eps, n, l0);
+    w += 0.5 * mirror_weight(opposite) * (spring_energy(k.kn, un * un) + spring_energy(k.ks, us.squaredNorm()));
+  }
+  return w;
+}
+
+TEST(Surface, CodesAndFactors)
+{
+  EXPECT_EQ(mirror_weight(true), 1);
+  EXPECT_EQ(mirror_weight(false), 2);
+  EXPECT_EQ(surface_code(1, 1), 0);
+  EXPECT_EQ(surface_code(2, 1), 1);
+  EXPECT_EQ(surface_code(1, 2), 1);
+  EXPECT_EQ(surface_code(2, 2), 2);
+  // the mean of the ends' weights
+  for (int wi = 1; wi <= 2; wi++)
+    for (int wj = 1; wj <= 2; wj++) EXPECT_EQ(surface_factor(surface_code(wi, wj)), 0.5 * (wi + wj));
+  EXPECT_EQ(NSURFACE_CODES, surface_code(2, 2) + 1);
+}
+
+TEST(Surface, MirroredParticleStoresTheBulkEnergy)
+{
+  const double a = 1.3, V = a * a * a;
+  const auto bulk = sc18(a);
+  const double alpha = alpha_of(bulk, V);
+  // a particle of a (001) face (no bond upwards: also each particle of a two-layer plate)
+  std::vector<Vec3> face, edge;
+  for (const auto &b : bulk) {
+    if (b.z() <= 0.0) face.push_back(b);
+    if (b.z() <= 0.0 && b.y() >= 0.0) edge.push_back(b);    // the edge of a top and a y face
+  }
+  ASSERT_EQ(face.size(), 13u);
+  for (double nu : NUS) {
+    const Springs k = springs_from_elastic(2.0, nu, alpha, SOLID3D);
+    const Mat3 eps = test_strain(3);
+    const double want = lattice_energy_density(bulk, k, eps, V) * V;
+    EXPECT_NEAR(weighted_particle_energy(face, k, eps), want, 1e-12 * std::fabs(want)) << "nu " << nu;
+    // the edge lacks both (0, a, a) and its opposite (0, -a, -a): one bond's energy (two
+    // halves) is missing; every other lacking bond has its opposite
+    Vec3 lost(0.0, -a, -a);
+    const double l0 = lost.norm();
+    const Vec3 n = lost / l0;
+    const double un = l0 * n.dot(eps * n);
+    const double pair = spring_energy(k.kn, un * un) + spring_energy(k.ks, shear_of(eps, n, l0).squaredNorm());
+    EXPECT_NEAR(weighted_particle_energy(edge, k, eps), want - pair, 1e-12 * std::fabs(want)) << "nu " << nu;
+  }
+  // the triangular lattice's flat edge: the two upward bonds lack, their opposites are present
+  const auto hex = hex6(a);
+  std::vector<Vec3> hedge;
+  for (const auto &b : hex)
+    if (b.y() <= 1e-12) hedge.push_back(b);
+  ASSERT_EQ(hedge.size(), 4u);
+  const double ah = alpha_of(hex, std::sqrt(3.0) / 2 * a * a);
+  const Springs kh = springs_from_elastic(2.0, 0.2, ah, PLANE_STRESS);
+  const Mat3 eh = test_strain(2);
+  EXPECT_NEAR(weighted_particle_energy(hedge, kh, eh), weighted_particle_energy(hex, kh, eh),
+              1e-12 * weighted_particle_energy(hex, kh, eh));
+}
+
 TEST(CauchyBorn, HexPlaneStressAndStrain)
 {
   const double a = 0.9, t = 0.25, V = std::sqrt(3.0) / 2 * a * a * t;
