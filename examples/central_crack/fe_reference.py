@@ -113,6 +113,7 @@ def extrapolated(r, V, d, points=(10, 15)):
 
 
 def main():
+    global NU
     ap = argparse.ArgumentParser()
     ap.add_argument("--h", type=float, nargs="+", default=[0.5e-3, 0.25e-3])
     ap.add_argument("--d", type=float, nargs="+", default=[1e-3, 0.5e-3],
@@ -120,7 +121,6 @@ def main():
     ap.add_argument("--a2", type=float, nargs="+", default=[0.04, 0.05, 0.06, 0.07, 0.08])
     ap.add_argument("--nu", type=float, default=NU)
     args = ap.parse_args()
-    global NU
     NU = args.nu
     L = 0.1
     print(f"# plane stress, L = {L} m, E {E}, nu {NU}, sigma {SIG}; K_I in MPa m^0.5")
@@ -129,6 +129,10 @@ def main():
         H = L - d     # the deformable height: between the fixed and the loaded particle rows
         for a2 in args.a2:
             for h in args.h:
+                if abs(H / h / 2 - round(H / h / 2)) > 1e-9:
+                    print(f"# d {d:.1e}, h {h:.3e}: skipped (the crack's mid-line needs an even "
+                          "number of elements over the height)")
+                    continue
                 K, r, V = sif(L, H, h, a2)
                 print(f"{d:.1e} {a2:.3f} {h:.3e} {K / 1e6:.5f} {extrapolated(r, V, d) / 1e6:.5f}",
                       flush=True)

@@ -40,12 +40,13 @@ def normalised_table(d_mm):
     return out
 
 
-def run_fig3(lmp, d, load, cracks=CRACKS):
+def run_fig3(lmp, d, load, cracks=CRACKS, surface="none"):
     """[(2a, K_I, U_cod-tip)] of in.fig3 for each crack length 2a (m)."""
     rows = []
     with tempfile.TemporaryDirectory() as work:
         for a2 in cracks:
-            res = run_case(lmp, "in.fig3", {"d": d, "a2": a2, "load": load}, NU, d, work)
+            res = run_case(lmp, "in.fig3", {"d": d, "a2": a2, "load": load, "surface": surface},
+                           NU, d, work)
             rows.append((a2, res["KI"], res["ucod_tip"]))
     return rows
 
