@@ -64,6 +64,8 @@ MUTANTS = {
                                      "= kssurf[j][DLSM::NSURFACE_CODES * i + c] = ks[i][j];"),
     "thin-alpha-of-the-particles": (PAIR, "alpha = thin ? 0.5 * suml2_lattice / vpart :",
                                     "alpha = false ? 0.5 * suml2_lattice / vpart :"),
+    "conservative-fit-term-dropped": (PAIR, "      if (SHEAR == 2 && in_fit) {", "      if (false) {"),
+    "conservative-partner-fit-ignored": (PAIR, "(qi[3 * k] + qj[3 * k]) * dX[0]", "(qi[3 * k] + qi[3 * k]) * dX[0]"),
     "no-break-in-setup": (PAIR, "const int brk = break_active && !measuring_dt;",
                           "const int brk = break_active && !update->setupflag;"),
     "no-break-first-in-setup": (PAIR, "const bool check = normal_break_active && !measuring_dt && update->setupflag;",

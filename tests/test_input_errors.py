@@ -26,7 +26,7 @@ CASES = {
     "unknown keyword": ("pair_style dlsm 1.5 bogus 1\n", "unknown keyword bogus (allowed: shear, failure, plane, thickness, volume, weibull, surface)"),
     "bad surface": ("pair_style dlsm 1.5 surface flat\n", "unknown surface value flat (allowed: none, mirror)"),
     "keyword without value": ("pair_style dlsm 1.5 shear\n", "missing argument"),
-    "bad shear value": ("pair_style dlsm 1.5 shear maybe\n", "Expected boolean"),
+    "bad shear value": ("pair_style dlsm 1.5 shear maybe\n", "unknown shear value maybe (allowed: yes, no, conservative)"),
     "bad failure": ("pair_style dlsm 1.5 failure tensile\n", "unknown failure value tensile"),
     "plane in 3D": ("pair_style dlsm 1.5 plane stress\n", "keyword plane requires dimension 2"),
     "thickness in 3D": ("pair_style dlsm 1.5 thickness 1\n", "keyword thickness requires dimension 2"),

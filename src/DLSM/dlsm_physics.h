@@ -301,7 +301,8 @@ inline bool invert_fit_matrix(const double *A, int nbond, int dim, double *Ainv)
 /* the strain from A^-1 and D (row-major 3x3, sum dx (x) dX): F = D A^-1 and its
    Euler-Almansi strain. false (eps = 0) when the fitted neighbourhood is inverted. */
 
-inline bool strain_from_fit(const double *Ainv, const double *D, int dim, double *eps)
+inline bool strain_from_fit(const double *Ainv, const double *D, int dim, double *eps,
+                            double *Fout = nullptr)
 {
   // A^-1 symmetric, Voigt order (zero out of plane in 2D)
   const double s00 = Ainv[0], s11 = Ainv[1], s22 = Ainv[2], s01 = Ainv[3], s02 = Ainv[4], s12 = Ainv[5];
@@ -319,6 +320,8 @@ inline bool strain_from_fit(const double *Ainv, const double *D, int dim, double
   const bool ok = almansi_strain(F, eps);
   if (!ok || dim == 2) eps[2] = eps[4] = eps[5] = 0.0;
   if (!ok) eps[0] = eps[1] = eps[3] = 0.0;
+  if (Fout)
+    for (int k = 0; k < 9; k++) Fout[k] = F[k];
   return ok;
 }
 
@@ -332,6 +335,64 @@ inline bool solve_strain(const StrainFit &fit, int dim, double *eps)
   for (int k = 0; k < NVOIGT; k++) eps[k] = 0.0;
   if (!invert_fit_matrix(fit.A, fit.nbond, dim, Ainv)) return false;
   return strain_from_fit(Ainv, fit.D, dim, eps);
+}
+
+/* The conservative shear spring (pair_style dlsm ... shear conservative): the force that is
+   the exact gradient of the shear energy sum_b ks/2 |us_b|^2 that the paper's force also
+   tallies. us depends on the positions through the bond direction n and through the strain
+   fits of both ends, so the gradient has two parts:
+   (a) at fixed strains, through n: with E = eps_i + eps_j, T = E n, Tn = n.T,
+       |us|^2 = (l0^2/4) (T.T - Tn^2), d|us|^2/dn = (l0^2/2) (E T - 2 Tn T), and n = dx / r
+       changes by (I - n n) d(dx) / r; shear_force_at_fixed_strain() gives the force on i.
+   (b) through each particle's strain: dU/d(eps_i) = G_i = sum over i's bonds of
+       ks (l0/2) sym(us (x) n) (bond_strain_work() adds one bond), and the Almansi strain of
+       the fit F = D A^-1, D = sum dx (x) dX, varies as G : d(eps) = sum_k d(dx_k) . (Q dX_k) with
+       Q = M F A^-1, M = B^-1 G B^-1, B^-1 = I - 2 eps (fit_gradient_matrix()). A bond in the
+       fits of both ends thus carries the pair force (Q_i + Q_j) dX on i and its negative on j.
+   Tensors are symmetric 3x3 in Voigt order (xx yy zz xy xz yz, tensor components); Q is a
+   general 3x3, row-major.                                                               */
+
+// T and Tn: bond_traction(eps_i, eps_j, n, T)
+inline void shear_force_at_fixed_strain(const double *eps_i, const double *eps_j, const double *n,
+                                        const double *T, double Tn, double r, double l0,
+                                        double ks, double *F)
+{
+  const double e0 = eps_i[0] + eps_j[0], e1 = eps_i[1] + eps_j[1], e2 = eps_i[2] + eps_j[2],
+               e3 = eps_i[3] + eps_j[3], e4 = eps_i[4] + eps_j[4], e5 = eps_i[5] + eps_j[5];
+  // g = E T - 2 Tn T, then its part normal to n
+  double g[3] = {e0 * T[0] + e3 * T[1] + e4 * T[2] - 2.0 * Tn * T[0],
+                 e3 * T[0] + e1 * T[1] + e5 * T[2] - 2.0 * Tn * T[1],
+                 e4 * T[0] + e5 * T[1] + e2 * T[2] - 2.0 * Tn * T[2]};
+  const double gn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
+  // F_i = +dU/d(dx) (dx = x_j - x_i): (ks/2) (l0^2/2) (I - n n) g / r
+  const double c = 0.25 * ks * l0 * l0 / r;
+  for (int k = 0; k < 3; k++) F[k] = c * (g[k] - gn * n[k]);
+}
+
+// G += ks (l0/2) sym(us (x) n), the work conjugate of a particle's strain, for one bond
+inline void bond_strain_work(const double *us, const double *n, double l0, double ks, double *G)
+{
+  const double c = 0.5 * ks * l0;
+  G[0] += c * us[0] * n[0];
+  G[1] += c * us[1] * n[1];
+  G[2] += c * us[2] * n[2];
+  G[3] += 0.5 * c * (us[0] * n[1] + us[1] * n[0]);
+  G[4] += 0.5 * c * (us[0] * n[2] + us[2] * n[0]);
+  G[5] += 0.5 * c * (us[1] * n[2] + us[2] * n[1]);
+}
+
+// Q = M F A^-1 with M = B^-1 G B^-1 and B^-1 = I - 2 eps (eps, G, Ainv in Voigt order, F
+// row-major); the force on partner k of the fit is -Q dX_k, on the particle +Q dX_k
+inline void fit_gradient_matrix(const double *eps, const double *F, const double *Ainv,
+                                const double *G, double *Q)
+{
+  const Mat3 Binv = Mat3::Identity() - 2.0 * voigt_to_strain(eps);
+  const Mat3 M = Binv * voigt_to_strain(G) * Binv;
+  Mat3 Fm;
+  Fm << F[0], F[1], F[2], F[3], F[4], F[5], F[6], F[7], F[8];
+  const Mat3 Qm = M * Fm * voigt_to_strain(Ainv);
+  for (int r = 0; r < 3; r++)
+    for (int c = 0; c < 3; c++) Q[3 * r + c] = Qm(r, c);
 }
 
 /* failure law: a bond breaks when its normal deformation exceeds Un

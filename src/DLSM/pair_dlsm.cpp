@@ -63,7 +63,7 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
     thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), surface(DLSM::SURFACE_NONE), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
     Unstrain(nullptr), kn(nullptr), ks(nullptr), knsurf(nullptr), kssurf(nullptr), density(nullptr), alpha(0.0), nbond_lattice(0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
-    nmax_own(0), strain(nullptr), jlocal(nullptr), nend(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
+    nmax_own(0), strain(nullptr), fgrad(nullptr), qmat(nullptr), jlocal(nullptr), nend(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
     first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0), dtcrit_signature(0), measuring_dt(false), normal_break_active(0), nentries(0), nnotintact(0)
 {
   single_enable = 0;
@@ -71,7 +71,7 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
   manybody_flag = 1;
   no_virial_fdotr_compute = 1;    // forces on owned atoms only: tally explicitly
   one_coeff = 0;
-  comm_forward = MAX(NSTRAIN, DIRWORDS);
+  comm_forward = MAX(MAX(NSTRAIN, DIRWORDS), 9);
 
   // extra quantities for compute pair: intact bonds, broken bonds, singular strain fits,
   // energy released by broken bonds
@@ -86,6 +86,8 @@ PairDLSM::~PairDLSM()
 {
   delete[] pvector;
   memory->destroy(strain);
+  memory->destroy(fgrad);
+  memory->destroy(qmat);
   memory->destroy(jlocal);
   memory->destroy(nend);
   memory->destroy(fitid);
@@ -150,7 +152,7 @@ void PairDLSM::settings(int narg, char **arg)
   rbond = positive_value(FLERR, "rbond", arg[0], lmp);
 
   const int dim = domain->dimension;
-  shearflag = 1;
+  shearflag = SHEAR_PAPER;
   failure = DLSM::FAIL_NORMAL;
   model = (dim == 2) ? DLSM::PLANE_STRESS : DLSM::SOLID3D;
   thick = 1.0;
@@ -165,7 +167,14 @@ void PairDLSM::settings(int narg, char **arg)
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style dlsm " + key, error);
     const std::string val = arg[iarg + 1];
     if (key == "shear") {
-      shearflag = utils::logical(FLERR, val, false, lmp);
+      if (val == "conservative")
+        shearflag = SHEAR_CONSERVATIVE;
+      else if (val == "yes" || val == "no" || val == "on" || val == "off" || val == "true" ||
+               val == "false")
+        shearflag = utils::logical(FLERR, val, false, lmp) ? SHEAR_PAPER : SHEAR_OFF;
+      else
+        error->all(FLERR, "Pair style dlsm: unknown shear value {} (allowed: yes, no, "
+                   "conservative)", val);
     } else if (key == "failure") {
       if (val == "normal")
         failure = DLSM::FAIL_NORMAL;
@@ -962,9 +971,9 @@ void PairDLSM::surface_codes()
       const int code = fix->dir[i][m];
       dirmask[DIRWORDS * i + code / 32] |= 1U << (code % 32);
     }
-  comm_dirmask = true;
+  comm_what = COMM_DIRMASK;
   comm->forward_comm(this);
-  comm_dirmask = false;
+  comm_what = COMM_STRAIN;
 
   // a particle with all the lattice's bonds has the opposite of each (entry 2c+1 is the
   // negative of 2c): else the packing is not a lattice whose sites are centres of symmetry
@@ -1019,6 +1028,17 @@ void PairDLSM::grow_work()
     nmax = atom->nmax;
     memory->destroy(strain);
     memory->create(strain, nmax * NSTRAIN, "pair:strain");
+    memory->destroy(fgrad);
+    memory->destroy(qmat);
+    if (shearflag == SHEAR_CONSERVATIVE) {
+      memory->create(fgrad, nmax * 9, "pair:fgrad");
+      memory->create(qmat, nmax * 9, "pair:qmat");
+    }
+    strain_step = -1;
+  }
+  if (shearflag == SHEAR_CONSERVATIVE && !qmat) {    // (a new pair_style with the same nmax)
+    memory->create(fgrad, nmax * 9, "pair:fgrad");
+    memory->create(qmat, nmax * 9, "pair:qmat");
     strain_step = -1;
   }
   // the partner indices and fit entries are only needed for owned atoms, and are rebuilt
@@ -1208,6 +1228,9 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
     const int i = ids ? ids[k] : k;
     const int np = npartner[i];
     double *eps = &strain[NSTRAIN * i];
+    double *Fi = fgrad ? &fgrad[9 * i] : nullptr;    // (shear conservative)
+    if (Fi)
+      for (int c = 0; c < 9; c++) Fi[c] = 0.0;
     if (trust_kept && fitid[i] == DLSM::FitTable::SINGULAR) {    // a kept singular fit: no strain
       for (int c = 0; c < NSTRAIN; c++) eps[c] = 0.0;
       if (np > 0) nsing++;
@@ -1291,12 +1314,94 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
     }
     bool ok = false;
     if (fitid[i] >= 0) {
-      ok = DLSM::strain_from_fit(fits->inverse(fitid[i]), D, dim, eps);
+      ok = DLSM::strain_from_fit(fits->inverse(fitid[i]), D, dim, eps, Fi);
+      if (!ok && Fi)
+        for (int c = 0; c < 9; c++) Fi[c] = 0.0;
     } else
       for (int c = 0; c < NSTRAIN; c++) eps[c] = 0.0;
     if (!ok && np > 0) nsing++;
   }
   return nsing;
+}
+
+/* ----------------------------------------------------------------------
+   shear conservative, between the strain pass and the force pass: each owned atom's strain
+   work G = dU_shear / d(eps) from the shear springs that stay intact in this computation
+   (the force pass's failure test, made here without changing states), then its fit's Q
+   (DLSM::fit_gradient_matrix), which the ghosts receive
+------------------------------------------------------------------------- */
+
+void PairDLSM::strain_gradient_pass()
+{
+  const int nlocal = atom->nlocal;
+  gwork.assign((size_t) NSTRAIN * nlocal, 0.0);
+  if (fix->compact)
+    strain_work_range<1>(0, nlocal);
+  else
+    strain_work_range<0>(0, nlocal);
+  for (int i = 0; i < nlocal; i++) {
+    double *Q = &qmat[9 * i];
+    const double *F = &fgrad[9 * i];
+    // no strain (a singular or inverted fit): the energy does not depend on this fit
+    if (fitid[i] < 0 || (F[0] == 0.0 && F[4] == 0.0 && F[8] == 0.0)) {
+      for (int k = 0; k < 9; k++) Q[k] = 0.0;
+      continue;
+    }
+    DLSM::fit_gradient_matrix(&strain[NSTRAIN * i], F, fits->inverse(fitid[i]),
+                              &gwork[NSTRAIN * i], Q);
+  }
+  comm_what = COMM_QMAT;
+  comm->forward_comm(this);
+  comm_what = COMM_STRAIN;
+}
+
+template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
+{
+  const double *_noalias const x = atom->x[0];
+  const double *_noalias const eps = strain;
+  double *_noalias const G = gwork.data();
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const double *tab = fix->dirtab.data();
+  const bool mirror = COMPACT && surface == DLSM::SURFACE_MIRROR;
+  const bool brk = break_active && !measuring_dt;
+  for (int i = from; i < to; i++) {
+    const int itype = type[i];
+    const int *jl = jlocal_of(i);
+    const signed char *st = fix->state[i];
+    const unsigned char *diri = COMPACT ? fix->dir[i] : nullptr;
+    const double *refi = COMPACT ? nullptr : fix->ref[i];
+    const double *ksi = ks[itype];
+    const double *kssi = mirror ? kssurf[itype] : nullptr;
+    const unsigned char *surfi = mirror ? fix->surf[i] : nullptr;
+    const double *epsi = &eps[NSTRAIN * i];
+    const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
+    double gi[NSTRAIN] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    const int mend = nend[i] == NEND_ALL ? fix->npartner[i] : nend[i];
+    for (int m = 0; m < mend; m++) {
+      const int j = jl[m];
+      if (j < 0 || st[m] != FixDLSMBonds::INTACT) continue;
+      const double dx[3] = {x[3 * j] - xi0, x[3 * j + 1] - xi1, x[3 * j + 2] - xi2};
+      const double r = std::sqrt(DLSM::length2(dx));
+      const double rinv = 1.0 / r;
+      const double n[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
+      const double l0 = COMPACT ? tab[4 * diri[m] + 3] : std::sqrt(DLSM::length2(&refi[3 * m]));
+      const int jtype = type[j];
+      const double ks_ij = mirror ? kssi[DLSM::NSURFACE_CODES * jtype + surfi[m]] : ksi[jtype];
+      double us[3];
+      DLSM::shear_deformation(epsi, &eps[NSTRAIN * j], n, l0, us);
+      if (brk) {
+        const double lambda = fix->strength_of(i, m);
+        if (DLSM::bond_fails(DLSM::normal_deformation(r, l0), std::sqrt(DLSM::length2(us)),
+                             lambda * Un[itype][jtype], lambda * Us[itype][jtype],
+                             (DLSM::Failure) failure))
+          continue;    // breaks in this computation: no shear energy
+      }
+      DLSM::bond_strain_work(us, n, l0, ks_ij, gi);
+      if (j < nlocal) DLSM::bond_strain_work(us, n, l0, ks_ij, &G[NSTRAIN * j]);
+    }
+    for (int k = 0; k < NSTRAIN; k++) G[NSTRAIN * i + k] += gi[k];
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1328,6 +1433,7 @@ void PairDLSM::begin_compute(int eflag, int vflag)
   if (shear_active) {
     compute_strain();
     comm->forward_comm(this);
+    if (shearflag == SHEAR_CONSERVATIVE) strain_gradient_pass();
   }
 }
 
@@ -1361,18 +1467,20 @@ void PairDLSM::eval_flags(int from, int to, double *f, BondTally &tally,
   };
   using On = std::integral_constant<int, 1>;
   using Off = std::integral_constant<int, 0>;
+  using Conservative = std::integral_constant<int, 2>;
+  const bool conservative = shearflag == SHEAR_CONSERVATIVE;
+  auto run_shear = [&](auto evf, auto brkf) {
+    if (!shear_active)
+      run(evf, Off(), brkf);
+    else if (conservative)
+      run(evf, Conservative(), brkf);
+    else
+      run(evf, On(), brkf);
+  };
   if (evflag) {
-    if (shear_active) {
-      if (brk) run(On(), On(), On()); else run(On(), On(), Off());
-    } else {
-      if (brk) run(On(), Off(), On()); else run(On(), Off(), Off());
-    }
+    if (brk) run_shear(On(), On()); else run_shear(On(), Off());
   } else {
-    if (shear_active) {
-      if (brk) run(Off(), On(), On()); else run(Off(), On(), Off());
-    } else {
-      if (brk) run(Off(), Off(), On()); else run(Off(), Off(), Off());
-    }
+    if (brk) run_shear(Off(), On()); else run_shear(Off(), Off());
   }
 }
 
@@ -1427,6 +1535,12 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
   const auto &dir = fix->dir;
   const double *tab = fix->dirtab.data();
   constexpr bool mirror = COMPACT == 2;    // (the surface correction: see force_range)
+  // SHEAR 2, shear conservative: the fit term (Q_i + Q_j) dX of every bond in the fits of this
+  // computation (those of the strain pass: intact, less those a set-up pass left out as
+  // over-stretched, plus the JUST_BROKEN ones a set-up pass keeps)
+  const double *_noalias const q = (SHEAR == 2) ? qmat : nullptr;
+  const bool setup_pass = update->setupflag;
+  const bool fit_drops_overstretched = normal_break_active && !measuring_dt && setup_pass;
   bigint nbreak = 0;    // entries of the atoms [from, to) that broke
   double erel = 0.0;
 
@@ -1471,6 +1585,14 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       double energy = 0.0;
 
       bool intact = st[m] == FixDLSMBonds::INTACT;
+      bool in_fit = false;
+      if (SHEAR == 2) {
+        if (intact)
+          in_fit = !(fit_drops_overstretched &&
+                     DLSM::normal_fails(r, l0, fix->strength_of(i, m) * Un[itype][jtype]));
+        else
+          in_fit = setup_pass && st[m] == FixDLSMBonds::JUST_BROKEN;
+      }
       // shear spring: T = (eps_i + eps_j) n and Tn = n.T give us (DLSM::shear_deformation)
       double T[3] = {0.0, 0.0, 0.0}, Tn = 0.0;
       if (SHEAR && intact) Tn = DLSM::bond_traction(epsi, &eps[NSTRAIN * j], n, T);
@@ -1511,7 +1633,12 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       }
       if (intact) {
         const double fn = kn_ij * un;
-        if (SHEAR) {
+        if (SHEAR == 2) {
+          DLSM::shear_force_at_fixed_strain(epsi, &eps[NSTRAIN * j], n, T, Tn, r, l0, ks_ij, F);
+          for (int k = 0; k < 3; k++) F[k] += fn * n[k];
+          if (EVFLAG && eflag_either)
+            energy = DLSM::spring_energy(kn_ij, un * un) + DLSM::spring_energy(ks_ij, shear2());
+        } else if (SHEAR) {
           DLSM::intact_bond_force(fn, ks_ij, l0, n, T, Tn, F);
           if (EVFLAG && eflag_either)
             energy = DLSM::spring_energy(kn_ij, un * un) + DLSM::spring_energy(ks_ij, shear2());
@@ -1526,6 +1653,12 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
         if (EVFLAG && eflag_either) energy = DLSM::spring_energy(kn_ij, c * c);
       }
 
+      if (SHEAR == 2 && in_fit) {    // the bond in both ends' fits: (Q_i + Q_j) dX on i
+        const double *qi = &q[9 * i], *qj = &q[9 * j];
+        for (int k = 0; k < 3; k++)
+          F[k] += (qi[3 * k] + qj[3 * k]) * dX[0] + (qi[3 * k + 1] + qj[3 * k + 1]) * dX[1] +
+              (qi[3 * k + 2] + qj[3 * k + 2]) * dX[2];
+      }
       fi0 += F[0];
       fi1 += F[1];
       fi2 += F[2];
@@ -1563,9 +1696,14 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
 int PairDLSM::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   int m = 0;
-  if (comm_dirmask) {    // 32 bits per value: exact in a double
+  if (comm_what == COMM_DIRMASK) {    // 32 bits per value: exact in a double
     for (int ii = 0; ii < n; ii++)
       for (int k = 0; k < DIRWORDS; k++) buf[m++] = dirmask[DIRWORDS * list[ii] + k];
+    return m;
+  }
+  if (comm_what == COMM_QMAT) {
+    for (int ii = 0; ii < n; ii++)
+      for (int k = 0; k < 9; k++) buf[m++] = qmat[9 * list[ii] + k];
     return m;
   }
   for (int ii = 0; ii < n; ii++) {
@@ -1580,10 +1718,15 @@ int PairDLSM::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
 void PairDLSM::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
-  if (comm_dirmask) {
+  if (comm_what == COMM_DIRMASK) {
     for (int i = first; i < first + n; i++)
       for (int k = 0; k < DIRWORDS; k++)
         dirmask[DIRWORDS * i + k] = static_cast<std::uint32_t>(buf[m++]);
+    return;
+  }
+  if (comm_what == COMM_QMAT) {
+    for (int i = first; i < first + n; i++)
+      for (int k = 0; k < 9; k++) qmat[9 * i + k] = buf[m++];
     return;
   }
   for (int i = first; i < first + n; i++)
@@ -1720,7 +1863,7 @@ std::string PairDLSM::restart_file_of(LAMMPS *lmp)
 void PairDLSM::check_restart_values()
 {
   const auto ultimate_ok = [](double u) { return u > 0.0; };    // (inf: unbreakable)
-  bool ok = rbond > 0.0 && std::isfinite(rbond) && (shearflag == 0 || shearflag == 1) &&
+  bool ok = rbond > 0.0 && std::isfinite(rbond) && (shearflag == SHEAR_OFF || shearflag == SHEAR_PAPER || shearflag == SHEAR_CONSERVATIVE) &&
       (failure == DLSM::FAIL_NORMAL || failure == DLSM::FAIL_NORMAL_SHEAR) &&
       (model == DLSM::SOLID3D || model == DLSM::PLANE_STRESS || model == DLSM::PLANE_STRAIN) &&
       thick > 0.0 && std::isfinite(thick) && vuser >= 0.0 && std::isfinite(vuser) &&

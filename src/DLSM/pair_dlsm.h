@@ -69,7 +69,7 @@ class PairDLSM : public Pair {
  protected:
   // settings
   double rbond;      // bond distance at set-up (distance)
-  int shearflag;     // 1 if shear springs are on
+  int shearflag;     // SHEAR_OFF, SHEAR_PAPER (the paper's force) or SHEAR_CONSERVATIVE
   int failure;       // DLSM::Failure
   int model;         // DLSM::Model
   double thick;      // thickness of a 2D model (distance)
@@ -150,7 +150,18 @@ class PairDLSM : public Pair {
   double max_spring_sum() const;
   std::vector<std::uint32_t> dirmask;    // per atom (owned and ghost) DIRWORDS words
   static constexpr int DIRWORDS = 8;     // 32 directions per word, FixDLSMBonds::MAXDIR in all
-  bool comm_dirmask = false;             // forward_comm() sends dirmask, not strain
+  // what forward_comm(this) sends: the strains, the direction masks, or the fit gradients
+  enum CommWhat { COMM_STRAIN, COMM_DIRMASK, COMM_QMAT };
+  CommWhat comm_what = COMM_STRAIN;
+
+  // shear conservative: the deformation gradient of each owned atom's fit (9 per atom,
+  // row-major; zero where the fit gave no strain) and Q of DLSM::fit_gradient_matrix for
+  // owned and ghost atoms (9 per atom), both nmax rows; and G, the strain work (6 per owned atom)
+  enum { SHEAR_OFF = 0, SHEAR_PAPER = 1, SHEAR_CONSERVATIVE = 2 };
+  double *fgrad, *qmat;
+  std::vector<double> gwork;
+  void strain_gradient_pass();
+  template <int COMPACT> void strain_work_range(int from, int to);
   double strength_of(const double *, const double *) const;
   void update_cache();
   // the partner indices of the owned atoms [from, to) (update_cache); return the number of

@@ -219,6 +219,72 @@ TEST(Surface, MirroredParticleStoresTheBulkEnergy)
               1e-12 * weighted_particle_energy(hex, kh, eh));
 }
 
+/* shear conservative, the fit part: for a fixed symmetric G, the gradient of G : eps(x) with
+   respect to each current bond vector dx_k is Q dX_k (fit_gradient_matrix), eps the Almansi
+   strain of the least-squares fit. Checked by central differences (step 1e-7 of a bond,
+   error ~1e-13 against values ~1e-2: bound 1e-8 relative to the largest component).     */
+
+static double fit_work(const std::vector<Vec3> &dX, const std::vector<Vec3> &dx, const double *G)
+{
+  StrainFit fit;
+  for (size_t k = 0; k < dX.size(); k++) fit.add(dX[k].data(), dx[k].data());
+  double eps[NVOIGT];
+  EXPECT_TRUE(solve_strain(fit, 3, eps));
+  return G[0] * eps[0] + G[1] * eps[1] + G[2] * eps[2] + 2.0 * (G[3] * eps[3] + G[4] * eps[4] + G[5] * eps[5]);
+}
+
+TEST(Conservative, FitGradientIsTheDerivativeOfTheStrainWork)
+{
+  const auto dX = sc18(1.0);
+  std::vector<Vec3> dx;
+  for (size_t k = 0; k < dX.size(); k++)    // a finite, non-affine deformation
+    dx.push_back(dX[k] + Vec3(0.03 * std::sin(1.0 + k), 0.02 * std::cos(2.0 * k), -0.025 * std::sin(0.5 * k)) +
+                 0.05 * Vec3(dX[k].y(), -dX[k].x() + 0.3 * dX[k].z(), 0.1 * dX[k].x()));
+  const double G[NVOIGT] = {0.7, -0.3, 0.2, 0.45, -0.15, 0.25};
+  StrainFit fit;
+  for (size_t k = 0; k < dX.size(); k++) fit.add(dX[k].data(), dx[k].data());
+  double Ainv[NVOIGT], eps[NVOIGT], F[9], Q[9];
+  ASSERT_TRUE(invert_fit_matrix(fit.A, fit.nbond, 3, Ainv));
+  ASSERT_TRUE(strain_from_fit(Ainv, fit.D, 3, eps, F));
+  fit_gradient_matrix(eps, F, Ainv, G, Q);
+  const double h = 1.0e-7;
+  for (size_t k = 0; k < dX.size(); k += 5)
+    for (int c = 0; c < 3; c++) {
+      auto plus = dx, minus = dx;
+      plus[k][c] += h;
+      minus[k][c] -= h;
+      const double fd = (fit_work(dX, plus, G) - fit_work(dX, minus, G)) / (2.0 * h);
+      const double an = Q[3 * c] * dX[k][0] + Q[3 * c + 1] * dX[k][1] + Q[3 * c + 2] * dX[k][2];
+      EXPECT_NEAR(an, fd, 1e-8) << "bond " << k << " component " << c;
+    }
+}
+
+// the part through n: the force on i is +dU/d(dx) of U = ks/2 |us|^2 at fixed strains
+TEST(Conservative, ShearForceAtFixedStrainIsTheGradient)
+{
+  const double ei[NVOIGT] = {1.0e-2, -4.0e-3, 2.0e-3, 3.0e-3, -1.5e-3, 2.5e-3};
+  const double ej[NVOIGT] = {-2.0e-3, 5.0e-3, 1.0e-3, -1.0e-3, 2.0e-3, 0.5e-3};
+  const double l0 = 1.2, ks = 0.8;
+  const Vec3 dx(0.9, 0.5, -0.4);
+  auto energy = [&](const Vec3 &v) {
+    const Vec3 n = v / v.norm();
+    double us[3];
+    shear_deformation(ei, ej, n.data(), l0, us);
+    return spring_energy(ks, us[0] * us[0] + us[1] * us[1] + us[2] * us[2]);
+  };
+  const Vec3 n = dx / dx.norm();
+  double T[3], F[3];
+  const double Tn = bond_traction(ei, ej, n.data(), T);
+  shear_force_at_fixed_strain(ei, ej, n.data(), T, Tn, dx.norm(), l0, ks, F);
+  const double h = 1.0e-6;
+  for (int c = 0; c < 3; c++) {
+    Vec3 p = dx, m = dx;
+    p[c] += h;
+    m[c] -= h;
+    EXPECT_NEAR(F[c], (energy(p) - energy(m)) / (2.0 * h), 1e-12) << "component " << c;
+  }
+}
+
 TEST(CauchyBorn, HexPlaneStressAndStrain)
 {
   const double a = 0.9, t = 0.25, V = std::sqrt(3.0) / 2 * a * a * t;
