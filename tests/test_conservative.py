@@ -200,3 +200,22 @@ def test_bad_shear_value():
     r = run("units lj\natom_modify map array\nlattice sc 1.0\nregion b block 0 4 0 4 0 4\n"
             "create_box 1 b\npair_style dlsm 1.5 shear exact\n")
     assert "unknown shear value exact (allowed: yes, no, conservative)" in (r.error() or "")
+
+
+def test_continued_run_is_bit_for_bit():
+    """The damped cracking block of test_robustness (atom sorting off, so a second run's set-up
+    keeps the atom order): with the conservative force, run 300; run 300 and a run resumed
+    from a restart file equal run 600 to the last bit. The set-up of the continued run makes
+    the same strain work and Q from the same fits (JUST_BROKEN bonds count in the fits but
+    have no energy, as in the step they broke)."""
+    import test_robustness as R
+    damped = R.DAMPED.replace("pair_style dlsm 1.5\n", "pair_style dlsm 1.5 shear conservative\n")
+    straight = run_ok(damped + R.DAMPED_FIXES + "restart 300 r\nrun 600\n" + R.DAMPED_REPORT)
+    split = run_ok(damped + R.DAMPED_FIXES + "run 300\nrun 300\n" + R.DAMPED_REPORT)
+    resumed = run_ok("read_restart ../r.300\n" + R.DAMPED_FIXES + "run 300\n" + R.DAMPED_REPORT,
+                     workdir=straight.workdir / "resume")
+    assert straight["broken"] > 100
+    for other in (split, resumed):
+        assert R.atom_lines(other) == R.atom_lines(straight)
+        for k in ("broken", "ke", "pe", "W"):
+            assert other[k] == straight[k], k
