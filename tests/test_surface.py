@@ -331,3 +331,13 @@ def test_critical_time_step_sees_the_factors():
     (dt_none, ratio_none), (dt_mirror, ratio_mirror) = steps("none"), steps("mirror")
     assert dt_mirror < 0.95 * dt_none
     assert ratio_none <= 1.0 and ratio_mirror <= 1.0
+
+
+def test_switching_the_correction_on_renews_the_critical_step():
+    """A new pair_style line with surface mirror (same E, nu, masses) stiffens the plate's
+    bonds between its layers: the next run measures the step again (not the kept one)."""
+    import re
+    r = run_ok(plate_script(2, 0.21, "none") +
+               "pair_style dlsm 1.5 surface mirror\npair_coeff * * 1.0 0.21 none\nrun 0\n")
+    steps = [float(v) for v in re.findall(r"critical time step (\S+) \(highest", r.output)]
+    assert len(steps) == 2 and steps[1] < 0.95 * steps[0], steps

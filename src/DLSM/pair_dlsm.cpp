@@ -522,8 +522,8 @@ void PairDLSM::setup()
 
 /* ----------------------------------------------------------------------
    checksum of what the critical time step depends on: the spring constants,
-   the per-type masses and each atom's type and per-atom mass (any order, any
-   rank count). Bonds only break after they were made, which lowers the
+   the surface correction and the shear force's form, the per-type masses and
+   each atom's type and per-atom mass (any order, any rank count). Bonds only break after they were made, which lowers the
    lattice's frequencies: a measurement stays a safe limit then; new bonds
    (build_bonds) measure again.
 ------------------------------------------------------------------------- */
@@ -532,6 +532,10 @@ std::uint64_t PairDLSM::timestep_signature() const
 {
   const int ntypes = atom->ntypes;
   std::uint64_t h = DLSM::fnv1a(&shear_active, sizeof shear_active);
+  // the surface factors scale springs, and the conservative shear force is stiffer than the
+  // paper's: both change the highest frequency
+  h = DLSM::fnv1a(&surface, sizeof surface, h);
+  h = DLSM::fnv1a(&shearflag, sizeof shearflag, h);
   for (int i = 1; i <= ntypes; i++) {
     h = DLSM::fnv1a(kn[i] + 1, ntypes * sizeof(double), h);
     h = DLSM::fnv1a(ks[i] + 1, ntypes * sizeof(double), h);
