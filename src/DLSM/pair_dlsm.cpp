@@ -71,7 +71,7 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
   manybody_flag = 1;
   no_virial_fdotr_compute = 1;    // forces on owned atoms only: tally explicitly
   one_coeff = 0;
-  comm_forward = MAX(MAX(NSTRAIN, DIRWORDS), 9);
+  comm_forward = MAX(MAX(NSTRAIN, DIRWORDS), NMAT3);
 
   // extra quantities for compute pair: intact bonds, broken bonds, singular strain fits,
   // energy released by broken bonds
@@ -1035,14 +1035,14 @@ void PairDLSM::grow_work()
     memory->destroy(fgrad);
     memory->destroy(qmat);
     if (shearflag == SHEAR_CONSERVATIVE) {
-      memory->create(fgrad, nmax * 9, "pair:fgrad");
-      memory->create(qmat, nmax * 9, "pair:qmat");
+      memory->create(fgrad, nmax * NMAT3, "pair:fgrad");
+      memory->create(qmat, nmax * NMAT3, "pair:qmat");
     }
     strain_step = -1;
   }
   if (shearflag == SHEAR_CONSERVATIVE && !qmat) {    // (a new pair_style with the same nmax)
-    memory->create(fgrad, nmax * 9, "pair:fgrad");
-    memory->create(qmat, nmax * 9, "pair:qmat");
+    memory->create(fgrad, nmax * NMAT3, "pair:fgrad");
+    memory->create(qmat, nmax * NMAT3, "pair:qmat");
     strain_step = -1;
   }
   // the partner indices and fit entries are only needed for owned atoms, and are rebuilt
@@ -1232,9 +1232,9 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
     const int i = ids ? ids[k] : k;
     const int np = npartner[i];
     double *eps = &strain[NSTRAIN * i];
-    double *Fi = fgrad ? &fgrad[9 * i] : nullptr;    // (shear conservative)
+    double *Fi = fgrad ? &fgrad[NMAT3 * i] : nullptr;    // (shear conservative)
     if (Fi)
-      for (int c = 0; c < 9; c++) Fi[c] = 0.0;
+      for (int c = 0; c < NMAT3; c++) Fi[c] = 0.0;
     if (trust_kept && fitid[i] == DLSM::FitTable::SINGULAR) {    // a kept singular fit: no strain
       for (int c = 0; c < NSTRAIN; c++) eps[c] = 0.0;
       if (np > 0) nsing++;
@@ -1320,7 +1320,7 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
     if (fitid[i] >= 0) {
       ok = DLSM::strain_from_fit(fits->inverse(fitid[i]), D, dim, eps, Fi);
       if (!ok && Fi)
-        for (int c = 0; c < 9; c++) Fi[c] = 0.0;
+        for (int c = 0; c < NMAT3; c++) Fi[c] = 0.0;
     } else
       for (int c = 0; c < NSTRAIN; c++) eps[c] = 0.0;
     if (!ok && np > 0) nsing++;
@@ -1344,11 +1344,11 @@ void PairDLSM::strain_gradient_pass()
   else
     strain_work_range<0>(0, nlocal);
   for (int i = 0; i < nlocal; i++) {
-    double *Q = &qmat[9 * i];
-    const double *F = &fgrad[9 * i];
+    double *Q = &qmat[NMAT3 * i];
+    const double *F = &fgrad[NMAT3 * i];
     // no strain (a singular or inverted fit): the energy does not depend on this fit
     if (fitid[i] < 0 || (F[0] == 0.0 && F[4] == 0.0 && F[8] == 0.0)) {
-      for (int k = 0; k < 9; k++) Q[k] = 0.0;
+      for (int k = 0; k < NMAT3; k++) Q[k] = 0.0;
       continue;
     }
     DLSM::fit_gradient_matrix(&strain[NSTRAIN * i], F, fits->inverse(fitid[i]),
@@ -1658,7 +1658,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       }
 
       if (SHEAR == 2 && in_fit) {    // the bond in both ends' fits: (Q_i + Q_j) dX on i
-        const double *qi = &q[9 * i], *qj = &q[9 * j];
+        const double *qi = &q[NMAT3 * i], *qj = &q[NMAT3 * j];
         for (int k = 0; k < 3; k++)
           F[k] += (qi[3 * k] + qj[3 * k]) * dX[0] + (qi[3 * k + 1] + qj[3 * k + 1]) * dX[1] +
               (qi[3 * k + 2] + qj[3 * k + 2]) * dX[2];
@@ -1707,7 +1707,7 @@ int PairDLSM::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
   }
   if (comm_what == COMM_QMAT) {
     for (int ii = 0; ii < n; ii++)
-      for (int k = 0; k < 9; k++) buf[m++] = qmat[9 * list[ii] + k];
+      for (int k = 0; k < NMAT3; k++) buf[m++] = qmat[NMAT3 * list[ii] + k];
     return m;
   }
   for (int ii = 0; ii < n; ii++) {
@@ -1730,7 +1730,7 @@ void PairDLSM::unpack_forward_comm(int n, int first, double *buf)
   }
   if (comm_what == COMM_QMAT) {
     for (int i = first; i < first + n; i++)
-      for (int k = 0; k < 9; k++) qmat[9 * i + k] = buf[m++];
+      for (int k = 0; k < NMAT3; k++) qmat[NMAT3 * i + k] = buf[m++];
     return;
   }
   for (int i = first; i < first + n; i++)
@@ -1906,5 +1906,6 @@ double PairDLSM::memory_usage()
   double bytes = (double) nmax * NSTRAIN * sizeof(double);
   bytes += (double) nmax_own * ((maxpartner_cache + 1) * sizeof(int) + sizeof(std::uint16_t));
   bytes += fits->memory_usage();
+  if (qmat) bytes += 2.0 * nmax * NMAT3 * sizeof(double) + gwork.capacity() * sizeof(double);
   return bytes;
 }

@@ -50,7 +50,8 @@ class PairDLSM : public Pair {
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
 
-  // forward communication of the strains, or (surface_codes) of the bond directions present
+  // forward communication of the strains, the bond directions present (surface_codes) or the
+  // fit gradients Q (shear conservative), as comm_what says
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
 
@@ -158,6 +159,7 @@ class PairDLSM : public Pair {
   // row-major; zero where the fit gave no strain) and Q of DLSM::fit_gradient_matrix for
   // owned and ghost atoms (9 per atom), both nmax rows; and G, the strain work (6 per owned atom)
   enum { SHEAR_OFF = 0, SHEAR_PAPER = 1, SHEAR_CONSERVATIVE = 2 };
+  static constexpr int NMAT3 = 9;    // values of a 3x3 matrix, row-major
   double *fgrad, *qmat;
   std::vector<double> gwork;
   void strain_gradient_pass();
