@@ -11,8 +11,8 @@ both ends: DLSM::shear_force_at_fixed_strain, bond_strain_work, fit_gradient_mat
 3. The affine limit: a uniform strain of a periodic lattice gives the continuum stress, as the
    paper's force does (same energy, same elastic constants).
 4. cg minimises a plate with shear springs to its force tolerance.
-5. MPI, restarts and threads: the torn block of test_parallel_restart agrees on 1 and 4 ranks,
-   across a restart and on two threads to 1e-9, with the same bonds broken.
+5. MPI, restarts and threads: test_parallel_restart.test_options_through_ranks_restarts_and_threads;
+   a continued run equals the straight one bit for bit (below).
 """
 import re
 
@@ -173,27 +173,6 @@ print "RESULT syy $(-pyy*vol/atoms:%.16e)"
     assert "Stopping criterion = force tolerance" in r.output
     Em, num = plane_stress(r["sxx"], r["syy"])
     assert abs(Em - 1.0) < 1e-3 and abs(num - 0.3) < 1e-3, (Em, num)
-
-
-def torn():
-    from test_parallel_restart import SETUP
-    return SETUP.replace("pair_style dlsm 1.5\n", "pair_style dlsm 1.5 shear conservative\n")
-
-
-def test_conservative_through_ranks_restarts_and_threads():
-    from test_parallel_restart import NSTEPS, REPORT, RUN, assert_same, omp
-    serial = run_ok(torn() + RUN.format(n=NSTEPS) + REPORT)
-    assert serial["broken"] > 20
-    assert_same(serial, run_ok(torn() + RUN.format(n=NSTEPS) + REPORT, np=4))
-    first = run_ok(torn() + RUN.format(n=NSTEPS // 2) + "write_restart half.restart\n", np=2)
-    resumed = run_ok("read_restart half.restart\ncompute b all pair dlsm\n"
-                     "neighbor 0.3 bin\nneigh_modify every 1 delay 0 check yes\n"
-                     + RUN.format(n=NSTEPS // 2) + REPORT, workdir=first.workdir)
-    assert_same(serial, resumed)
-    assert_same(serial, run_ok(omp(torn() + RUN.format(n=NSTEPS) + REPORT, 2)))
-    # and the run differs from the paper's force's
-    paper = run_ok(torn().replace(" shear conservative", "") + RUN.format(n=NSTEPS) + REPORT)
-    assert abs(paper["pe"] - serial["pe"]) > 1e-6 * abs(serial["pe"])
 
 
 def test_bad_shear_value():

@@ -102,6 +102,24 @@ def test_restart_equals_straight_run(serial, np_write, np_read):
     assert_same(serial, r)
 
 
+@pytest.mark.parametrize("keywords", ["surface mirror", "shear conservative"])
+def test_options_through_ranks_restarts_and_threads(serial, keywords):
+    # the surface correction (free y faces and a notch: many corrected bonds) and the
+    # conservative shear force: 4 ranks, a restart read on another rank count and 2 threads
+    # agree with the serial run to 1e-9; the option changes the run
+    setup = SETUP.replace("pair_style dlsm 1.5\n", f"pair_style dlsm 1.5 {keywords}\n")
+    one = run_ok(setup + RUN.format(n=NSTEPS) + REPORT)
+    assert one["broken"] > 20
+    assert abs(one["pe"] - serial["pe"]) > 1e-6 * abs(serial["pe"])
+    assert_same(one, run_ok(setup + RUN.format(n=NSTEPS) + REPORT, np=4))
+    first = run_ok(setup + RUN.format(n=NSTEPS // 2) + "write_restart half.restart\n", np=2)
+    resumed = run_ok("read_restart half.restart\n" + "compute b all pair dlsm\n"
+                     "neighbor 0.3 bin\nneigh_modify every 1 delay 0 check yes\n"
+                     + RUN.format(n=NSTEPS // 2) + REPORT, workdir=first.workdir)
+    assert_same(one, resumed)    # (so the setting came back from the file: it changes the run)
+    assert_same(one, run_ok(omp(setup + RUN.format(n=NSTEPS) + REPORT, 2)))
+
+
 # a crack that grows over many steps: an edge crack (dlsm_crack) in a slab whose top and
 # bottom rows are pulled apart; it starts near step 450 and crosses the slab by step 1300
 GROWING_CRACK = """

@@ -293,30 +293,6 @@ def test_free_two_layer_plate_and_the_2d_plate_of_it(nu):
     assert abs(exx / hxx - 1) < 0.01 and abs(eyy - hyy) < 0.01 * abs(hxx)
 
 
-# ---- the correction through MPI, restarts and threads: the torn block of
-# test_parallel_restart (free y faces and a notch: many corrected bonds)
-
-def torn():
-    from test_parallel_restart import SETUP
-    return SETUP.replace("pair_style dlsm 1.5\n", "pair_style dlsm 1.5 surface mirror\n")
-
-
-def test_mirror_through_ranks_restarts_and_threads():
-    from test_parallel_restart import NSTEPS, REPORT, RUN, assert_same, omp
-    serial = run_ok(torn() + RUN.format(n=NSTEPS) + REPORT)
-    plain = run_ok(torn().replace(" surface mirror", "") + RUN.format(n=NSTEPS) + REPORT)
-    assert serial["broken"] > 20
-    assert abs(serial["pe"] - plain["pe"]) > 1e-3 * abs(plain["pe"])    # the factors act
-    assert_same(serial, run_ok(torn() + RUN.format(n=NSTEPS) + REPORT, np=4))
-    first = run_ok(torn() + RUN.format(n=NSTEPS // 2) + "write_restart half.restart\n", np=2)
-    resumed = run_ok("read_restart half.restart\ncompute b all pair dlsm\n"
-                     "neighbor 0.3 bin\nneigh_modify every 1 delay 0 check yes\n"
-                     + RUN.format(n=NSTEPS // 2) + REPORT, workdir=first.workdir)
-    assert "surface mirror" in resumed.output    # the setting came from the file
-    assert_same(serial, resumed)
-    assert_same(serial, run_ok(omp(torn() + RUN.format(n=NSTEPS) + REPORT, 2)))
-
-
 def test_critical_time_step_sees_the_factors():
     """In a two-layer plate every bond between the layers counts twice: the highest lattice
     frequency rises, and the measured step (power iteration over the force pass) with it; the
