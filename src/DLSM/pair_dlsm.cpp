@@ -1032,15 +1032,11 @@ void PairDLSM::grow_work()
     nmax = atom->nmax;
     memory->destroy(strain);
     memory->create(strain, nmax * NSTRAIN, "pair:strain");
-    memory->destroy(fgrad);
+    memory->destroy(fgrad);    // (made again below, at the new size)
     memory->destroy(qmat);
-    if (shearflag == SHEAR_CONSERVATIVE) {
-      memory->create(fgrad, nmax * NMAT3, "pair:fgrad");
-      memory->create(qmat, nmax * NMAT3, "pair:qmat");
-    }
     strain_step = -1;
   }
-  if (shearflag == SHEAR_CONSERVATIVE && !qmat) {    // (a new pair_style with the same nmax)
+  if (shearflag == SHEAR_CONSERVATIVE && !qmat) {
     memory->create(fgrad, nmax * NMAT3, "pair:fgrad");
     memory->create(qmat, nmax * NMAT3, "pair:qmat");
     strain_step = -1;
