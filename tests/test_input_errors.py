@@ -23,8 +23,19 @@ CASES = {
     "weibull m <= 0": ("pair_style dlsm 1.5 weibull 0 5\n", "weibull shape m must be > 0"),
     "weibull seed <= 0": ("pair_style dlsm 1.5 weibull 6 0\n", "weibull seed must be > 0"),
     "weibull without seed": ("pair_style dlsm 1.5 weibull 6\n", "missing argument"),
-    "unknown keyword": ("pair_style dlsm 1.5 bogus 1\n", "unknown keyword bogus (allowed: shear, failure, plane, thickness, volume, weibull, surface)"),
+    "unknown keyword": ("pair_style dlsm 1.5 bogus 1\n", "unknown keyword bogus (allowed: shear, failure, plane, thickness, volume, weibull, surface, surface/exclude)"),
     "bad surface": ("pair_style dlsm 1.5 surface flat\n", "unknown surface value flat (allowed: none, mirror)"),
+    "exclude without mirror": ("pair_style dlsm 1.5 surface/exclude all\n",
+                               "keyword surface/exclude requires surface mirror"),
+    "exclude group missing": ("pair_style dlsm 1.5 surface mirror surface/exclude grips\n"
+                              "pair_coeff * * 1.0 0.2 none\nrun 0\n",
+                              "surface/exclude group grips does not exist"),
+    "exclude group inside": ("pair_style dlsm 1.5 surface mirror surface/exclude all\n"
+                             "pair_coeff * * 1.0 0.2 none\nrun 0\n",
+                             "surface/exclude group all holds a particle with all 18 bonds, inside "
+                             "the body: the group is for the particles of loaded faces"),
+    "exclude group ID too long": ("pair_style dlsm 1.5 surface mirror surface/exclude " + "g" * 4097 + "\n",
+                                  "surface/exclude group ID is longer than 4096 characters"),
     "keyword without value": ("pair_style dlsm 1.5 shear\n", "missing argument"),
     "bad shear value": ("pair_style dlsm 1.5 shear maybe\n", "unknown shear value maybe (allowed: yes, no, conservative)"),
     "bad failure": ("pair_style dlsm 1.5 failure tensile\n", "unknown failure value tensile"),

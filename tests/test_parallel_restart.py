@@ -102,12 +102,15 @@ def test_restart_equals_straight_run(serial, np_write, np_read):
     assert_same(serial, r)
 
 
-@pytest.mark.parametrize("keywords", ["surface mirror", "shear conservative"])
+@pytest.mark.parametrize("keywords", ["surface mirror", "surface mirror surface/exclude low",
+                                      "shear conservative"])
 def test_options_through_ranks_restarts_and_threads(serial, keywords):
-    # the surface correction (free y faces and a notch: many corrected bonds) and the
+    # the surface correction (free y faces and a notch: many corrected bonds; with the bottom
+    # row as a loaded face, whose group comes back from the restart file), and the
     # conservative shear force: 4 ranks, a restart read on another rank count and 2 threads
     # agree with the serial run to 1e-9; the option changes the run
-    setup = SETUP.replace("pair_style dlsm 1.5\n", f"pair_style dlsm 1.5 {keywords}\n")
+    setup = SETUP.replace("pair_style dlsm 1.5\n", "region low block INF INF INF 0.5 INF INF\n"
+                          f"group low region low\npair_style dlsm 1.5 {keywords}\n")
     one = run_ok(setup + RUN.format(n=NSTEPS) + REPORT)
     assert one["broken"] > 20
     assert abs(one["pe"] - serial["pe"]) > 1e-6 * abs(serial["pe"])

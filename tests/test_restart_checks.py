@@ -23,7 +23,7 @@ create_box 2 box
 create_atoms 1 box
 set group all type/fraction 2 0.5 4321
 mass * 1.0
-pair_style dlsm 1.5 weibull 6 77
+pair_style dlsm 1.5 weibull 6 77 surface mirror surface/exclude top
 pair_coeff 1 1 2.5 0.19 0.01
 pair_coeff 1 2 2.5 0.19 0.012
 pair_coeff 2 2 2.5 0.19 0.014
@@ -52,11 +52,12 @@ print "RESULT pe $(pe:%.17g)"
 """
 
 NTYPES = 2
-PAIR_FORMAT = struct.pack("<i", 20261217)
+PAIR_FORMAT = struct.pack("<i", 20261218)
 STORE_FORMAT = struct.pack("<d", 20261216.0)
 STORE_SIZE = 6 + 4 * 256 + 1            # doubles of the bond store's global record
 PAIR_SETTINGS = 60                      # bytes: rbond, shear, failure, model, thick, vuser,
                                         # vpart, weibull m, seed, surface (8+4+4+4+8+8+8+8+4+4)
+EXCLUDE = b"top"                        # then the surface/exclude group ID: length, characters
 
 
 def fnv1a(data):
@@ -78,6 +79,10 @@ class Layout:
         # pair: format int, settings, per type pair a flag and 5 values if set, checksum
         p = data.index(PAIR_FORMAT)
         q = p + 4 + PAIR_SETTINGS
+        self.exclude = q                             # the group ID's length
+        assert data[q:q + 4 + len(EXCLUDE)] == struct.pack("<i", len(EXCLUDE)) + EXCLUDE
+        q += 4 + len(EXCLUDE)
+        self.coeffs = q
         for _ in range(NTYPES * (NTYPES + 1) // 2):
             flag = struct.unpack_from("<i", data, q)[0]
             q += 4 + (40 if flag else 0)
@@ -145,7 +150,9 @@ def test_flipped_pair_settings(restart):
     r = read_back(workdir, flipped(data, L.pair[0] + 3))    # a byte of rbond
     assert "the settings in restart file c.restart fail their checksum" in (r.error() or "")
     r = read_back(workdir, flipped(data, L.pair[0] - 4))    # the format tag
-    assert "restart file c.restart holds no dlsm settings of format 20261217" in (r.error() or "")
+    assert "restart file c.restart holds no dlsm settings of format 20261218" in (r.error() or "")
+    r = read_back(workdir, flipped(data, L.exclude + 4))    # a character of the group ID
+    assert "the settings in restart file c.restart fail their checksum" in (r.error() or "")
 
 
 def test_atom_type_out_of_range(restart):
@@ -167,12 +174,17 @@ def test_edited_pair_values(restart):
     # values with a valid checksum but out of range: E < 0, and a coefficient flag of 7
     workdir, data, L, _ = restart
     c = bytearray(data)
-    e_at = L.pair[0] + PAIR_SETTINGS + 4                   # E of types 1 1
+    e_at = L.coeffs + 4                                    # E of types 1 1
     c[e_at:e_at + 8] = struct.pack("<d", -2.5)
     r = read_back(workdir, with_checksum(c, *L.pair))
     assert "restart file c.restart holds values no input could give" in (r.error() or "")
+    # a group ID longer than any the input takes (and than the file)
     c = bytearray(data)
-    c[L.pair[0] + PAIR_SETTINGS:L.pair[0] + PAIR_SETTINGS + 4] = struct.pack("<i", 7)
+    c[L.exclude:L.exclude + 4] = struct.pack("<i", 10 ** 9)
+    r = read_back(workdir, with_checksum(c, *L.pair))
+    assert "restart file c.restart holds values no input could give" in (r.error() or "")
+    c = bytearray(data)
+    c[L.coeffs:L.coeffs + 4] = struct.pack("<i", 7)
     r = read_back(workdir, c)
     assert "restart file c.restart is corrupted (coefficients of types 1 1)" in (r.error() or "")
 

@@ -293,6 +293,65 @@ def test_free_two_layer_plate_and_the_2d_plate_of_it(nu):
     assert abs(exx / hxx - 1) < 0.01 and abs(eyy - hyy) < 0.01 * abs(hxx)
 
 
+def free_cube(nu, n=10, exclude=True):
+    """A free cube of n^3 sc particles pulled apart by forces on its two x faces, which are
+    loaded faces (surface/exclude) or, with exclude False, corrected like its free faces."""
+    keys = "surface mirror" + (" surface/exclude ends" if exclude else "")
+    return f"""
+units lj
+atom_modify map array
+boundary s s s
+lattice sc 1.0
+region box block -0.5 {n - 0.5} -0.5 {n - 0.5} -0.5 {n - 0.5}
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm 1.5 {keys}
+pair_coeff * * {E} {nu} none
+""" + PULL.format(left=0.5, right=n - 1.5, force=SIG * n * n,
+                  extra="group ends union lft rgt")
+
+
+def cube_constants(r, n=10):
+    """E from the load and the displacement between the loaded faces, whose particles bound
+    the body (n - 1 long) while the free faces lie half a spacing beyond theirs (section n^2);
+    E and nu of the middle 40 % of the length, from its strains (gauge_strains, and the
+    displacements of its two y faces)."""
+    a, b = (np.loadtxt(r.workdir / name, skiprows=9) for name in ("ref.dump", "def.dump"))
+    x, u = a[:, 1:4], b[:, 1:4] - a[:, 1:4]
+    far, near = x[:, 0] > n - 1.5, x[:, 0] < 0.5
+    face_exx = (u[far, 0].mean() - u[near, 0].mean()) / (n - 1)
+    exx, _ = gauge_strains(r, n - 1)
+    mid = (x[:, 0] > 0.3 * (n - 1)) & (x[:, 0] < 0.7 * (n - 1))
+    eyy = (u[mid & (x[:, 1] > n - 1.5), 1].mean() - u[mid & (x[:, 1] < 0.5), 1].mean()) / (n - 1)
+    return SIG / face_exx, SIG / exx, -eyy / exx
+
+
+@pytest.mark.parametrize("nu", [0.0, 0.21, 0.3])
+def test_free_cube_pulled_by_its_faces(nu):
+    """Goal 2's cube: 10^3 particles, all faces free but the two pulled ones, which are
+    loaded faces (the body ends at their particles' centres: surface/exclude). E from the
+    load and the faces' displacement within 1 %, and E and nu of its middle within 1 % and
+    0.01 (the edges of the loaded faces, where they meet the free ones, are its only error)."""
+    E_faces, E_mid, nu_mid = cube_constants(run_ok(free_cube(nu)))
+    assert abs(E_faces / E - 1) < 0.01, E_faces
+    assert abs(E_mid / E - 1) < 0.01 and abs(nu_mid - nu) < 0.01, (E_mid, nu_mid)
+
+
+def test_loaded_faces_corrected_as_free_ones_are_too_stiff():
+    """The contrast that surface/exclude is for: with the pulled faces corrected like free
+    ones, the gap next to each of them is 1.5 times too stiff along their normal (a free face's
+    correction stands for the half cell beyond it, which a face loaded at its particles does
+    not have): E from the faces' displacement is 5 % or more too high, while the middle stays
+    exact. Four ranks give the loaded-face result of one (the group's and the directions'
+    bits of ghosts)."""
+    E_faces, E_mid, _ = cube_constants(run_ok(free_cube(0.21, exclude=False)))
+    assert E_faces / E > 1.05 and abs(E_mid / E - 1) < 0.01, (E_faces, E_mid)
+    one = cube_constants(run_ok(free_cube(0.21)))
+    four = cube_constants(run_ok(free_cube(0.21), np=4))
+    assert np.allclose(one, four, rtol=1e-6, atol=0), (one, four)
+
+
 def test_critical_time_step_sees_the_factors():
     """In a two-layer plate every bond between the layers counts twice: the highest lattice
     frequency rises, and the measured step (power iteration over the force pass) with it; the

@@ -94,7 +94,15 @@ inline Lame lame_from_elastic(double E, double nu, Model model)
    times its volume: the elastic constants of a plate of any number of lattice layers, and the
    in-plane stiffness of any flat free surface, are those of the bulk. Lacking pairs (n and -n
    both absent: edges and corners of a block, a single layer) cannot be mirrored.
-   code = number of ends whose opposite bond is absent (0, 1 or 2).                        */
+   A free surface's boundary so lies half a spacing beyond its particles. On a loaded face
+   (surface/exclude: grips, platens, a face pulled or pushed as a whole) the body ends at the
+   particle centres instead, where the load acts: the face is a plane of mirror symmetry, and a
+   particle of it has the bonds of the lattice filled with the mirror image of the body
+   (its present bonds and their images in the face plane: face_normal, reflect). A bond of it
+   into the body then has its opposite unless a free surface takes it (an edge of the face),
+   and its bonds to the face's other particles count half (each has half a cell in the body).
+   Weights are counted in halves: 1, 2 or 4 (half, single, double).
+   code = the sum of the ends' weights in halves, less 2 (0 to 6).                          */
 
 enum Surface { SURFACE_NONE = 0, SURFACE_MIRROR = 1 };
 
@@ -104,18 +112,52 @@ constexpr int mirror_weight(bool opposite_present)
   return opposite_present ? 1 : 2;
 }
 
-// the code of a bond from the weights of its two ends
-constexpr int surface_code(int weight_i, int weight_j)
+// the weight, in halves, of a particle's half of a bond: twice its mirror weight, but only the
+// mirror weight for a bond between two particles of a loaded face (excluded); a loaded face's
+// particle tells whether it has an opposite from the lattice filled with the body's image
+constexpr int end_weight(bool opposite_present, bool excluded, bool partner_excluded)
 {
-  return (weight_i - 1) + (weight_j - 1);
+  return (excluded && partner_excluded ? 1 : 2) * mirror_weight(opposite_present);
 }
 
-static constexpr int NSURFACE_CODES = 3;
+// the code of a bond from the weights, in halves, of its two ends
+constexpr int surface_code(int halves_i, int halves_j)
+{
+  return halves_i + halves_j - 2;
+}
 
-// the spring factor of a code: the mean of the ends' weights, (w_i + w_j) / 2 = 1 + code / 2
+static constexpr int NSURFACE_CODES = 7;
+static constexpr int SURFACE_UNCORRECTED = surface_code(2, 2);    // factor 1
+
+// the spring factor of a code: the mean of the ends' weights, (h_i + h_j) / 4
 constexpr double surface_factor(int code)
 {
-  return 1.0 + 0.5 * code;
+  return 0.25 * (code + 2);
+}
+
+/* the plane of a loaded face at one of its particles, from the directions of its bonds to the
+   face's other particles (surface/exclude): true, with the unit normal m, where they span a
+   plane (in 2d: a line of the xy plane), false where they do not (a line or a point of loaded
+   particles, a face that bends at the particle).                                            */
+
+static constexpr double FACE_PLANE_TOL = 1.0e-8;    // relative eigenvalue taken as zero
+
+inline bool face_normal(const Mat3 &sum_nn, int dimension, Vec3 &m)
+{
+  Mat3 s = sum_nn;
+  if (dimension == 2) s(2, 2) += s.trace() + 1.0;    // z lies in the "face" of a 2d line
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(s);
+  const Vec3 &ev = eig.eigenvalues();    // ascending
+  const double tol = FACE_PLANE_TOL * ev(2);
+  if (!(ev(2) > 0.0) || ev(0) > tol || ev(1) <= tol) return false;
+  m = eig.eigenvectors().col(0);
+  return true;
+}
+
+// the mirror image of a bond vector in the plane of normal m (unit)
+inline Vec3 reflect(const Vec3 &v, const Vec3 &m)
+{
+  return v - 2.0 * v.dot(m) * m;
 }
 
 /* normal spring deformation (paper Eq. 1) from the current bond length r

@@ -13,6 +13,7 @@
 #include "comm.h"
 #include "error.h"
 #include "dlsm_checksum.h"
+#include "dlsm_physics.h"
 #include "memory.h"
 #include "pair_dlsm.h"
 
@@ -214,7 +215,7 @@ void FixDLSMBonds::set_reference(int i, int m, const double *v)
   if (it == dircode.end())
     error->one(FLERR, "Fix {}: a bond vector is missing from the direction table", style);    // internal
   dir[i][m] = 2 * it->second + flipped;
-  surf[i][m] = 0;    // (uncorrected until pair_style dlsm sets it)
+  surf[i][m] = DLSM::SURFACE_UNCORRECTED;    // (until pair_style dlsm sets it)
 }
 
 /* ---------------------------------------------------------------------- */
@@ -454,7 +455,8 @@ bool FixDLSMBonds::block_valid(const double *b) const
     const tagint ptag = (tagint) ubuf(v[0]).i;
     if (ptag < 1 || ptag > atom->map_tag_max || ptag == self) return false;
     if (compact) {
-      if (!integer_in(v[1], 0, dirtab.size() / 4 - 1.0) || !integer_in(v[2], 0, 2) || v[3] != 0.0)
+      if (!integer_in(v[1], 0, dirtab.size() / 4 - 1.0) || !integer_in(v[2], 0, DLSM::NSURFACE_CODES - 1) ||
+          v[3] != 0.0)
         return false;
     } else if (!(std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]) &&
                  v[1] * v[1] + v[2] * v[2] + v[3] * v[3] > 0.0))

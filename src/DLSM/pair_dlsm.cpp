@@ -27,6 +27,7 @@
 #include "error.h"
 #include "fix_dlsm_bonds.h"
 #include "force.h"
+#include "group.h"
 #include "input.h"
 #include "lattice.h"
 #include "memory.h"
@@ -55,12 +56,13 @@ static constexpr int NSTRAIN = 6;    // strain components per atom
 static const char *const FIX_ID = FixDLSMBonds::ID;
 static constexpr double BIG = 1.0e300;
 static constexpr double OWNED_HEADROOM = 0.02;    // spare rows of the owned-atom arrays
+static constexpr double DIR_MATCH = 1.0e-6;    // relative distance at which a vector is a table entry
 
 /* ---------------------------------------------------------------------- */
 
 PairDLSM::PairDLSM(LAMMPS *lmp) :
     Pair(lmp), rbond(0.0), shearflag(1), failure(DLSM::FAIL_NORMAL), model(DLSM::SOLID3D),
-    thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), surface(DLSM::SURFACE_NONE), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
+    thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), surface(DLSM::SURFACE_NONE), exclude_bit(0), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
     Unstrain(nullptr), kn(nullptr), ks(nullptr), knsurf(nullptr), kssurf(nullptr), density(nullptr), alpha(0.0), nbond_lattice(0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
     nmax_own(0), strain(nullptr), fgrad(nullptr), qmat(nullptr), jlocal(nullptr), nend(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
@@ -160,6 +162,7 @@ void PairDLSM::settings(int narg, char **arg)
   weibull_m = 0.0;
   weibull_seed = 0;
   surface = DLSM::SURFACE_NONE;
+  surface_exclude.clear();
 
   int iarg = 1;
   while (iarg < narg) {
@@ -210,16 +213,23 @@ void PairDLSM::settings(int narg, char **arg)
         surface = DLSM::SURFACE_MIRROR;
       else
         error->all(FLERR, "Pair style dlsm: unknown surface value {} (allowed: none, mirror)", val);
+    } else if (key == "surface/exclude") {
+      surface_exclude = val;    // (a group ID, found at init: groups may come later)
+      if (surface_exclude.size() > MAX_GROUP_ID)
+        error->all(FLERR, "Pair style dlsm: surface/exclude group ID is longer than {} characters",
+                   MAX_GROUP_ID);
     } else {
       error->all(FLERR,
                  "Pair style dlsm: unknown keyword {} (allowed: shear, failure, plane, thickness, "
-                 "volume, weibull, surface)",
+                 "volume, weibull, surface, surface/exclude)",
                  key);
     }
     iarg += 2;
   }
   if (!shearflag && failure == DLSM::FAIL_NORMAL_SHEAR)
     error->all(FLERR, "Pair style dlsm: failure normal/shear requires shear yes");
+  if (!surface_exclude.empty() && surface != DLSM::SURFACE_MIRROR)
+    error->all(FLERR, "Pair style dlsm: keyword surface/exclude requires surface mirror");
 }
 
 /* ----------------------------------------------------------------------
@@ -460,6 +470,15 @@ void PairDLSM::init_style()
 
   neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
   cache_ncalls = -1;
+
+  // the particles on loaded faces, which surface mirror leaves uncorrected
+  exclude_bit = 0;
+  if (!surface_exclude.empty()) {
+    const int igroup = group->find(surface_exclude);
+    if (igroup < 0)
+      error->all(FLERR, "Pair style dlsm: surface/exclude group {} does not exist", surface_exclude);
+    exclude_bit = group->bitmask[igroup];
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -523,7 +542,7 @@ void PairDLSM::setup()
 /* ----------------------------------------------------------------------
    checksum of what the critical time step depends on: the spring constants,
    the surface correction and the shear force's form, the per-type masses and
-   each atom's type and per-atom mass (any order, any rank count). Bonds only break after they were made, which lowers the
+   each atom's type, per-atom mass and exclusion from the surface correction (any order, any rank count). Bonds only break after they were made, which lowers the
    lattice's frequencies: a measurement stays a safe limit then; new bonds
    (build_bonds) measure again.
 ------------------------------------------------------------------------- */
@@ -546,6 +565,9 @@ std::uint64_t PairDLSM::timestep_signature() const
     std::uint64_t a = DLSM::fnv1a(&atom->tag[i], sizeof(tagint));
     a = DLSM::fnv1a(&atom->type[i], sizeof(int), a);
     if (atom->rmass_flag) a = DLSM::fnv1a(&atom->rmass[i], sizeof(double), a);
+    // (a particle left out of the surface correction has softer springs)
+    const int excluded = (atom->mask[i] & exclude_bit) ? 1 : 0;
+    a = DLSM::fnv1a(&excluded, sizeof excluded, a);
     atoms += DLSM::set_term(a);
   }
   MPI_Allreduce(&atoms, &all, 1, MPI_UINT64_T, MPI_SUM, world);
@@ -975,29 +997,67 @@ void PairDLSM::surface_codes()
       const int code = fix->dir[i][m];
       dirmask[DIRWORDS * i + code / 32] |= 1U << (code % 32);
     }
+  // (the mask of ghosts is communicated by LAMMPS: that of a partner is known)
+  const int *mask = atom->mask;
+  auto excluded = [&](int i) { return (mask[i] & exclude_bit) != 0; };
+  if (exclude_bit) {
+    // a particle of a loaded face has the directions of the lattice filled with the body's
+    // mirror image in the face (DLSM::face_normal); where its face has no plane, all of them
+    auto vec = [&](int code) { return DLSM::Vec3(&fix->dirtab[4 * code]); };
+    const int ncode = fix->dirtab.size() / 4;
+    for (int i = 0; i < nlocal; i++) {
+      if (!excluded(i)) continue;
+      const int *jl = jlocal_of(i);
+      DLSM::Mat3 snn = DLSM::Mat3::Zero();
+      for (int m = 0; m < npartner[i]; m++) {
+        const int j = jl[m];
+        if (j == ABSENT || !excluded(j & ~SKIP_BIT)) continue;
+        const DLSM::Vec3 n = vec(fix->dir[i][m]).normalized();
+        snn += n * n.transpose();
+      }
+      DLSM::Vec3 normal;
+      std::uint32_t *bits = &dirmask[(size_t) DIRWORDS * i];
+      if (!DLSM::face_normal(snn, domain->dimension, normal)) {
+        std::fill_n(bits, DIRWORDS, ~0U);
+        continue;
+      }
+      for (int m = 0; m < npartner[i]; m++) {
+        const DLSM::Vec3 v = vec(fix->dir[i][m]);
+        const DLSM::Vec3 image = DLSM::reflect(v, normal);
+        for (int c = 0; c < ncode; c++)
+          if ((vec(c) - image).norm() < DIR_MATCH * v.norm()) bits[c / 32] |= 1U << (c % 32);
+      }
+    }
+  }
   comm_what = COMM_DIRMASK;
   comm->forward_comm(this);
   comm_what = COMM_STRAIN;
 
   // a particle with all the lattice's bonds has the opposite of each (entry 2c+1 is the
   // negative of 2c): else the packing is not a lattice whose sites are centres of symmetry
-  int asymmetric = 0;
+  int asymmetric = 0, inside = 0;
   for (int i = 0; i < nlocal; i++) {
     const int *jl = jlocal_of(i);
+    if (excluded(i) && npartner[i] == nbond_lattice) inside = 1;
     for (int m = 0; m < npartner[i]; m++) {
       const int code = fix->dir[i][m];
-      const int wi = DLSM::mirror_weight(has(i, code ^ 1));
-      if (npartner[i] == nbond_lattice && wi != 1) asymmetric = 1;
       int j = jl[m];
       if (j != ABSENT) j &= ~SKIP_BIT;
+      if (npartner[i] == nbond_lattice && !has(i, code ^ 1)) asymmetric = 1;
       // a partner on no rank (its bond is broken and never computed) keeps its own weight out
-      const int wj = (j == ABSENT) ? 1 : DLSM::mirror_weight(has(j, code));
-      fix->surf[i][m] = DLSM::surface_code(wi, wj);
+      const bool xj = j != ABSENT && excluded(j);
+      const int hi = DLSM::end_weight(has(i, code ^ 1), excluded(i), xj);
+      const int hj = (j == ABSENT) ? 2 : DLSM::end_weight(has(j, code), xj, excluded(i));
+      fix->surf[i][m] = DLSM::surface_code(hi, hj);
     }
   }
-  int any = 0;
-  MPI_Allreduce(&asymmetric, &any, 1, MPI_INT, MPI_MAX, world);
-  if (any)
+  int any[2] = {asymmetric, inside}, all[2] = {0, 0};
+  MPI_Allreduce(any, all, 2, MPI_INT, MPI_MAX, world);
+  if (all[1])
+    error->all(FLERR, "Pair style dlsm: surface/exclude group {} holds a particle with all {} "
+               "bonds, inside the body: the group is for the particles of loaded faces",
+               surface_exclude, nbond_lattice);
+  if (all[0])
     error->all(FLERR, "Pair style dlsm: surface mirror needs a lattice whose sites are centres of "
                "symmetry (sc, fcc, bcc, hex); a particle with all {} bonds lacks the opposite of "
                "one", nbond_lattice);
@@ -1739,7 +1799,7 @@ void PairDLSM::unpack_forward_comm(int n, int first, double *buf)
    arguments, so a corrupted file stops with an error naming it
 ------------------------------------------------------------------------- */
 
-static constexpr int RESTART_FORMAT = 20261217;    // the format's tag (a date, raised at each change)
+static constexpr int RESTART_FORMAT = 20261218;    // the format's tag (a date, raised at each change)
 
 // the settings in their restart order: their addresses and sizes (one list for write and read)
 std::vector<std::pair<void *, size_t>> PairDLSM::restart_settings()
@@ -1763,6 +1823,12 @@ void PairDLSM::write_restart_settings(FILE *fp, std::uint64_t &h)
     fwrite(v.first, v.second, 1, fp);
     h = DLSM::fnv1a(v.first, v.second, h);
   }
+  // the surface/exclude group's ID: its length, then its characters
+  const int n = surface_exclude.size();
+  fwrite(&n, sizeof(int), 1, fp);
+  fwrite(surface_exclude.data(), 1, n, fp);
+  h = DLSM::fnv1a(&n, sizeof(int), h);
+  h = DLSM::fnv1a(surface_exclude.data(), n, h);
 }
 
 void PairDLSM::read_restart_settings(FILE *fp)
@@ -1791,6 +1857,23 @@ void PairDLSM::read_restart_settings(FILE *fp, std::uint64_t &h)
     }
     MPI_Bcast(v.first, v.second, MPI_BYTE, 0, world);
   }
+  int n = 0;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
+    h = DLSM::fnv1a(&n, sizeof(int), h);
+  }
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  // (a group ID is shorter than this: a longer length is a corrupted file)
+  if (n < 0 || (std::size_t) n > MAX_GROUP_ID)
+    error->all(FLERR, "Pair style dlsm: restart file {} holds values no input could give (the "
+               "file is corrupted)", restart_file_);
+  std::string name(n, ' ');
+  if (comm->me == 0 && n > 0) {
+    utils::sfread(FLERR, &name[0], 1, n, fp, nullptr, error);
+    h = DLSM::fnv1a(name.data(), n, h);
+  }
+  MPI_Bcast(&name[0], n, MPI_CHAR, 0, world);
+  surface_exclude = name;
 }
 
 void PairDLSM::write_restart(FILE *fp)
@@ -1868,7 +1951,8 @@ void PairDLSM::check_restart_values()
       (model == DLSM::SOLID3D || model == DLSM::PLANE_STRESS || model == DLSM::PLANE_STRAIN) &&
       thick > 0.0 && std::isfinite(thick) && vuser >= 0.0 && std::isfinite(vuser) &&
       vpart >= 0.0 && std::isfinite(vpart) && weibull_m >= 0.0 && std::isfinite(weibull_m) &&
-      weibull_seed >= 0 && (surface == DLSM::SURFACE_NONE || surface == DLSM::SURFACE_MIRROR);
+      weibull_seed >= 0 && (surface == DLSM::SURFACE_NONE || surface == DLSM::SURFACE_MIRROR) &&
+      (surface_exclude.empty() || surface == DLSM::SURFACE_MIRROR);
   for (int i = 1; i <= atom->ntypes && ok; i++)
     for (int j = i; j <= atom->ntypes && ok; j++)
       if (setflag[i][j])

@@ -78,6 +78,10 @@ class PairDLSM : public Pair {
   double weibull_m;  // Weibull shape of the bond strengths, 0 = homogeneous
   int weibull_seed;  // seed of the bond strengths
   int surface;       // DLSM::Surface: the correction of free surfaces
+  std::string surface_exclude;    // the group ID of the particles it leaves out ("": none)
+  int exclude_bit;                // that group's bitmask (init_style), 0 for none
+  // the longest such ID (a bound for reading restart files, whose length field may be corrupt)
+  static constexpr std::size_t MAX_GROUP_ID = 4096;
 
   // per type pair
   double **E, **nu;        // Young's modulus (pressure), Poisson's ratio

@@ -170,14 +170,100 @@ TEST(Surface, CodesAndFactors)
 {
   EXPECT_EQ(mirror_weight(true), 1);
   EXPECT_EQ(mirror_weight(false), 2);
+  // weights in halves: a free end twice its mirror weight, an end on a loaded face toward
+  // another particle of the face the mirror weight (half as much), toward the body as a free end
+  for (bool op : {true, false}) {
+    EXPECT_EQ(end_weight(op, false, false), 2 * mirror_weight(op));
+    EXPECT_EQ(end_weight(op, false, true), 2 * mirror_weight(op));
+    EXPECT_EQ(end_weight(op, true, false), 2 * mirror_weight(op));
+    EXPECT_EQ(end_weight(op, true, true), mirror_weight(op));
+  }
+  // the code of the mean of the ends' weights, 0 for an uncorrected bond, factors 1/2 to 2
+  for (int hi : {1, 2, 4})
+    for (int hj : {1, 2, 4}) {
+      EXPECT_EQ(surface_factor(surface_code(hi, hj)), 0.25 * (hi + hj));
+      EXPECT_GE(surface_code(hi, hj), 0);
+      EXPECT_LT(surface_code(hi, hj), NSURFACE_CODES);
+    }
+  EXPECT_EQ(surface_factor(SURFACE_UNCORRECTED), 1.0);
+  EXPECT_EQ(surface_code(2, 2), SURFACE_UNCORRECTED);
   EXPECT_EQ(surface_code(1, 1), 0);
-  EXPECT_EQ(surface_code(2, 1), 1);
-  EXPECT_EQ(surface_code(1, 2), 1);
-  EXPECT_EQ(surface_code(2, 2), 2);
-  // the mean of the ends' weights
-  for (int wi = 1; wi <= 2; wi++)
-    for (int wj = 1; wj <= 2; wj++) EXPECT_EQ(surface_factor(surface_code(wi, wj)), 0.5 * (wi + wj));
-  EXPECT_EQ(NSURFACE_CODES, surface_code(2, 2) + 1);
+  EXPECT_EQ(NSURFACE_CODES, surface_code(4, 4) + 1);
+}
+
+TEST(Surface, FaceNormalAndMirrorImage)
+{
+  // the in-face bonds of a (001) face of sc: normal +-z; reflect maps (1, 0, -1) to (1, 0, 1)
+  Mat3 s = Mat3::Zero();
+  for (const auto &b : sc18(1.0))
+    if (b.z() == 0.0) s += b.normalized() * b.normalized().transpose();
+  Vec3 m;
+  ASSERT_TRUE(face_normal(s, 3, m));
+  EXPECT_NEAR(std::fabs(m.z()), 1.0, 1e-14);
+  EXPECT_NEAR((reflect(Vec3(1, 0, -1), m) - Vec3(1, 0, 1)).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((reflect(Vec3(0, 1, 0), m) - Vec3(0, 1, 0)).norm(), 0.0, 1e-14);
+  // a line of loaded particles spans no plane in 3d, and a plane in 2d (its normal in xy)
+  const Vec3 t = Vec3(1, 1, 0).normalized();
+  const Mat3 line = t * t.transpose();
+  EXPECT_FALSE(face_normal(line, 3, m));
+  ASSERT_TRUE(face_normal(line, 2, m));
+  EXPECT_NEAR(std::fabs(m.dot(Vec3(1, -1, 0).normalized())), 1.0, 1e-14);
+  // bonds out of one plane (a face that bends), and none at all
+  const Mat3 bent = s + Vec3(0, 0, 1) * Vec3(0, 0, 1).transpose();
+  EXPECT_FALSE(face_normal(bent, 3, m));
+  EXPECT_FALSE(face_normal(Mat3::Zero(), 3, m));
+}
+
+/* a particle of a loaded (001) face, its bonds on the side z <= 0: with the lattice filled by
+   the body's image in the face, its end weights (end_weight, an in-face partner being on the
+   face too) give it half the bulk particle's energy (half a cell in the body) under any uniform
+   strain in the face's middle; at the face's edge with a free y face, under the strains that
+   the face's mirror leaves as they are (e_xz = e_yz = 0: a load along the face's normal, or in
+   its plane): there a bond lacking for the free face is stood for by its mirror image in the
+   loaded one, whose energy differs under the other shears                                   */
+static double loaded_face_particle_energy(const std::vector<Vec3> &present, const Springs &k,
+                                          const Mat3 &eps)
+{
+  const Vec3 m(0, 0, 1);
+  auto filled = [&](const Vec3 &v) {
+    for (const auto &c : present)
+      if ((c - v).norm() < 1e-12 || (reflect(c, m) - v).norm() < 1e-12) return true;
+    return false;
+  };
+  double w = 0.0;
+  for (const auto &b : present) {
+    const bool in_face = std::fabs(b.dot(m)) < 1e-12;
+    const int halves = end_weight(filled(-b), true, in_face);
+    const double l0 = b.norm();
+    const Vec3 n = b / l0;
+    const double un = l0 * n.dot(eps * n);
+    w += 0.5 * 0.5 * halves * (spring_energy(k.kn, un * un) + spring_energy(k.ks, shear_of(eps, n, l0).squaredNorm()));
+  }
+  return w;
+}
+
+TEST(Surface, LoadedFaceParticleStoresHalfTheBulkEnergy)
+{
+  const double a = 1.3, V = a * a * a;
+  const auto bulk = sc18(a);
+  const double alpha = alpha_of(bulk, V);
+  std::vector<Vec3> face, edge;
+  for (const auto &b : bulk) {
+    if (b.z() <= 0.0) face.push_back(b);
+    if (b.z() <= 0.0 && b.y() <= 0.0) edge.push_back(b);    // a free face y > 0 beyond it
+  }
+  for (double nu : NUS) {
+    const Springs k = springs_from_elastic(2.0, nu, alpha, SOLID3D);
+    const Mat3 eps = test_strain(3);
+    const double half = 0.5 * lattice_energy_density(bulk, k, eps, V) * V;
+    EXPECT_NEAR(loaded_face_particle_energy(face, k, eps), half, 1e-12 * std::fabs(half)) << nu;
+    Mat3 sym = eps;
+    sym(0, 2) = sym(2, 0) = sym(1, 2) = sym(2, 1) = 0.0;
+    const double hsym = 0.5 * lattice_energy_density(bulk, k, sym, V) * V;
+    EXPECT_NEAR(loaded_face_particle_energy(edge, k, sym), hsym, 1e-12 * std::fabs(hsym)) << nu;
+    // (and not under the face-antisymmetric shears: the test sees the difference)
+    EXPECT_GT(std::fabs(loaded_face_particle_energy(edge, k, eps) - half), 1e-3 * half) << nu;
+  }
 }
 
 TEST(Surface, MirroredParticleStoresTheBulkEnergy)
