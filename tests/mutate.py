@@ -52,14 +52,18 @@ MUTANTS = {
     "weibull-draw-skipped": (PAIR, "  return DLSM::weibull_from_uniform(", "  return 1.0 + 0.0 * DLSM::weibull_from_uniform("),
     "shear-one-end-strain": (PAIR, "Tn = DLSM::bond_traction(epsi, &eps[NSTRAIN * j], n, T);",
                              "Tn = DLSM::bond_traction(epsi, epsi, n, T);"),
-    "un-10-percent-low": (PAIR, "lambda * Un[itype][jtype],", "0.9 * lambda * Un[itype][jtype],"),
+    "un-10-percent-low": (PAIR, "std::sqrt(us2) : 0.0, lambda * Un[itype][jtype],",
+                          "std::sqrt(us2) : 0.0, 0.9 * lambda * Un[itype][jtype],"),
     # the robustness fixes of issue 12 undone, one at a time
     "timestep-never-renewed": (PAIR, "if (dtcrit_measured <= 0.0 || signature != dtcrit_signature) {",
                                "if (dtcrit_measured <= 0.0) {"),
     "damping-not-continued": ("src/DLSM/fix_dlsm_damp.cpp", "  if (!continues_last_step()) {", "  if (true) {"),
     # the surface correction of issue 13
-    "mirror-partner-weight-ignored": (PAIR, "const int wj = (j == ABSENT) ? 1 : DLSM::mirror_weight(has(j, code));",
-                                      "const int wj = 1;"),
+    "mirror-partner-weight-ignored": (PAIR, "const int hj = (j == ABSENT) ? 2 : DLSM::end_weight(has(j, code), xj, excluded(i));",
+                                      "const int hj = 2;"),
+    # the loaded faces (surface/exclude): the body's images not added, the in-face bonds whole
+    "exclude-without-images": (PAIR, "bits[c / 32] |= 1U << (c % 32);", "(void) bits;"),
+    "exclude-in-face-full-weight": (PHYS, "return (excluded && partner_excluded ? 1 : 2)", "return (false ? 1 : 2)"),
     "mirror-shear-spring-unscaled": (PAIR, "= kssurf[j][DLSM::NSURFACE_CODES * i + c] = fc * ks[i][j];",
                                      "= kssurf[j][DLSM::NSURFACE_CODES * i + c] = ks[i][j];"),
     "thin-alpha-of-the-particles": (PAIR, "alpha = thin ? 0.5 * suml2_lattice / vpart :",

@@ -352,6 +352,76 @@ def test_loaded_faces_corrected_as_free_ones_are_too_stiff():
     assert np.allclose(one, four, rtol=1e-6, atol=0), (one, four)
 
 
+def brazilian_disc(d, nu, surface, R=10.0, T=2.0, F=1.0e-5, alpha=10.0):
+    """A disc of radius R and thickness T (sc particles of size d, their centres inside R),
+    squeezed by inward radial forces F on the particles of its outer shell within alpha degrees
+    of the y axis (both ends). Returns E and nu from the strains at its centre (least-squares
+    cubic displacement field of the particles within 3 of it) and the analytic centre stresses
+    of the same loads as radial point-load pairs on a disc of diameter 2R, plane stress:
+    sxx = F/(pi D T) (2 cos^2 - 6 sin^2), syy = F/(pi D T) (2 sin^2 - 6 cos^2) per pair."""
+    script = f"""
+units lj
+atom_modify map array
+boundary s s s
+lattice sc {1 / d ** 3} origin 0 0 0.5
+region box block {-R - 1} {R + 1} {-R - 1} {R + 1} 0 {T} units box
+create_box 1 box
+region disc cylinder z 0 0 {R} 0 {T} units box
+create_atoms 1 region disc
+mass 1 1.0
+variable r atom sqrt(x*x+y*y)
+variable phi atom atan2(abs(x),abs(y))*180/PI
+variable cap atom "v_r > {R - d} && v_phi < {alpha}"
+group cap variable cap
+variable fx atom -{F}*x/v_r
+variable fy atom -{F}*y/v_r
+variable e atom {F}*v_r
+pair_style dlsm {1.5 * d} surface {surface}
+pair_coeff * * {E} {nu} none
+fix 1 cap addforce v_fx v_fy 0.0 energy v_e
+fix_modify 1 energy yes
+min_style fire
+timestep {0.5 * d}
+run 0
+write_dump all custom ref.dump id x y z modify sort id format float %.16g
+write_dump cap custom cap.dump id x y z modify sort id format float %.16g
+min_modify dmax {0.1 * d}
+minimize 0 {1e-13 * d * d} 400000 400000
+write_dump all custom def.dump id x y z modify sort id format float %.16g
+"""
+    r = run_ok(script)
+    a, b = (np.loadtxt(r.workdir / name, skiprows=9) for name in ("ref.dump", "def.dump"))
+    x, u = a[:, 1:4], b[:, 1:4] - a[:, 1:4]
+    cap = np.loadtxt(r.workdir / "cap.dump", skiprows=9, ndmin=2)[:, 1:4]
+    phi = np.arctan2(cap[cap[:, 1] > 0, 0], cap[cap[:, 1] > 0, 1])    # one end: one per pair
+    c = F / (math.pi * 2 * R * T)
+    sxx = c * np.sum(2 * np.cos(phi) ** 2 - 6 * np.sin(phi) ** 2)
+    syy = c * np.sum(2 * np.sin(phi) ** 2 - 6 * np.cos(phi) ** 2)
+    m = np.hypot(x[:, 0], x[:, 1]) < 3.0
+    X, Y = x[m, 0], x[m, 1]
+    A = np.c_[np.ones(m.sum()), X, Y, X * X, X * Y, Y * Y, X ** 3, X * X * Y, X * Y * Y, Y ** 3,
+              x[m, 2]]
+    exx = np.linalg.lstsq(A, u[m, 0], rcond=None)[0][1]
+    eyy = np.linalg.lstsq(A, u[m, 1], rcond=None)[0][2]
+    inv_E, nu_E = np.linalg.solve([[sxx, -syy], [syy, -sxx]], [exx, eyy])
+    return 1 / inv_E, nu_E / inv_E
+
+
+def test_brazilian_disc_converges_to_the_continuum():
+    """Goal 2's disc, 20 x 2 (the paper's plate thickness: two layers at d = 1), against the
+    analytic centre strains of its loads. With the correction nu is that of the input at
+    d = 1 and 0.5 (measured 0.2100, 0.2103), and E converges at first order in d (0.938 and
+    0.970: the loads act at the particles' centres, on average 0.6 d inside the disc's rim)
+    to E: the extrapolation 2 E(d/2) - E(d) within 1 % (measured 1.002). Without it the plate
+    lacks its faces' bonds: nu 0.334 and 0.267, E 0.81 and 0.90."""
+    (E1, nu1), (E2, nu2) = brazilian_disc(1.0, 0.21, "mirror"), brazilian_disc(0.5, 0.21, "mirror")
+    assert abs(nu1 - 0.21) < 0.005 and abs(nu2 - 0.21) < 0.005, (nu1, nu2)
+    assert abs((2 * E2 - E1) / E - 1) < 0.01, (E1, E2)
+    assert E1 < E2 < E    # (first order: the loads' depth halves with d)
+    E0, nu0 = brazilian_disc(1.0, 0.21, "none")
+    assert nu0 - 0.21 > 0.05 and E0 < 0.9 * E1, (E0, nu0)
+
+
 def test_critical_time_step_sees_the_factors():
     """In a two-layer plate every bond between the layers counts twice: the highest lattice
     frequency rises, and the measured step (power iteration over the force pass) with it; the
