@@ -1000,35 +1000,7 @@ void PairDLSM::surface_codes()
   // (the mask of ghosts is communicated by LAMMPS: that of a partner is known)
   const int *mask = atom->mask;
   auto excluded = [&](int i) { return (mask[i] & exclude_bit) != 0; };
-  if (exclude_bit) {
-    // a particle of a loaded face has the directions of the lattice filled with the body's
-    // mirror image in the face (DLSM::face_normal); where its face has no plane, all of them
-    auto vec = [&](int code) { return DLSM::Vec3(&fix->dirtab[4 * code]); };
-    const int ncode = fix->dirtab.size() / 4;
-    for (int i = 0; i < nlocal; i++) {
-      if (!excluded(i)) continue;
-      const int *jl = jlocal_of(i);
-      DLSM::Mat3 snn = DLSM::Mat3::Zero();
-      for (int m = 0; m < npartner[i]; m++) {
-        const int j = jl[m];
-        if (j == ABSENT || !excluded(j & ~SKIP_BIT)) continue;
-        const DLSM::Vec3 n = vec(fix->dir[i][m]).normalized();
-        snn += n * n.transpose();
-      }
-      DLSM::Vec3 normal;
-      std::uint32_t *bits = &dirmask[(size_t) DIRWORDS * i];
-      if (!DLSM::face_normal(snn, domain->dimension, normal)) {
-        std::fill_n(bits, DIRWORDS, ~0U);
-        continue;
-      }
-      for (int m = 0; m < npartner[i]; m++) {
-        const DLSM::Vec3 v = vec(fix->dir[i][m]);
-        const DLSM::Vec3 image = DLSM::reflect(v, normal);
-        for (int c = 0; c < ncode; c++)
-          if ((vec(c) - image).norm() < DIR_MATCH * v.norm()) bits[c / 32] |= 1U << (c % 32);
-      }
-    }
-  }
+  if (exclude_bit) loaded_face_images();
   comm_what = COMM_DIRMASK;
   comm->forward_comm(this);
   comm_what = COMM_STRAIN;
@@ -1063,6 +1035,46 @@ void PairDLSM::surface_codes()
                "one", nbond_lattice);
   dirmask.clear();
   dirmask.shrink_to_fit();
+}
+
+/* ----------------------------------------------------------------------
+   surface/exclude: a particle of a loaded face has the directions of the lattice filled with
+   the body's mirror image in the face (DLSM::face_normal from its bonds to the group's other
+   particles, DLSM::reflect): its present directions and their images go to its dirmask;
+   where its face has no plane, all directions (its bonds are then left uncorrected)
+------------------------------------------------------------------------- */
+
+void PairDLSM::loaded_face_images()
+{
+  const int nlocal = atom->nlocal;
+  const int *npartner = fix->npartner;
+  const int *mask = atom->mask;
+  auto excluded = [&](int i) { return (mask[i] & exclude_bit) != 0; };
+  auto vec = [&](int code) { return DLSM::Vec3(&fix->dirtab[4 * code]); };
+  const int ncode = fix->dirtab.size() / 4;
+  for (int i = 0; i < nlocal; i++) {
+    if (!excluded(i)) continue;
+    const int *jl = jlocal_of(i);
+    DLSM::Mat3 snn = DLSM::Mat3::Zero();
+    for (int m = 0; m < npartner[i]; m++) {
+      const int j = jl[m];
+      if (j == ABSENT || !excluded(j & ~SKIP_BIT)) continue;
+      const DLSM::Vec3 n = vec(fix->dir[i][m]).normalized();
+      snn += n * n.transpose();
+    }
+    DLSM::Vec3 normal;
+    std::uint32_t *bits = &dirmask[(size_t) DIRWORDS * i];
+    if (!DLSM::face_normal(snn, domain->dimension, normal)) {
+      std::fill_n(bits, DIRWORDS, ~0U);
+      continue;
+    }
+    for (int m = 0; m < npartner[i]; m++) {
+      const DLSM::Vec3 v = vec(fix->dir[i][m]);
+      const DLSM::Vec3 image = DLSM::reflect(v, normal);
+      for (int c = 0; c < ncode; c++)
+        if ((vec(c) - image).norm() < DIR_MATCH * v.norm()) bits[c / 32] |= 1U << (c % 32);
+    }
+  }
 }
 
 /* the largest sum over one particle's bonds of their spring factors (the number of bonds

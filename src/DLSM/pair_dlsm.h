@@ -152,6 +152,7 @@ class PairDLSM : public Pair {
   void derive_constants();
   int lattice_bonds(double &suml2) const;
   void surface_codes();
+  void loaded_face_images();
   double max_spring_sum() const;
   std::vector<std::uint32_t> dirmask;    // per atom (owned and ghost) DIRWORDS words
   static constexpr int DIRWORDS = 8;     // 32 directions per word, FixDLSMBonds::MAXDIR in all
