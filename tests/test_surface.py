@@ -411,9 +411,10 @@ def test_brazilian_disc_converges_to_the_continuum():
     """Goal 2's disc, 20 x 2 (the paper's plate thickness: two layers at d = 1), against the
     analytic centre strains of its loads. With the correction nu is that of the input at
     d = 1 and 0.5 (measured 0.2100, 0.2103), and E converges at first order in d (0.938 and
-    0.970: the loads act at the particles' centres, on average 0.6 d inside the disc's rim)
-    to E: the extrapolation 2 E(d/2) - E(d) within 1 % (measured 1.002). Without it the plate
-    lacks its faces' bonds: nu 0.334 and 0.267, E 0.81 and 0.90."""
+    0.970, 0.988 at d = 0.25: the loads act at the particles' centres, 0.6 to 0.75 d inside
+    the disc's rim) to E: the extrapolation 2 E(d/2) - E(d) within 1 % (measured 1.002; the
+    quadratic fit through the three sizes 1.006). Without it the plate lacks its faces'
+    bonds: nu 0.334 and 0.267, E 0.81 and 0.90."""
     (E1, nu1), (E2, nu2) = brazilian_disc(1.0, 0.21, "mirror"), brazilian_disc(0.5, 0.21, "mirror")
     assert abs(nu1 - 0.21) < 0.005 and abs(nu2 - 0.21) < 0.005, (nu1, nu2)
     assert abs((2 * E2 - E1) / E - 1) < 0.01, (E1, E2)
