@@ -455,8 +455,8 @@ bool FixDLSMBonds::block_valid(const double *b) const
     const tagint ptag = (tagint) ubuf(v[0]).i;
     if (ptag < 1 || ptag > atom->map_tag_max || ptag == self) return false;
     if (compact) {
-      if (!integer_in(v[1], 0, dirtab.size() / 4 - 1.0) || !integer_in(v[2], 0, DLSM::NSURFACE_CODES - 1) ||
-          v[3] != 0.0)
+      if (!integer_in(v[1], 0, dirtab.size() / 4 - 1.0) ||
+          !integer_in(v[2], 0, DLSM::NSURFACE_CODES - 1) || v[3] != 0.0)
         return false;
     } else if (!(std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]) &&
                  v[1] * v[1] + v[2] * v[2] + v[3] * v[3] > 0.0))

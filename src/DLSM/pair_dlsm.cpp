@@ -56,13 +56,15 @@ static constexpr int NSTRAIN = 6;    // strain components per atom
 static const char *const FIX_ID = FixDLSMBonds::ID;
 static constexpr double BIG = 1.0e300;
 static constexpr double OWNED_HEADROOM = 0.02;    // spare rows of the owned-atom arrays
-static constexpr double DIR_MATCH = 1.0e-6;    // relative distance at which a vector is a table entry
+// relative distance at which a vector is an entry of the direction table
+static constexpr double DIR_MATCH = 1.0e-6;
 
 /* ---------------------------------------------------------------------- */
 
 PairDLSM::PairDLSM(LAMMPS *lmp) :
     Pair(lmp), rbond(0.0), shearflag(1), failure(DLSM::FAIL_NORMAL), model(DLSM::SOLID3D),
-    thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), surface(DLSM::SURFACE_NONE), exclude_bit(0), E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
+    thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), surface(DLSM::SURFACE_NONE), exclude_bit(0),
+    E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
     Unstrain(nullptr), kn(nullptr), ks(nullptr), knsurf(nullptr), kssurf(nullptr), density(nullptr), alpha(0.0), nbond_lattice(0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
     nmax_own(0), strain(nullptr), fgrad(nullptr), qmat(nullptr), jlocal(nullptr), nend(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
@@ -476,7 +478,8 @@ void PairDLSM::init_style()
   if (!surface_exclude.empty()) {
     const int igroup = group->find(surface_exclude);
     if (igroup < 0)
-      error->all(FLERR, "Pair style dlsm: surface/exclude group {} does not exist", surface_exclude);
+      error->all(FLERR, "Pair style dlsm: surface/exclude group {} does not exist",
+                 surface_exclude);
     exclude_bit = group->bitmask[igroup];
   }
 }
@@ -542,7 +545,8 @@ void PairDLSM::setup()
 /* ----------------------------------------------------------------------
    checksum of what the critical time step depends on: the spring constants,
    the surface correction and the shear force's form, the per-type masses and
-   each atom's type, per-atom mass and exclusion from the surface correction (any order, any rank count). Bonds only break after they were made, which lowers the
+   each atom's type, per-atom mass and exclusion from the surface correction
+   (any order, any rank count). Bonds only break after they were made, which lowers the
    lattice's frequencies: a measurement stays a safe limit then; new bonds
    (build_bonds) measure again.
 ------------------------------------------------------------------------- */

@@ -166,6 +166,17 @@ static double weighted_particle_energy(const std::vector<Vec3> &present, const S
   return w;
 }
 
+// the bonds of a particle of a (001) face (no bond upwards: also each particle of a two-layer
+// plate), and of one on the edge of that face and a y face (no bond towards -y either)
+static void face_and_edge(const std::vector<Vec3> &bulk, std::vector<Vec3> &face,
+                          std::vector<Vec3> &edge)
+{
+  for (const auto &b : bulk) {
+    if (b.z() <= 0.0) face.push_back(b);
+    if (b.z() <= 0.0 && b.y() >= 0.0) edge.push_back(b);
+  }
+}
+
 TEST(Surface, CodesAndFactors)
 {
   EXPECT_EQ(mirror_weight(true), 1);
@@ -217,7 +228,7 @@ TEST(Surface, FaceNormalAndMirrorImage)
 /* a particle of a loaded (001) face, its bonds on the side z <= 0: with the lattice filled by
    the body's image in the face, its end weights (end_weight, an in-face partner being on the
    face too) give it half the bulk particle's energy (half a cell in the body) under any uniform
-   strain in the face's middle; at the face's edge with a free y face, under the strains that
+   strain in the face's middle; at the face's edge with a free y face (face_and_edge), under the strains that
    the face's mirror leaves as they are (e_xz = e_yz = 0: a load along the face's normal, or in
    its plane): there a bond lacking for the free face is stood for by its mirror image in the
    loaded one, whose energy differs under the other shears                                   */
@@ -248,10 +259,7 @@ TEST(Surface, LoadedFaceParticleStoresHalfTheBulkEnergy)
   const auto bulk = sc18(a);
   const double alpha = alpha_of(bulk, V);
   std::vector<Vec3> face, edge;
-  for (const auto &b : bulk) {
-    if (b.z() <= 0.0) face.push_back(b);
-    if (b.z() <= 0.0 && b.y() <= 0.0) edge.push_back(b);    // a free face y > 0 beyond it
-  }
+  face_and_edge(bulk, face, edge);
   for (double nu : NUS) {
     const Springs k = springs_from_elastic(2.0, nu, alpha, SOLID3D);
     const Mat3 eps = test_strain(3);
@@ -271,12 +279,8 @@ TEST(Surface, MirroredParticleStoresTheBulkEnergy)
   const double a = 1.3, V = a * a * a;
   const auto bulk = sc18(a);
   const double alpha = alpha_of(bulk, V);
-  // a particle of a (001) face (no bond upwards: also each particle of a two-layer plate)
   std::vector<Vec3> face, edge;
-  for (const auto &b : bulk) {
-    if (b.z() <= 0.0) face.push_back(b);
-    if (b.z() <= 0.0 && b.y() >= 0.0) edge.push_back(b);    // the edge of a top and a y face
-  }
+  face_and_edge(bulk, face, edge);
   ASSERT_EQ(face.size(), 13u);
   for (double nu : NUS) {
     const Springs k = springs_from_elastic(2.0, nu, alpha, SOLID3D);
