@@ -473,7 +473,7 @@ void PairDLSM::init_style()
   neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
   cache_ncalls = -1;
 
-  // the particles on loaded faces, which surface mirror leaves uncorrected
+  // the particles of loaded faces, which surface mirror weighs as the body's boundary
   exclude_bit = 0;
   if (!surface_exclude.empty()) {
     const int igroup = group->find(surface_exclude);
@@ -542,6 +542,11 @@ void PairDLSM::setup()
                update->dt, dtcrit_measured);
 }
 
+bool PairDLSM::excluded(int i) const
+{
+  return (atom->mask[i] & exclude_bit) != 0;
+}
+
 /* ----------------------------------------------------------------------
    checksum of what the critical time step depends on: the spring constants,
    the surface correction and the shear force's form, the per-type masses and
@@ -570,8 +575,8 @@ std::uint64_t PairDLSM::timestep_signature() const
     a = DLSM::fnv1a(&atom->type[i], sizeof(int), a);
     if (atom->rmass_flag) a = DLSM::fnv1a(&atom->rmass[i], sizeof(double), a);
     // (a particle left out of the surface correction has softer springs)
-    const int excluded = (atom->mask[i] & exclude_bit) ? 1 : 0;
-    a = DLSM::fnv1a(&excluded, sizeof excluded, a);
+    const int left_out = excluded(i) ? 1 : 0;
+    a = DLSM::fnv1a(&left_out, sizeof left_out, a);
     atoms += DLSM::set_term(a);
   }
   MPI_Allreduce(&atoms, &all, 1, MPI_UINT64_T, MPI_SUM, world);
@@ -1001,9 +1006,6 @@ void PairDLSM::surface_codes()
       const int code = fix->dir[i][m];
       dirmask[DIRWORDS * i + code / 32] |= 1U << (code % 32);
     }
-  // (the mask of ghosts is communicated by LAMMPS: that of a partner is known)
-  const int *mask = atom->mask;
-  auto excluded = [&](int i) { return (mask[i] & exclude_bit) != 0; };
   if (exclude_bit) loaded_face_images();
   comm_what = COMM_DIRMASK;
   comm->forward_comm(this);
@@ -1052,8 +1054,6 @@ void PairDLSM::loaded_face_images()
 {
   const int nlocal = atom->nlocal;
   const int *npartner = fix->npartner;
-  const int *mask = atom->mask;
-  auto excluded = [&](int i) { return (mask[i] & exclude_bit) != 0; };
   auto vec = [&](int code) { return DLSM::Vec3(&fix->dirtab[4 * code]); };
   const int ncode = fix->dirtab.size() / 4;
   for (int i = 0; i < nlocal; i++) {

@@ -153,6 +153,9 @@ class PairDLSM : public Pair {
   int lattice_bonds(double &suml2) const;
   void surface_codes();
   void loaded_face_images();
+  // whether owned or ghost atom i is in the surface/exclude group (LAMMPS communicates the mask
+  // of ghosts: that of a bond partner is known)
+  bool excluded(int i) const;
   double max_spring_sum() const;
   std::vector<std::uint32_t> dirmask;    // per atom (owned and ghost) DIRWORDS words
   static constexpr int DIRWORDS = 8;     // 32 directions per word, FixDLSMBonds::MAXDIR in all
