@@ -11,11 +11,16 @@ its opposite are both lacking) are not corrected: a free plate is measured in it
 section against E and nu within 1 % and 0.01, the goal the correction is for.
 """
 import math
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from lmp import lame, run, run_ok
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "examples" / "brazilian_disc"))
+import fe_disc  # noqa: E402
 
 E = 1.0
 STRAIN = 1.0e-6
@@ -355,10 +360,8 @@ def test_loaded_faces_corrected_as_free_ones_are_too_stiff():
 def brazilian_disc(d, nu, surface, R=10.0, T=2.0, F=1.0e-5, alpha=10.0):
     """A disc of radius R and thickness T (sc particles of size d, their centres inside R),
     squeezed by inward radial forces F on the particles of its outer shell within alpha degrees
-    of the y axis (both ends). Returns E and nu from the strains at its centre (least-squares
-    cubic displacement field of the particles within 3 of it) and the analytic centre stresses
-    of the same loads as radial point-load pairs on a disc of diameter 2R, plane stress:
-    sxx = F/(pi D T) (2 cos^2 - 6 sin^2), syy = F/(pi D T) (2 sin^2 - 6 cos^2) per pair."""
+    of the y axis (both ends). Returns a Disc: the strains at its centre (least-squares cubic
+    displacement field of the particles within 3 of it), its loaded particles and its sites."""
     script = f"""
 units lj
 atom_modify map array
@@ -392,35 +395,98 @@ write_dump all custom def.dump id x y z modify sort id format float %.16g
     r = run_ok(script)
     a, b = (np.loadtxt(r.workdir / name, skiprows=9) for name in ("ref.dump", "def.dump"))
     x, u = a[:, 1:4], b[:, 1:4] - a[:, 1:4]
-    cap = np.loadtxt(r.workdir / "cap.dump", skiprows=9, ndmin=2)[:, 1:4]
-    phi = np.arctan2(cap[cap[:, 1] > 0, 0], cap[cap[:, 1] > 0, 1])    # one end: one per pair
-    c = F / (math.pi * 2 * R * T)
-    sxx = c * np.sum(2 * np.cos(phi) ** 2 - 6 * np.sin(phi) ** 2)
-    syy = c * np.sum(2 * np.sin(phi) ** 2 - 6 * np.cos(phi) ** 2)
+    cap = np.loadtxt(r.workdir / "cap.dump", skiprows=9, ndmin=2)[:, 1:3]
     m = np.hypot(x[:, 0], x[:, 1]) < 3.0
     X, Y = x[m, 0], x[m, 1]
     A = np.c_[np.ones(m.sum()), X, Y, X * X, X * Y, Y * Y, X ** 3, X * X * Y, X * Y * Y, Y ** 3,
               x[m, 2]]
     exx = np.linalg.lstsq(A, u[m, 0], rcond=None)[0][1]
     eyy = np.linalg.lstsq(A, u[m, 1], rcond=None)[0][2]
-    inv_E, nu_E = np.linalg.solve([[sxx, -syy], [syy, -sxx]], [exx, eyy])
-    return 1 / inv_E, nu_E / inv_E
+    return Disc(exx, eyy, cap, x[x[:, 2] < d, :2], F, R, T, d)
 
 
-def test_brazilian_disc_converges_to_the_continuum():
+class Disc:
+    """A loaded lattice disc: its centre strains, the positions (x, y) of its loaded particles
+    (each pushed by F towards the axis) and of its sites, and its radius R."""
+
+    def __init__(self, exx, eyy, cap, sites, F, R, T, d):
+        self.exx, self.eyy, self.cap, self.sites = exx, eyy, cap, sites
+        self.F, self.R, self.T, self.d = F, R, T, d
+
+    def constants(self, sxx, syy):
+        """E and nu of the centre's strains under the centre stresses sxx, syy."""
+        inv_E, nu_E = np.linalg.solve([[sxx, -syy], [syy, -sxx]], [self.exx, self.eyy])
+        return 1 / inv_E, nu_E / inv_E
+
+    def against_rim_loads(self):
+        """E and nu against the analytic centre stresses of the same forces as radial point-load
+        pairs on the rim of the smooth disc of radius R, plane stress."""
+        up = self.cap[self.cap[:, 1] > 0]                       # one end: one per pair
+        return self.constants(*fe_disc.analytic(self.R, self.T, self.F,
+                                                np.arctan2(up[:, 0], up[:, 1])))
+
+    def against_same_body(self, sub=8):
+        """E and nu against the finite-element centre stresses (examples/brazilian_disc/
+        fe_disc.py) of the body the particles fill (the union of their cells) with each force
+        at its particle's centre, fitted at the lattice's sites."""
+        xy, tri = fe_disc.cells_mesh(self.sites, self.d, sub)
+        at_site = np.all(np.abs(xy / self.d - np.round(xy / self.d)) < 1e-9, axis=1)
+        forces = -self.F * self.cap / np.hypot(self.cap[:, 0], self.cap[:, 1])[:, None]
+        return self.constants(*fe_disc.centre_stresses(xy, tri, self.T, self.cap, forces,
+                                                       fit_at=at_site))
+
+
+def test_fe_disc_reference():
+    """examples/brazilian_disc/fe_disc.py, the reference of the disc tests: on the smooth disc
+    with point loads on its rim it gives the analytic centre stresses (measured within 2.2e-4
+    at h = 0.2; linear triangles, O(h^2) in the fitted displacements: 1e-3), and its body of
+    cells has the area of its cells."""
+    phi = np.radians([0.0, 5.0, -5.0])
+    s = fe_disc.centre_stresses(*fe_disc.disc_mesh(10.0, 0.2), 1.0, *fe_disc.rim_pair(10.0, 1.0, phi))
+    sa = fe_disc.analytic(10.0, 1.0, 1.0, phi)
+    assert np.allclose(s, sa, rtol=1e-3), (s, sa)
+    i, j = np.meshgrid(np.arange(-5, 6), np.arange(-5, 6))
+    sites = 0.5 * np.c_[i.ravel(), j.ravel()][(i * i + j * j).ravel() <= 25]
+    xy, tri = fe_disc.cells_mesh(sites, 0.5, 4)
+    p = xy[tri]
+    area = 0.5 * np.abs(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])).sum()
+    assert abs(area - len(sites) * 0.25) < 1e-9, (area, len(sites))
+
+
+def test_brazilian_disc_against_the_body_its_particles_fill():
     """Goal 2's disc, 20 x 2 (the paper's plate thickness: two layers at d = 1), against the
-    analytic centre strains of its loads. With the correction nu is that of the input at
-    d = 1 and 0.5 (measured 0.2100, 0.2103), and E converges at first order in d (0.938 and
-    0.970, 0.988 at d = 0.25: the loads act at the particles' centres, 0.6 to 0.75 d inside
-    the disc's rim) to E: the extrapolation 2 E(d/2) - E(d) within 1 % (measured 1.002; the
-    quadratic fit through the three sizes 1.006). Without it the plate lacks its faces'
-    bonds: nu 0.334 and 0.267, E 0.81 and 0.90."""
-    (E1, nu1), (E2, nu2) = brazilian_disc(1.0, 0.21, "mirror"), brazilian_disc(0.5, 0.21, "mirror")
-    assert abs(nu1 - 0.21) < 0.005 and abs(nu2 - 0.21) < 0.005, (nu1, nu2)
-    assert abs((2 * E2 - E1) / E - 1) < 0.01, (E1, E2)
-    assert E1 < E2 < E    # (first order: the loads' depth halves with d)
-    E0, nu0 = brazilian_disc(1.0, 0.21, "none")
-    assert nu0 - 0.21 > 0.05 and E0 < 0.9 * E1, (E0, nu0)
+    continuum of the same body and loads: plane-stress finite elements of the union of its
+    particles' cells with each force at its particle's centre (fe_disc.py, centre strains
+    fitted at the lattice's sites; the mesh's own error is 0.1 %, from its sizes d/4 and d/8).
+    Measured: E 0.9906 and 0.9961, nu 0.2111 and 0.2107 at d = 1 and 0.5 (nu 0.21).
+
+    The smooth disc's analytic point loads on its rim are another body: E from the same
+    strains is 0.938, 0.970 and 0.988 of E at d = 1, 0.5, 0.25 (the staircase of cells
+    around a curved rim is more compliant than the smooth rim, 4 % at d = 1, and the loads
+    act 0.6 to 0.75 d inside the rim, 1 %), converging at first order in d: the
+    extrapolation 2 E(d/2) - E(d) within 1 % (measured 1.002). Without the correction the
+    plate lacks its faces' bonds: nu 0.335, E 0.85 of E against the same body."""
+    rim = []
+    for d, sub in ((1.0, 8), (0.5, 4)):
+        disc = brazilian_disc(d, 0.21, "mirror")
+        e, nu = disc.against_same_body(sub)
+        assert abs(e / E - 1) < 0.01 and abs(nu - 0.21) < 0.005, (d, e, nu)
+        rim.append(disc.against_rim_loads()[0])
+    E1, E2 = rim
+    assert abs((2 * E2 - E1) / E - 1) < 0.01 and E1 < E2 < E, (E1, E2)
+    e0, nu0 = brazilian_disc(1.0, 0.21, "none").against_same_body()
+    assert nu0 - 0.21 > 0.05 and e0 < 0.9 * E, (e0, nu0)
+
+
+@pytest.mark.parametrize("nu", [0.0, 0.3])
+def test_brazilian_disc_other_poisson_ratios(nu):
+    """The disc at d = 1 as above for nu 0 and 0.3 (k_s = k_n and k_s < 0), against the body
+    its particles fill: E within 1 % (measured 0.9971, 0.9921). nu is 0.0111 and 0.2910: within
+    the 0.01 of the plates' goal at 0.3 (and 0.21 above), 0.0011 beyond it at 0, a lattice-scale
+    effect of the disc's rim that falls at second order in d (0.0035 and 0.2975 at d = 0.5;
+    loads spread over 30 degrees instead of 10 do not reduce it): bound 0.015."""
+    e, nu_m = brazilian_disc(1.0, nu, "mirror").against_same_body()
+    assert abs(e / E - 1) < 0.01 and abs(nu_m - nu) < 0.015, (e, nu_m)
 
 
 def test_critical_time_step_sees_the_factors():
