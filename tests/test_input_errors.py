@@ -183,16 +183,22 @@ def test_atom_requirements():
 MIXED_STRENGTHS = """# DATE: 2026-12-14 UNITS: si CONTRIBUTOR: test
 scaled    1.0e9  0.2  2.0e3  1.0e-6  1.0e-3
 absolute  1.0e9  0.2  2.0e3  1.0e-6  0.0
+energy    1.0e9  0.2  2.0e3  1.0e-6  1.0e-3  energy
 """
 
 
 def test_potential_file_mixing_rules():
-    # a size-scaled and an absolute strength cannot share a cross-type bond; a potential file
+    # a size-scaled and an absolute strength cannot share a cross-type bond, nor two strengths
+    # scaled by different laws; a potential file
     # has no Us, so the shear failure criterion needs numeric coefficients
     si = BASE.replace("units lj", "units si")
     r = run(si + "pair_style dlsm 1.5\npair_coeff * * mixed.dlsm scaled absolute\n",
             files={"mixed.dlsm": MIXED_STRENGTHS})
     assert "materials of types 1 and 2 mix absolute and size-scaled" in r.error()
+    r = run(si + "pair_style dlsm 1.5\npair_coeff * * mixed.dlsm scaled energy\n",
+            files={"mixed.dlsm": MIXED_STRENGTHS})
+    assert ("materials of types 1 and 2 scale their ultimate deformations by different laws "
+            "(strain and energy)") in r.error()
     r = run(si + "pair_style dlsm 1.5 failure normal/shear\npair_coeff * * mixed.dlsm scaled scaled\n",
             files={"mixed.dlsm": MIXED_STRENGTHS})
     assert "failure normal/shear needs Us: use numeric pair_coeff" in r.error()
@@ -253,8 +259,13 @@ print "RESULT f2 $(c_fs:%.16e)"
 HEADER = "# DATE: 2026-12-16 UNITS: si CONTRIBUTOR: test\n# name E nu density Un d0\n"
 BAD_FILES = {
     "missing column": ("good 1.0e9 0.2 2.0e3 1.0e-6 1.0e-3\nrock 1.0e9 0.2 2.0e3 1.0e-6\n",
-                       "bad.dlsm line 4: expected 6 words (name E nu density Un d0), got 5"),
-    "extra column": ("rock 1.0e9 0.2 2.0e3 1.0e-6 1.0e-3 7\n", "line 3: expected 6 words"),
+                       "bad.dlsm line 4: expected 6 or 7 words (name E nu density Un d0 [scaling]), got 5"),
+    "extra column": ("rock 1.0e9 0.2 2.0e3 1.0e-6 1.0e-3 energy 7\n", "line 3: expected 6 or 7 words"),
+    "unknown scaling": ("rock 1.0e9 0.2 2.0e3 1.0e-6 1.0e-3 linear\n",
+                        "line 3: scaling must be strain or energy, got linear"),
+    "scaling of an absolute Un": ("rock 1.0e9 0.2 2.0e3 1.0e-6 0 energy\n",
+                                  "line 3: scaling energy needs d0 > 0 (d0 = 0: Un is absolute "
+                                  "and does not scale)"),
     "word for a number": ("rock 1.0e9 0.2 heavy 1.0e-6 1.0e-3\n",
                           "bad.dlsm line 3: density is not a number: heavy"),
     "nan": ("rock 1.0e9 0.2 2.0e3 nan 1.0e-3\n", "line 3: Un is not a number: nan"),

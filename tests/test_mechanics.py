@@ -305,6 +305,54 @@ run 100
     assert np.allclose(f1[after][comp], kn * un[after][comp], rtol=1e-9)
 
 
+@pytest.mark.parametrize("law,d,restart", [("energy", 0.5e-3, False), ("energy", 2.0e-3, False),
+                                           ("strain", 0.5e-3, False), ("", 0.5e-3, False),
+                                           ("energy", 0.5e-3, True)])
+def test_size_scaled_strength_of_a_potential_file(law, d, restart):
+    """A material calibrated at d0 = 1 mm (Un0 = 1 micron) used with particles of size d: the
+    bond breaks on the first step its deformation exceeds Un0 sqrt(d / d0) under the energy
+    scaling (the fracture energy per area kept) and Un0 d / d0 under the strain scaling (the
+    paper's, the default without the word); the same after a restart file (its law and
+    reference kept). Steps of 1e-9 m: a 0.14 % bracket of Un."""
+    Un0, d0 = 1.0e-6, 1.0e-3
+    Un = Un0 * (math.sqrt(d / d0) if law == "energy" else d / d0)
+    v, dt = 0.1, 1.0e-8                        # m/s, s: 1e-9 m a step
+    steps = int(1.5 * Un / (v * dt))
+    setup = f"""
+units si
+atom_modify map array
+boundary f f f
+region box block {-2 * d} {3 * d} {-2 * d} {2 * d} {-2 * d} {2 * d}
+create_box 1 box
+create_atoms 1 single 0 0 0 units box
+create_atoms 1 single {d} 0 0 units box
+mass 1 {2.0e3 * d ** 3}
+group one id 1
+group two id 2
+pair_style dlsm {1.5 * d} shear no volume {d ** 3}
+pair_coeff * * rock.dlsm rock
+"""
+    pull = f"""
+compute b all pair dlsm
+variable r equal x[2]-x[1]
+timestep {dt}
+fix m two move linear {v} 0 0
+fix s one setforce 0 0 0
+fix p all print 1 "$(step) $(v_r:%.15e) $(c_b[2])" file out.txt screen no
+run {steps}
+"""
+    files = {"rock.dlsm": f"# UNITS: si\nrock 1.0e9 0.2 2.0e3 {Un0} {d0} {law}\n"}
+    if restart:
+        first = run_ok(setup + f"timestep {dt}\nrun 0\nwrite_restart a.restart\n", files=files)
+        r = run_ok("read_restart a.restart\n" + pull, workdir=first.workdir)
+    else:
+        r = run_ok(setup + pull, files=files)
+    step, rr, broken = np.loadtxt(r.workdir / "out.txt", skiprows=1).T
+    un = rr - d
+    first = np.argmax(broken > 0)
+    assert first > 0 and un[first] > Un >= un[first - 1], (un[first - 1], Un, un[first])
+
+
 def test_bonds_outlive_pair_redefinition():
     # the bond store is the material's state: broken bonds stay broken when the pair style is
     # replaced and defined again; unfix DLSM_BONDS discards the bonds, the next run makes new ones

@@ -52,7 +52,8 @@ print "RESULT pe $(pe:%.17g)"
 """
 
 NTYPES = 2
-PAIR_FORMAT = struct.pack("<i", 20261218)
+PAIR_FORMAT = struct.pack("<i", 20261219)
+PAIR_COEFFS = 7                         # doubles per set type pair: E nu Un Us Unref dref law
 STORE_FORMAT = struct.pack("<d", 20261216.0)
 STORE_SIZE = 6 + 4 * 256 + 1            # doubles of the bond store's global record
 PAIR_SETTINGS = 60                      # bytes: rbond, shear, failure, model, thick, vuser,
@@ -76,7 +77,7 @@ class Layout:
 
     def __init__(self, data):
         self.data = data
-        # pair: format int, settings, per type pair a flag and 5 values if set, checksum
+        # pair: format int, settings, per type pair a flag and its values if set, checksum
         p = data.index(PAIR_FORMAT)
         q = p + 4 + PAIR_SETTINGS
         self.exclude = q                             # the group ID's length
@@ -85,7 +86,7 @@ class Layout:
         self.coeffs = q
         for _ in range(NTYPES * (NTYPES + 1) // 2):
             flag = struct.unpack_from("<i", data, q)[0]
-            q += 4 + (40 if flag else 0)
+            q += 4 + (8 * PAIR_COEFFS if flag else 0)
         self.pair = (p + 4, q)                       # the checksummed bytes
         assert u64(data[q:q + 8]) == fnv1a(data[p + 4:q])
         # bond store global record
@@ -150,7 +151,7 @@ def test_flipped_pair_settings(restart):
     r = read_back(workdir, flipped(data, L.pair[0] + 3))    # a byte of rbond
     assert "the settings in restart file c.restart fail their checksum" in (r.error() or "")
     r = read_back(workdir, flipped(data, L.pair[0] - 4))    # the format tag
-    assert "restart file c.restart holds no dlsm settings of format 20261218" in (r.error() or "")
+    assert "restart file c.restart holds no dlsm settings of format 20261219" in (r.error() or "")
     r = read_back(workdir, flipped(data, L.exclude + 4))    # a character of the group ID
     assert "the settings in restart file c.restart fail their checksum" in (r.error() or "")
 
@@ -176,6 +177,18 @@ def test_edited_pair_values(restart):
     c = bytearray(data)
     e_at = L.coeffs + 4                                    # E of types 1 1
     c[e_at:e_at + 8] = struct.pack("<d", -2.5)
+    r = read_back(workdir, with_checksum(c, *L.pair))
+    assert "restart file c.restart holds values no input could give" in (r.error() or "")
+    # a scaling law of Un that is none of the two (DLSM::UnScaling: 0 strain, 1 energy)
+    c = bytearray(data)
+    law_at = L.coeffs + 4 + 8 * 6
+    assert struct.unpack_from("<d", c, law_at)[0] == 0.0
+    c[law_at:law_at + 8] = struct.pack("<d", 2.0)
+    r = read_back(workdir, with_checksum(c, *L.pair))
+    assert "restart file c.restart holds values no input could give" in (r.error() or "")
+    # a reference size for a Un that is 0 (each bond would break at once)
+    c = bytearray(data)
+    c[law_at - 8:law_at] = struct.pack("<d", 1.0e-3)
     r = read_back(workdir, with_checksum(c, *L.pair))
     assert "restart file c.restart holds values no input could give" in (r.error() or "")
     # a group ID longer than any the input takes (and than the file)

@@ -437,6 +437,24 @@ inline void fit_gradient_matrix(const double *eps, const double *F, const double
     for (int c = 0; c < 3; c++) Q[3 * r + c] = Qm(r, c);
 }
 
+/* size scaling of an ultimate deformation calibrated at particle size d0
+   (a potential file's Un and d0; lengths in one unit):
+   - STRAIN: Un = Un0 d / d0, a constant critical bond strain (the paper's
+     Fig. 6). The fracture energy per crack area, the spring energy at
+     failure k_n Un^2 / 2 (k_n ~ E d) times the bonds crossing a unit area
+     (~ 1 / d^2), grows like d: a notched specimen's peak load falls with
+     refinement as the paper's toughness of Table 1 does;
+   - ENERGY: Un = Un0 sqrt(d / d0), which keeps that energy per area (the
+     material's fracture energy) at every particle size.                  */
+
+enum UnScaling { SCALE_STRAIN = 0, SCALE_ENERGY = 1 };
+
+inline double scaled_ultimate(double Un0, double d0, double d, UnScaling law)
+{
+  const double ratio = d / d0;
+  return Un0 * (law == SCALE_ENERGY ? std::sqrt(ratio) : ratio);
+}
+
 /* failure law: a bond breaks when its normal deformation exceeds Un
    (the paper's default) or, with the shear criterion on, when the
    magnitude of its shear deformation exceeds Us                          */

@@ -65,7 +65,7 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
     Pair(lmp), rbond(0.0), shearflag(1), failure(DLSM::FAIL_NORMAL), model(DLSM::SOLID3D),
     thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), surface(DLSM::SURFACE_NONE), exclude_bit(0),
     E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
-    Unstrain(nullptr), kn(nullptr), ks(nullptr), knsurf(nullptr), kssurf(nullptr), density(nullptr), alpha(0.0), nbond_lattice(0), vpart(0.0), dsize(0.0),
+    Unref(nullptr), dref(nullptr), Unscaling(nullptr), kn(nullptr), ks(nullptr), knsurf(nullptr), kssurf(nullptr), density(nullptr), alpha(0.0), nbond_lattice(0), vpart(0.0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
     nmax_own(0), strain(nullptr), fgrad(nullptr), qmat(nullptr), jlocal(nullptr), nend(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
     first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0), dtcrit_signature(0), measuring_dt(false), normal_break_active(0), nentries(0), nnotintact(0)
@@ -103,7 +103,9 @@ PairDLSM::~PairDLSM()
     memory->destroy(nu);
     memory->destroy(Un);
     memory->destroy(Us);
-    memory->destroy(Unstrain);
+    memory->destroy(Unref);
+    memory->destroy(dref);
+    memory->destroy(Unscaling);
     memory->destroy(kn);
     memory->destroy(knsurf);
     memory->destroy(kssurf);
@@ -128,7 +130,9 @@ void PairDLSM::allocate()
   memory->create(nu, n, n, "pair:nu");
   memory->create(Un, n, n, "pair:Un");
   memory->create(Us, n, n, "pair:Us");
-  memory->create(Unstrain, n, n, "pair:Unstrain");
+  memory->create(Unref, n, n, "pair:Unref");
+  memory->create(dref, n, n, "pair:dref");
+  memory->create(Unscaling, n, n, "pair:Unscaling");
   memory->create(kn, n, n, "pair:kn");
   memory->create(ks, n, n, "pair:ks");
   memory->create(knsurf, n, DLSM::NSURFACE_CODES * n, "pair:knsurf");
@@ -274,19 +278,23 @@ static void type_range(const char *file, int line, const char *str, int ntypes, 
 
 /* ----------------------------------------------------------------------
    a potential file of materials (rank 0): one per line, name E nu density
-   Un d0, every value checked; errors name the file, the line and the field
+   Un d0 [scaling], every value checked; errors name the file, the line and
+   the field. scaling (strain or energy, default strain) is returned as a
+   DLSM::UnScaling in the sixth value
 ------------------------------------------------------------------------- */
 
-static std::map<std::string, std::array<double, 5>> read_material_file(const std::string &file,
-                                                                       LAMMPS *lmp)
+static constexpr int MATERIAL_VALUES = 6;    // E nu density Un d0 scaling
+using MaterialValues = std::array<double, MATERIAL_VALUES>;
+
+static std::map<std::string, MaterialValues> read_material_file(const std::string &file, LAMMPS *lmp)
 {
-  static constexpr const char *FIELDS[6] = {"name", "E", "nu", "density", "Un", "d0"};
+  static constexpr const char *FIELDS[7] = {"name", "E", "nu", "density", "Un", "d0", "scaling"};
   Error *error = lmp->error;
   FILE *fp = utils::open_potential(file, lmp, nullptr);
   if (!fp)
     error->one(FLERR, "Pair coeff dlsm: cannot open potential file {}: {}", file,
                utils::getsyserror());
-  std::map<std::string, std::array<double, 5>> materials;
+  std::map<std::string, MaterialValues> materials;
   std::map<std::string, int> line_of;
   static constexpr int MAXLINE = 4096;
   char buf[MAXLINE];
@@ -295,12 +303,12 @@ static std::map<std::string, std::array<double, 5>> read_material_file(const std
     lineno++;
     const auto words = utils::split_words(utils::trim_comment(buf));
     if (words.empty()) continue;
-    if (words.size() != 6)
+    if (words.size() != 6 && words.size() != 7)
       error->one(FLERR,
-                 "Pair coeff dlsm: potential file {} line {}: expected 6 words (name E nu density "
-                 "Un d0), got {}",
+                 "Pair coeff dlsm: potential file {} line {}: expected 6 or 7 words (name E nu "
+                 "density Un d0 [scaling]), got {}",
                  file, lineno, words.size());
-    std::array<double, 5> v;
+    MaterialValues v;
     for (int k = 0; k < 5; k++) {
       if (!utils::is_double(words[k + 1]))
         error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: {} is not a number: {}", file,
@@ -319,6 +327,16 @@ static std::map<std::string, std::array<double, 5>> read_material_file(const std
     if (!(v[2] > 0.0)) bad(2, "> 0");
     if (!(v[3] >= 0.0)) bad(3, ">= 0 (0: never breaks)");
     if (!(v[4] >= 0.0)) bad(4, ">= 0 (0: Un is absolute)");
+    v[5] = DLSM::SCALE_STRAIN;
+    if (words.size() == 7) {
+      if (words[6] == "energy")
+        v[5] = DLSM::SCALE_ENERGY;
+      else if (words[6] != "strain")
+        bad(5, "strain or energy");
+      if (v[4] == 0.0)
+        error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: scaling {} needs d0 > 0 "
+                   "(d0 = 0: Un is absolute and does not scale)", file, lineno, words[6]);
+    }
     const auto seen = line_of.find(words[0]);
     if (seen != line_of.end())
       error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: material {} is already defined "
@@ -362,7 +380,8 @@ void PairDLSM::coeff(int narg, char **arg)
         nu[i][j] = nu_one;
         Un[i][j] = Un_one;
         Us[i][j] = Us_one;
-        Unstrain[i][j] = 0.0;
+        Unref[i][j] = dref[i][j] = 0.0;
+        Unscaling[i][j] = DLSM::SCALE_STRAIN;
         setflag[i][j] = 1;
         count++;
       }
@@ -377,8 +396,9 @@ void PairDLSM::coeff(int narg, char **arg)
       error->all(FLERR, "Pair coeff dlsm: failure normal/shear needs Us: use numeric pair_coeff");
 
     // rank 0 reads the file; each type gets the material named for it:
-    // E, nu, density, Un, d0 (d0 > 0: Un is for particles of size d0 and scales with size)
-    static constexpr int NVAL = 5;
+    // E, nu, density, Un, d0 (d0 > 0: Un is for particles of size d0 and scales with size),
+    // scaling (the law it scales by)
+    static constexpr int NVAL = MATERIAL_VALUES;
     const int ntypes = atom->ntypes;
     std::vector<double> mat((ntypes + 1) * NVAL, 0.0);
     std::string missing;
@@ -401,11 +421,13 @@ void PairDLSM::coeff(int narg, char **arg)
 
     struct Material {
       double E, nu, rho, Un, d0;
+      DLSM::UnScaling law;
     };
     std::vector<Material> per_type(ntypes + 1);
     for (int i = 1; i <= ntypes; i++) {
       const double *v = &mat[i * NVAL];
-      per_type[i] = {v[0], v[1], v[2], v[3], v[4]};
+      per_type[i] = {v[0], v[1], v[2], v[3], v[4],
+                     v[5] == DLSM::SCALE_ENERGY ? DLSM::SCALE_ENERGY : DLSM::SCALE_STRAIN};
       density[i] = v[2];
       check_elastic(v[0], v[1], fmt::format("material {} in {}", arg[2 + i], arg[2]), error);
     }
@@ -427,16 +449,32 @@ void PairDLSM::coeff(int narg, char **arg)
         E[i][j] = 0.5 * (a.E + b.E);
         nu[i][j] = 0.5 * (a.nu + b.nu);
         Us[i][j] = DLSM::UNBREAKABLE;
-        const double sa = a.d0 > 0.0 ? a.Un / a.d0 : 0.0;
-        const double sb = b.d0 > 0.0 ? b.Un / b.d0 : 0.0;
-        if ((sa > 0.0) != (sb > 0.0))
+        // size-scaled: Un > 0 and d0 > 0 (Un = 0: never breaks, at any size)
+        const bool scaled_a = a.Un > 0.0 && a.d0 > 0.0, scaled_b = b.Un > 0.0 && b.d0 > 0.0;
+        if (a.Un > 0.0 && b.Un > 0.0 && scaled_a != scaled_b)
           error->all(FLERR, "Pair coeff dlsm: materials of types {} and {} mix absolute and "
                      "size-scaled ultimate deformations", i, j);
-        // Un = 0 in a file: never breaks
-        const double ua = a.Un > 0.0 ? a.Un : DLSM::UNBREAKABLE;
-        const double ub = b.Un > 0.0 ? b.Un : DLSM::UNBREAKABLE;
-        Unstrain[i][j] = MIN(sa, sb);
-        Un[i][j] = (sa > 0.0) ? DLSM::UNBREAKABLE : MIN(ua, ub);
+        if (scaled_a && scaled_b && a.law != b.law)
+          error->all(FLERR, "Pair coeff dlsm: materials of types {} and {} scale their ultimate "
+                     "deformations by different laws (strain and energy)", i, j);
+        Unref[i][j] = dref[i][j] = 0.0;
+        Unscaling[i][j] = DLSM::SCALE_STRAIN;
+        if (scaled_a || scaled_b) {
+          // the weaker at every size: both scale by one law (compared at a size of 1)
+          const auto at_unit = [](const Material &m) {
+            return m.Un > 0.0 ? DLSM::scaled_ultimate(m.Un, m.d0, 1.0, m.law) : DLSM::UNBREAKABLE;
+          };
+          const Material &w = at_unit(a) <= at_unit(b) ? a : b;
+          Unref[i][j] = w.Un;
+          dref[i][j] = w.d0;
+          Unscaling[i][j] = w.law;
+          Un[i][j] = DLSM::UNBREAKABLE;    // (set from the particle size in init)
+        } else {
+          // absolute, or Un = 0 in a file: never breaks
+          const double ua = a.Un > 0.0 ? a.Un : DLSM::UNBREAKABLE;
+          const double ub = b.Un > 0.0 ? b.Un : DLSM::UNBREAKABLE;
+          Un[i][j] = MIN(ua, ub);
+        }
         setflag[i][j] = 1;
         count++;
       }
@@ -497,7 +535,8 @@ double PairDLSM::init_one(int i, int j)
 {
   if (setflag[i][j] == 0)
     error->all(FLERR, "Pair style dlsm: no pair_coeff for types {} {} (no mixing)", i, j);
-  for (double **p : {E, nu, Un, Us, Unstrain}) p[j][i] = p[i][j];
+  for (double **p : {E, nu, Un, Us, Unref, dref}) p[j][i] = p[i][j];
+  Unscaling[j][i] = Unscaling[i][j];
   return rbond;
 }
 
@@ -896,7 +935,9 @@ void PairDLSM::derive_constants()
         kssurf[i][DLSM::NSURFACE_CODES * j + c] = kssurf[j][DLSM::NSURFACE_CODES * i + c] = fc * ks[i][j];
       }
       if (ks[i][j] != 0.0) shear_active = 1;
-      if (Unstrain[i][j] > 0.0) Un[i][j] = Un[j][i] = Unstrain[i][j] * dsize;
+      if (dref[i][j] > 0.0)
+        Un[i][j] = Un[j][i] = DLSM::scaled_ultimate(Unref[i][j], dref[i][j], dsize,
+                                                    (DLSM::UnScaling) Unscaling[i][j]);
       if (std::isfinite(Un[i][j]) || (failure == DLSM::FAIL_NORMAL_SHEAR && std::isfinite(Us[i][j])))
         break_active = 1;
       if (std::isfinite(Un[i][j])) normal_break_active = 1;
@@ -1815,7 +1856,10 @@ void PairDLSM::unpack_forward_comm(int n, int first, double *buf)
    arguments, so a corrupted file stops with an error naming it
 ------------------------------------------------------------------------- */
 
-static constexpr int RESTART_FORMAT = 20261218;    // the format's tag (a date, raised at each change)
+static constexpr int RESTART_FORMAT = 20261219;    // the format's tag (a date, raised at each change)
+
+// per type pair: E, nu, Un, Us, Unref, dref, Unscaling
+static constexpr int NRESTART_COEFFS = 7;
 
 // the settings in their restart order: their addresses and sizes (one list for write and read)
 std::vector<std::pair<void *, size_t>> PairDLSM::restart_settings()
@@ -1901,8 +1945,9 @@ void PairDLSM::write_restart(FILE *fp)
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       h = DLSM::fnv1a(&setflag[i][j], sizeof(int), h);
       if (setflag[i][j]) {
-        double v[5] = {E[i][j], nu[i][j], Un[i][j], Us[i][j], Unstrain[i][j]};
-        fwrite(v, sizeof(double), 5, fp);
+        double v[NRESTART_COEFFS] = {E[i][j],     nu[i][j],   Un[i][j], Us[i][j],
+                                     Unref[i][j], dref[i][j], (double) Unscaling[i][j]};
+        fwrite(v, sizeof(double), NRESTART_COEFFS, fp);
         h = DLSM::fnv1a(v, sizeof(v), h);
       }
     }
@@ -1926,17 +1971,21 @@ void PairDLSM::read_restart(FILE *fp)
         error->all(FLERR, "Pair style dlsm: restart file {} is corrupted (coefficients of types "
                    "{} {})", restart_file_, i, j);
       if (setflag[i][j]) {
-        double v[5];
+        double v[NRESTART_COEFFS];
         if (comm->me == 0) {
-          utils::sfread(FLERR, v, sizeof(double), 5, fp, nullptr, error);
+          utils::sfread(FLERR, v, sizeof(double), NRESTART_COEFFS, fp, nullptr, error);
           h = DLSM::fnv1a(v, sizeof(v), h);
         }
-        MPI_Bcast(v, 5, MPI_DOUBLE, 0, world);
+        MPI_Bcast(v, NRESTART_COEFFS, MPI_DOUBLE, 0, world);
         E[i][j] = v[0];
         nu[i][j] = v[1];
         Un[i][j] = v[2];
         Us[i][j] = v[3];
-        Unstrain[i][j] = v[4];
+        Unref[i][j] = v[4];
+        dref[i][j] = v[5];
+        // (a value other than a law's is refused by check_restart_values)
+        Unscaling[i][j] = v[6] == DLSM::SCALE_ENERGY ? DLSM::SCALE_ENERGY
+                          : v[6] == DLSM::SCALE_STRAIN ? DLSM::SCALE_STRAIN : -1;
       }
     }
   if (comm->me == 0) {
@@ -1973,8 +2022,10 @@ void PairDLSM::check_restart_values()
     for (int j = i; j <= atom->ntypes && ok; j++)
       if (setflag[i][j])
         ok = E[i][j] > 0.0 && std::isfinite(E[i][j]) && nu[i][j] > -1.0 && nu[i][j] < 0.5 &&
-            ultimate_ok(Un[i][j]) && ultimate_ok(Us[i][j]) && Unstrain[i][j] >= 0.0 &&
-            std::isfinite(Unstrain[i][j]);
+            ultimate_ok(Un[i][j]) && ultimate_ok(Us[i][j]) && Unref[i][j] >= 0.0 &&
+            std::isfinite(Unref[i][j]) && dref[i][j] >= 0.0 && std::isfinite(dref[i][j]) &&
+            (dref[i][j] == 0.0 || Unref[i][j] > 0.0) &&
+            (Unscaling[i][j] == DLSM::SCALE_STRAIN || Unscaling[i][j] == DLSM::SCALE_ENERGY);
   if (!ok)
     error->all(FLERR, "Pair style dlsm: restart file {} holds values no input could give (the "
                "file is corrupted)", restart_file_);

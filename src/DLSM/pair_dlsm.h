@@ -86,7 +86,10 @@ class PairDLSM : public Pair {
   // per type pair
   double **E, **nu;        // Young's modulus (pressure), Poisson's ratio
   double **Un, **Us;       // ultimate normal / shear deformations (distance), inf: unbreakable
-  double **Unstrain;       // critical bond strain (Un = Unstrain * particle size) or 0
+  // a potential file's size-scaled Un: Un at the particle size dref (distance) and the law
+  // (DLSM::UnScaling) by which it scales to the model's size; dref 0: Un is absolute
+  double **Unref, **dref;
+  int **Unscaling;
   double **kn, **ks;       // spring stiffnesses (force/distance)
   // the same times DLSM::surface_factor(c), at [i][NSURFACE_CODES * j + c] (surface mirror)
   double **knsurf, **kssurf;

@@ -552,6 +552,31 @@ TEST(Failure, NormalAndShearCriteria)
   EXPECT_FALSE(bond_fails(-5.0, 0.0, 1.0, 2.0, FAIL_NORMAL));    // compression never breaks
 }
 
+// the fracture energy per crack area of the sc lattice: the energy of its springs at failure,
+// k_n Un^2 / 2, times the bonds crossing a unit area of a plane (normal x: sum of b.x / V over
+// the bond directions with b.x > 0); the scaling laws of a calibrated Un against it
+TEST(Failure, SizeScalingOfTheUltimateDeformation)
+{
+  const double E = 4.1e9, nu = 0.19, Un0 = 11.708e-6, d0 = 1.0e-3;
+  const auto fracture_energy = [&](double a, UnScaling law) {
+    const auto bonds = sc18(a);
+    const double V = a * a * a;
+    double crossing = 0.0;    // bonds per area (1/m^2)
+    for (const auto &b : bonds)
+      if (b.x() > 0.0) crossing += b.x() / V;
+    const double kn = springs_from_elastic(E, nu, alpha_of(bonds, V), SOLID3D).kn;
+    const double Un = scaled_ultimate(Un0, d0, a, law);
+    return crossing * 0.5 * kn * Un * Un;    // J/m^2
+  };
+  for (auto law : {SCALE_STRAIN, SCALE_ENERGY}) EXPECT_DOUBLE_EQ(scaled_ultimate(Un0, d0, d0, law), Un0);
+  const double G1 = fracture_energy(d0, SCALE_ENERGY), S1 = fracture_energy(d0, SCALE_STRAIN);
+  for (double a : {0.5e-3, 0.25e-3, 2.0e-3}) {
+    EXPECT_NEAR(fracture_energy(a, SCALE_ENERGY) / G1, 1.0, 1e-12);        // energy: constant
+    EXPECT_NEAR(fracture_energy(a, SCALE_STRAIN) / S1, a / d0, 1e-12);     // strain: ~ d
+    EXPECT_NEAR(scaled_ultimate(Un0, d0, a, SCALE_STRAIN) / a, Un0 / d0, 1e-12 * Un0 / d0);
+  }
+}
+
 TEST(Contact, CompressionOnly)
 {
   EXPECT_EQ(contact_deformation(0.3), 0.0);
