@@ -6,6 +6,8 @@ so that the mode I peak load equals the mean of the paper's Table 3 beta = 0 row
 1 %; the run must reproduce it within 10 % (the peak at 2 mm is bimodal under round-off-level
 perturbations: 185 or 201 N). A mode I test breaks the specimen along its symmetry plane: the damaged particles lie
 within a few particles of x = 0 and the crack runs from the notch tip most of the way to the pin.
+The notch inclined at 54 degrees (mode II, `-var beta 54`) is the digital line of its segment,
+and its crack starts at the notch tip and kinks out of the notch's plane.
 """
 import shutil
 
@@ -55,3 +57,58 @@ def test_mode_one_crack_path(scb):
     assert np.mean(np.abs(x[cracked]) <= 3 * D) > 0.9
     assert y[cracked].min() < A + 2 * D                 # starts at the notch tip
     assert y[cracked].max() > A + 0.6 * (R - A)         # runs most of the ligament
+
+
+BETA = 54    # degrees from the load line: mode II at s/R = 0.5 (Table 3's third angle)
+
+
+@pytest.fixture(scope="module")
+def scb_inclined(tmp_path_factory):
+    work = tmp_path_factory.mktemp("scb54")
+    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
+    script = script.replace("variable beta     index 0", f"variable beta     index {BETA}")
+    script = script.replace("variable python   index python3", "variable python   index true")
+    return run_ok(script + "\nwrite_dump all custom final.dump id x y z c_dmg modify sort id\n",
+                  np=2, workdir=work, timeout=1200)
+
+
+def test_inclined_notch_is_the_digital_line_of_its_segment(scb, scb_inclined):
+    """The notch at beta = 54 removes, in each column of particles (x = i d) whose site nearest
+    the notch's line y = x cot(beta) lies on the notch (0 <= along <= a), that site: counted
+    here from the lattice alone, against the particles the run has fewer than beta = 0's
+    specimen (whose notch is the column x = 0 below a)."""
+    b = np.radians(BETA)
+    layers = round(0.020 / D)
+    column = 0
+    y = (np.arange(round(R / D)) + 0.5) * D               # the rows' y (lattice origin 0.5)
+    for i in range(round(R / D)):
+        x = i * D
+        off = np.abs(y - x / np.tan(b))
+        near = y[off <= off.min() * (1 + 1e-9)]
+        along = x * np.sin(b) + near * np.cos(b)
+        column += np.sum((along >= 0) & (along <= A))
+    straight = round(A / D)                               # beta = 0: rows below a in x = 0
+    n0 = int(np.loadtxt(scb.workdir / "final.dump", skiprows=9).shape[0])
+    n54 = int(np.loadtxt(scb_inclined.workdir / "final.dump", skiprows=9).shape[0])
+    assert n0 + layers * straight - layers * column == n54, (n0, n54, column, straight)
+
+
+def test_mode_two_crack_kinks_from_the_notch_tip(scb, scb_inclined):
+    """Mode II (beta = 54): the crack starts at the notch tip (the damaged particle nearest to
+    it within 2 d; measured 1.7 d) and kinks out of the notch's plane, by 70.5 degrees in
+    linear elastic fracture mechanics (maximum tangential stress) and 108 here (the median
+    direction of the damaged particles 2 to 6 d from the tip): between 45 and 135. The peak is
+    above mode I's, as in the experiments (P54/P0 1.83, Table 3; measured here 268.4 / 200.1 =
+    1.34: examples/scb/README.md, "Mixed mode", for why it is low)."""
+    data = np.loadtxt(scb_inclined.workdir / "final.dump", skiprows=9)
+    x, y, dmg = data[:, 1], data[:, 2], data[:, 4]
+    b = np.radians(BETA)
+    tip = A * np.array([np.sin(b), np.cos(b)])
+    cracked = dmg >= 0.25
+    r = np.hypot(x[cracked] - tip[0], y[cracked] - tip[1])
+    assert cracked.sum() > 20 and r.min() < 2 * D, r.min() / D
+    ring = (r > 2 * D) & (r < 6 * D)
+    direction = np.degrees(np.arctan2(y[cracked][ring] - tip[1], x[cracked][ring] - tip[0]))
+    kink = np.median(direction) - np.degrees(np.pi / 2 - b)    # from the notch's direction
+    assert 45 < kink < 135, kink
+    assert scb_inclined["peak_load_N"] > 1.2 * scb["peak_load_N"]
