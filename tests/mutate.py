@@ -77,6 +77,12 @@ MUTANTS = {
     "atom-checksum-ignored": ("src/DLSM/fix_dlsm_bonds.cpp",
                               "if (!DLSM::sealed(buf, size))", "if (false)"),
     "counts-by-share": (PAIR, "          nbreak++;\n", "          nbreak += jowned ? 2 : 1;\n"),
+    # the size scaling of a potential file's Un: the energy law taken for the strain law, and
+    # a restart file that loses the law
+    "energy-scaling-as-strain": (PHYS, "return Un0 * (law == SCALE_ENERGY ? std::sqrt(ratio) : ratio);",
+                                 "return Un0 * ratio;"),
+    "restart-drops-scaling-law": (PAIR, "Unscaling[i][j] = v[6] == DLSM::SCALE_ENERGY ? DLSM::SCALE_ENERGY",
+                                  "Unscaling[i][j] = false ? DLSM::SCALE_ENERGY"),
 }
 
 
