@@ -6,7 +6,6 @@ The package's records are found in the file by their format tags and by their ch
 computed here independently of the source (FNV-1a 64 over the record's bytes)."""
 import random
 import re
-import shutil
 import struct
 
 import pytest

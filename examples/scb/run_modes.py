@@ -14,7 +14,6 @@ the time step through the P-wave speed, as in in.scb).
 import argparse
 import statistics
 import tempfile
-from pathlib import Path
 
 from calibrate import HERE, run_scb
 
