@@ -360,8 +360,9 @@ def test_loaded_faces_corrected_as_free_ones_are_too_stiff():
 def brazilian_disc(d, nu, surface, R=10.0, T=2.0, F=1.0e-5, alpha=10.0):
     """A disc of radius R and thickness T (sc particles of size d, their centres inside R),
     squeezed by inward radial forces F on the particles of its outer shell within alpha degrees
-    of the y axis (both ends). Returns a Disc: the strains at its centre (least-squares cubic
-    displacement field of the particles within 3 of it), its loaded particles and its sites."""
+    of the y axis (both ends). Returns a Disc: the strains at its centre (fe_disc's
+    least-squares cubic displacement field of the particles within 3 of it, the fit its
+    references get), its loaded particles and its sites."""
     script = f"""
 units lj
 atom_modify map array
@@ -396,12 +397,7 @@ write_dump all custom def.dump id x y z modify sort id format float %.16g
     a, b = (np.loadtxt(r.workdir / name, skiprows=9) for name in ("ref.dump", "def.dump"))
     x, u = a[:, 1:4], b[:, 1:4] - a[:, 1:4]
     cap = np.loadtxt(r.workdir / "cap.dump", skiprows=9, ndmin=2)[:, 1:3]
-    m = np.hypot(x[:, 0], x[:, 1]) < 3.0
-    X, Y = x[m, 0], x[m, 1]
-    A = np.c_[np.ones(m.sum()), X, Y, X * X, X * Y, Y * Y, X ** 3, X * X * Y, X * Y * Y, Y ** 3,
-              x[m, 2]]
-    exx = np.linalg.lstsq(A, u[m, 0], rcond=None)[0][1]
-    eyy = np.linalg.lstsq(A, u[m, 1], rcond=None)[0][2]
+    exx, eyy = fe_disc.centre_strains(x[:, :2], u[:, :2], z=x[:, 2])    # (radius 3)
     return Disc(exx, eyy, cap, x[x[:, 2] < d, :2], F, R, T, d)
 
 

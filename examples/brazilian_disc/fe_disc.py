@@ -129,12 +129,15 @@ def displacements(xy, tri, t, points, forces):
     return u.reshape(-1, 2)
 
 
-def centre_strains(xy, u, radius=FIT_RADIUS):
+def centre_strains(xy, u, radius=FIT_RADIUS, z=None):
     """exx, eyy at the centre: the least-squares cubic displacement field of the points within
-    radius of it (the fit tests/test_surface.py applies to the lattice's particles)."""
+    radius of it (tests/test_surface.py applies the same fit to the lattice's particles, with a
+    term linear in their z, the coordinate across the plate, in z)."""
     m = np.hypot(xy[:, 0], xy[:, 1]) < radius
     X, Y = xy[m, 0], xy[m, 1]
     A = np.c_[np.ones(m.sum()), X, Y, X * X, X * Y, Y * Y, X ** 3, X * X * Y, X * Y * Y, Y ** 3]
+    if z is not None:
+        A = np.c_[A, z[m]]
     exx = np.linalg.lstsq(A, u[m, 0], rcond=None)[0][1]
     eyy = np.linalg.lstsq(A, u[m, 1], rcond=None)[0][2]
     return exx, eyy
