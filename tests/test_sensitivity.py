@@ -2,7 +2,6 @@
 plausible bugs that passed it, each of which one test here catches: the shear failure criterion,
 the damage of a particle, the tensor (not engineering) shear strain, the damping force of
 Eq. 12, the Weibull seed, lattice-unit cracks, and broken bonds whose partner is on no rank."""
-import math
 
 import numpy as np
 import pytest

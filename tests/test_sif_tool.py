@@ -275,6 +275,72 @@ def test_spacing_estimate_and_other_points():
         _sif(pos3[:, :2], disp3, (0.2, 0.1), -120.0, spacing=None)   # xy only: no spacing
 
 
+def inclined_specimen(KI, KII, tip, theta, d=D, behind=25, ahead=8, band=1.0):
+    """The square lattice of the specimens (sites at ((i + 1/2) d, (j + 1/2) d) in the global
+    frame) with a crack inclined on it: the particles within `band` d of the crack line behind
+    the tip are its faces, at steps of the lattice. The field puts each face particle on its
+    face (t = +-pi, r = |xi|: the 'lips' reading for faces of varying offset), the others at
+    their own polar coordinates; n = 2 terms added (no jump; u_xi linear along the faces)."""
+    th = math.radians(theta)
+    c, s = math.cos(th), math.sin(th)
+    n = behind + ahead + 4
+    i, j = np.meshgrid(np.arange(-n, n), np.arange(-n, n), indexing="ij")
+    X = tip[0] + (i.ravel() + 0.5) * d
+    Y = tip[1] + (j.ravel() + 0.37) * d          # no site on the crack line near the tip
+    xi = c * (X - tip[0]) + s * (Y - tip[1])
+    eta = -s * (X - tip[0]) + c * (Y - tip[1])
+    keep = (xi > -behind * d) & (xi < ahead * d) & (np.abs(eta) < 5 * d)
+    xi, eta = xi[keep], eta[keep]
+    on_face = (xi < 0) & (np.abs(eta) <= band * d)
+    r = np.where(on_face, -xi, np.hypot(xi, eta))
+    t = np.where(on_face, np.copysign(np.pi, eta), np.arctan2(eta, xi))
+    ux, uy = leading(r, t, KI, KII)
+    for nn, a_n, b_n in ((2, 5.0e6, 0.0), (2, 0.0, 3.0e6)):
+        vx, vy = williams(nn, r, t, a_n, b_n)
+        ux, uy = ux + vx, uy + vy
+    pos, disp = to_global(xi, eta, ux, uy, tip, theta)
+    return pos, disp, (xi[on_face & (eta > 0)], xi[on_face & (eta < 0)])
+
+
+@pytest.mark.parametrize("theta", [30.0, 54.0, 90.0 - 54.0 + 180.0])
+def test_interpolation_along_the_steps_of_an_inclined_crack(theta):
+    """A crack inclined on the square lattice (the SCB's notches at beta 30 and 54, one of them
+    pointing back across the lattice): its face particles are not at the positions k d behind
+    the tip, nor upper opposite lower. Interpolated linearly along each face, the leading term
+    c sqrt(r) is underestimated by at most (gap / r)^2 / 32 of itself, gap the distance of the
+    face particles bracketing r (at most 1.4 d here), r = 10 d and 15 d; of one sign at both
+    points, so 3 K(r1) - 2 K(r2) errs by at most 3 (gap / 10 d)^2 / 32 (2e-3); the n = 2
+    terms, linear along a face or without a jump, are interpolated exactly."""
+    tip = (0.0123, -0.0456)
+    pos, disp, face = inclined_specimen(KI0, KII0, tip, theta)
+    gap = max(np.diff(np.sort(f)).max() for f in face) / D
+    assert 1.0 < gap < 1.5                  # a stepped face: wider gaps than d, bracketed
+    bound = 3 * (gap / 10) ** 2 / 32
+    res = _sif(pos, disp, tip, theta, band=1.0 * D, interpolate=True)
+    assert res["r_points"] == pytest.approx([10 * D, 15 * D], rel=1e-12)
+    assert rel(res["KI"], KI0) < bound and rel(res["KII"], KII0) < bound
+    # the nearest particles instead: no particle within d/2 of some position (an error that
+    # names the option), or a result off by the faces' offset along the crack
+    try:
+        near = _sif(pos, disp, tip, theta, band=1.0 * D)
+    except dlsm_sif.SIFError as e:
+        assert "--interpolate" in str(e)
+    else:
+        assert max(rel(near["KI"], KI0), rel(near["KII"], KII0)) > 1e-3
+
+
+def test_interpolation_keeps_particles_at_the_positions():
+    """Where a face particle lies at each position k d (a crack between the rows of a lattice
+    along it), interpolation uses that particle alone: the same numbers as the nearest pick."""
+    tip, theta = (0.0123, -0.0456), 37.0
+    pos, disp, _ = specimen(KI0, KII0, tip=tip, theta=theta)
+    a = _sif(pos, disp, tip, theta)
+    b = _sif(pos, disp, tip, theta, interpolate=True)
+    assert b["KI"] == pytest.approx(a["KI"], rel=1e-12)
+    assert b["KII"] == pytest.approx(a["KII"], rel=1e-12)
+    assert b["pairs"] == a["pairs"]
+
+
 # ----------------------------------------------------------------------------- 4: higher orders
 
 def test_linear_extrapolation_removes_the_r_three_halves_term():

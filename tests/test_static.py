@@ -1,6 +1,5 @@
 """Static elasticity of finite bodies: uniaxial tension of a free block, and dynamic relaxation
 with fix dlsm/damp reaching the static solution."""
-import pytest
 
 from lmp import run_ok
 

@@ -52,6 +52,40 @@ def test_fe_scb_against_isrm():
     assert y == pytest.approx(run_toughness.fe_crack_isrm(), rel=0.03)
 
 
+def test_fe_mixity_against_the_energy_split():
+    """fe_crack.mixity reads phi = atan2(K_II, K_I) from the faces' displacements; checked by
+    energies alone. A central crack (a 2) in a square plate (10) under uniform sigma_xx
+    (symmetric about the crack on the mirrored mesh: K_II = 0) and sigma_xy (antisymmetric:
+    K_I = 0): each case's compliance gives its K, their sum has G_A + G_B (no cross term),
+    and its faces must give phi = atan2(sqrt(G_B), sqrt(G_A)) within mixity's own bound. The
+    plate is small (a / W 0.4) so that phi turns along the faces as in the SCB; cells of a / 64
+    and a / 128, as for the SCB's factors (a / 66 and a / 132)."""
+    a, h = 2.0, 0.03125
+
+    def plate(tension, shear):
+        return lambda hh: fe_crack.strip(5.0, 5.0, hh, tension, shear, mirrored=True)
+    g = {}
+    for case, load in (("A", (1.0, 0.0)), ("B", (0.0, -1.0))):
+        g[case] = fe_crack.richardson(*[fe_crack.energy_release(plate(*load)(hh), a, hh, 2)
+                                        for hh in (h, 0.5 * h)])[0]
+    ref = math.atan2(math.sqrt(g["B"]), math.sqrt(g["A"]))
+    phi, bound = fe_crack.mixity(plate(1.0, -1.0), a, h, (0.05 * a, 0.25 * a))
+    print(f"phi {math.degrees(phi):.3f} energies {math.degrees(ref):.3f} "
+          f"bound {math.degrees(bound):.3f} degrees")
+    assert 0 < bound < math.radians(1.0)              # the profile has converged to a degree
+    assert abs(phi - ref) <= bound
+
+
+def test_fe_inclined_scb_at_beta_zero_is_the_scb():
+    """The turned-grid SCB with its supports as statically balanced loads, at beta = 0: the
+    mirrored mesh makes the problem symmetric (Y_II = 0 to round-off) and Y_I is y_scb's
+    (supports held, unmirrored mesh) within the extrapolations' bounds."""
+    yi, yii, bound = fe_crack.y_scb_mixed(15.0, 0.375, 7.5, 24.0, 0.0)
+    y, change = fe_crack.extrapolated(lambda h: fe_crack.y_scb(15.0, h, 7.5, 24.0), 0.375)
+    assert abs(yii) < 1e-9 * yi
+    assert abs(yi - y) <= bound + change
+
+
 def chevron_bonds(d, R, t, xoff, a0, a1):
     """The bonds of the 18-neighbour sc lattice (sites at (i + 1/2) d inside the disc of radius
     R, z in (0, t)) whose segments cross the plane x = xoff inside the chevron |y| < a(z),

@@ -42,12 +42,15 @@ import sys
 import numpy as np
 
 __all__ = ["SIFError", "kappa", "shear_modulus", "read_dump", "read_dump_frame",
-           "estimate_spacing", "sif", "main"]
+           "estimate_spacing", "extrapolate", "sif", "main"]
 
 DEFAULT_POINTS = (10, 15)
 DEFAULT_BAND = 0.75          # in particle spacings
 _TIE = 1e-3                  # |xi| differences below _TIE * d count as ties
 _SAME_SITE = 0.1             # closer than this (in d) in xi and eta: one site (slab layers)
+_MAX_GAP = 2.0               # interpolation: the face sites bracketing a position at most this
+                             # far apart (in d; a band of d along an inclined line on the square
+                             # lattice holds one site per d on average, gaps up to 1.4 d)
 
 
 class SIFError(ValueError):
@@ -221,14 +224,54 @@ def _pick(cand, xi, eta, target, d):
     return best, site
 
 
+def _bracket(cand, xi, eta, target, d):
+    """Linear interpolation along a face at xi = target: the face sites nearest the target at
+    or behind it and at or ahead of it (ties within _TIE d to the row nearest the crack line;
+    slab layers averaged). Returns [(site, weight)], one site when one lies at the target
+    (within _TIE d), or None when the target is not bracketed by two sites at most
+    _MAX_GAP d apart."""
+    hit = cand[np.abs(xi[cand] - target) <= _TIE * d]
+    if hit.size:
+        return [(_pick(hit, xi, eta, target, d)[1], 1.0)]
+    ends = []
+    for side in (-1.0, 1.0):
+        near = cand[side * (xi[cand] - target) > 0]
+        if near.size == 0:
+            return None
+        ends.append(_pick(near, xi, eta, target, d)[1])
+    x0, x1 = xi[ends[0]].mean(), xi[ends[1]].mean()
+    if x1 - x0 > _MAX_GAP * d:
+        return None
+    w1 = (target - x0) / (x1 - x0)
+    return [(ends[0], 1.0 - w1), (ends[1], w1)]
+
+
 def _label(ids, site):
     if ids is None:
         return [int(i) for i in site]
     return [int(ids[i]) for i in site]
 
 
+def extrapolate(r, V, U, G, kap):
+    """The paper's Eqs. 13-14 at the points r (opening V, sliding U there), K*(r) =
+    sqrt(2 pi / r) G / (1 + kappa) (V, U), extrapolated linearly to r = 0 (two points: the
+    line through them; more: least squares). Returns (KI, KII, KI*(r), KII*(r))."""
+    r, V, U = (np.asarray(v, dtype=float) for v in (r, V, U))
+    f = np.sqrt(2.0 * np.pi / r) * G / (1.0 + kap)
+    KI_pts, KII_pts = f * V, f * U
+    if r.size == 2:
+        r1, r2 = r
+        KI = KI_pts[0] - r1 * (KI_pts[1] - KI_pts[0]) / (r2 - r1)
+        KII = KII_pts[0] - r1 * (KII_pts[1] - KII_pts[0]) / (r2 - r1)
+    else:                                   # least-squares line, intercept at r = 0
+        A = np.column_stack([np.ones_like(r), r])
+        KI = np.linalg.lstsq(A, KI_pts, rcond=None)[0][0]
+        KII = np.linalg.lstsq(A, KII_pts, rcond=None)[0][0]
+    return float(KI), float(KII), KI_pts, KII_pts
+
+
 def sif(positions, displacements, tip, theta_deg, E, nu, spacing=None, points=DEFAULT_POINTS,
-        plane="stress", band=None, ids=None):
+        plane="stress", band=None, ids=None, interpolate=False):
     """Apparent stress intensity factors by two-point displacement extrapolation.
 
     positions      (N, 2) or (N, 3) current positions (only x, y are used for the crack;
@@ -246,6 +289,13 @@ def sif(positions, displacements, tip, theta_deg, E, nu, spacing=None, points=DE
     band           face tolerance (length): face particles have 0 < eta <= band (upper) or
                    -band <= eta < 0 (lower); None: 0.75 d
     ids            optional particle ids, used in the report only (default: row indices)
+    interpolate    False: the face particle nearest each position -k d (within d/2), r the
+                   mean of the upper and lower particles' distances; True: each face's
+                   displacement interpolated linearly in xi to the position -k d exactly
+                   between the nearest face particles behind and ahead of it (at most 2 d
+                   apart; a particle at the position is used as it is), r = k d. For cracks
+                   inclined on the lattice, whose faces are steps: the particles near the
+                   crack line are not at the positions k d, nor upper opposite lower
 
     Particles are selected and r is measured in the reference configuration, in the local
     frame (xi along the crack, eta normal to it, origin at the tip, xi < 0 behind the tip).
@@ -319,33 +369,44 @@ def sif(positions, displacements, tip, theta_deg, E, nu, spacing=None, points=DE
         chosen = {}
         for name, m in faces.items():
             cand = np.flatnonzero(m & (xi < 0))
-            best, site = _pick(cand, xi, eta, target, d)
-            if abs(xi[best] - target) > (0.5 + _TIE) * d:     # staggered faces: d/2
-                raise SIFError(
-                    f"no {name}-face particle at the {k}th position behind the tip "
-                    f"(xi = {target:g}): the nearest is at xi = {xi[best]:g}, more than half "
-                    f"a spacing away {where}; is the crack face {k * d:g} long, and are the "
-                    "tip, theta and spacing right?")
-            chosen[name] = site
+            if interpolate:
+                terms = _bracket(cand, xi, eta, target, d)
+                if terms is None:
+                    raise SIFError(
+                        f"no {name}-face particles behind and ahead of the {k}th position "
+                        f"behind the tip (xi = {target:g}) within {_MAX_GAP:g} spacings of "
+                        f"each other to interpolate between {where}; is the crack face "
+                        f"{(k + 1) * d:g} long, and are the tip, theta, spacing and band "
+                        "right?")
+            else:
+                best, site = _pick(cand, xi, eta, target, d)
+                if abs(xi[best] - target) > (0.5 + _TIE) * d:     # staggered faces: d/2
+                    raise SIFError(
+                        f"no {name}-face particle at the {k}th position behind the tip "
+                        f"(xi = {target:g}): the nearest is at xi = {xi[best]:g}, more than "
+                        f"half a spacing away {where}; is the crack face {k * d:g} long, and "
+                        "are the tip, theta and spacing right? (a crack inclined on the "
+                        "lattice: interpolate along its faces, --interpolate)")
+                terms = [(site, 1.0)]
+            chosen[name] = terms
         up, lo = chosen["upper"], chosen["lower"]
-        r_pts.append(0.5 * (abs(xi[up].mean()) + abs(xi[lo].mean())))
-        V_pts.append(ueta[up].mean() - ueta[lo].mean())
-        U_pts.append(uxi[up].mean() - uxi[lo].mean())
-        pairs.append((_label(ids, up), _label(ids, lo)))
+
+        def face(terms, u):
+            return sum(w * u[site].mean() for site, w in terms)
+
+        if interpolate:
+            r_pts.append(k * d)
+        else:
+            r_pts.append(0.5 * (abs(face(up, xi)) + abs(face(lo, xi))))
+        V_pts.append(face(up, ueta) - face(lo, ueta))
+        U_pts.append(face(up, uxi) - face(lo, uxi))
+        pairs.append((sum((_label(ids, site) for site, _ in up), []),
+                      sum((_label(ids, site) for site, _ in lo), [])))
     r_pts, V_pts, U_pts = np.array(r_pts), np.array(V_pts), np.array(U_pts)
     if np.unique(r_pts).size != r_pts.size:
         raise SIFError(f"the points {pts} fall on the same particles (r = {r_pts}); "
                        "check the spacing")
-    f = np.sqrt(2.0 * np.pi / r_pts) * G / (1.0 + kap)
-    KI_pts, KII_pts = f * V_pts, f * U_pts
-    if len(pts) == 2:
-        r1, r2 = r_pts
-        KI = KI_pts[0] - r1 * (KI_pts[1] - KI_pts[0]) / (r2 - r1)
-        KII = KII_pts[0] - r1 * (KII_pts[1] - KII_pts[0]) / (r2 - r1)
-    else:                                   # least-squares line, intercept at r = 0
-        A = np.column_stack([np.ones_like(r_pts), r_pts])
-        KI = np.linalg.lstsq(A, KI_pts, rcond=None)[0][0]
-        KII = np.linalg.lstsq(A, KII_pts, rcond=None)[0][0]
+    KI, KII, KI_pts, KII_pts = extrapolate(r_pts, V_pts, U_pts, G, kap)
 
     # U_cod-tip: the bond across the crack at the tip, current minus reference length
     tip_sites = {}
@@ -465,6 +526,10 @@ def _parser():
     p.add_argument("--points", nargs="+", type=int, default=list(DEFAULT_POINTS), metavar="K",
                    help="k-th particles behind the tip used for the extrapolation "
                         "(default 10 15)")
+    p.add_argument("--interpolate", action="store_true",
+                   help="interpolate each face's displacement linearly to the positions k d "
+                        "behind the tip (cracks inclined on the lattice) instead of taking "
+                        "the particle nearest each")
     p.add_argument("--step", type=int, default=None, help="timestep to read (default: last)")
     p.add_argument("--ux", default=None, help="x displacement column (default c_disp[1])")
     p.add_argument("--uy", default=None, help="y displacement column (default c_disp[2])")
@@ -490,7 +555,8 @@ def main(argv=None):
         ts, pos, disp, ids = load(args.dump, args.step, args.ux, args.uy, args.ref,
                                   args.ref_step)
         res = sif(pos, disp, args.tip, args.theta, args.E, args.nu, spacing=args.spacing,
-                  points=args.points, plane=args.plane, band=args.band, ids=ids)
+                  points=args.points, plane=args.plane, band=args.band, ids=ids,
+                  interpolate=args.interpolate)
     except SIFError as e:
         print(f"dlsm_sif.py: error: {e}", file=sys.stderr)
         return 2

@@ -13,6 +13,11 @@ side of a; then K = sqrt(E G) (plane stress). Checked by tests/test_toughness.py
 Griffith's central crack in a long strip (Feddersen's width correction), the cracked disc's
 small-crack limit and the ISRM SCB formula.
 
+Mixed mode (examples/scb/sif_scb.py --fe): an inclined crack is put on a grid line by turning
+the grid (scb_inclined), the cells' diagonals mirrored about the crack's line; |K| from the
+compliance, its split into K_I and K_II from the faces' displacements (mixity), checked
+against energies alone on a plate under tension and shear.
+
     /usr/bin/python3 fe_crack.py [--h 0.1]       (Griffith's check and the CSTBD's factor)
 """
 import argparse
@@ -35,9 +40,10 @@ NU = fe_disc.NU               # nor on nu (Michell: loads at points of a simply 
 class Body:
     """The cells of side h whose centres satisfy inside(x, y), in the box [x0, x1] x [y0, y1]
     (x0, y0 on the grid: multiples of h), a crack along x = xc from y = c0 to c1 (grid
-    nodes; c0 below the body for an edge crack from its lower edge)."""
+    nodes; c0 below the body for an edge crack from its lower edge); mirrored: the cells'
+    diagonals mirrored about x = xc."""
 
-    def __init__(self, inside, box, h, xc=0.0, c0=None, c1=None):
+    def __init__(self, inside, box, h, xc=0.0, c0=None, c1=None, mirrored=False):
         x0, x1, y0, y1 = box
         nx, ny = int(round((x1 - x0) / h)), int(round((y1 - y0) / h))
         i, j = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
@@ -57,7 +63,12 @@ class Body:
             for k, (di, dj) in enumerate([(0, 0), (1, 0), (1, 1), (0, 1)]):
                 on = right & (i + di == ic) & np.isin(j + dj, split)
                 corners[on, k] += (nx + 1) * m          # the copy: ids past the grid's
-        tri = np.concatenate([corners[:, [0, 1, 2]], corners[:, [0, 2, 3]]])
+        # each cell's diagonal from its lower left to its upper right corner; mirrored: from
+        # the lower right to the upper left right of x = xc, so that the mesh is symmetric
+        # about the crack's line (a symmetric problem then has no sliding of the faces)
+        flip = (i >= int(round((xc - x0) / h))) if mirrored else np.zeros(i.size, bool)
+        tri = np.concatenate([corners[~flip][:, [0, 1, 2]], corners[~flip][:, [0, 2, 3]],
+                              corners[flip][:, [0, 1, 3]], corners[flip][:, [1, 2, 3]]])
         used, tri = np.unique(tri, return_inverse=True)
         base = used % ((nx + 1) * m)
         self.xy = np.c_[x0 + (base // m) * h, y0 + (base % m) * h]
@@ -76,8 +87,15 @@ class Body:
     def nodes_in(self, mask_fn):
         return np.flatnonzero(mask_fn(self.xy[:, 0], self.xy[:, 1]))
 
-    def work(self, loads, fixed):
-        """U = f.u / 2 (per unit thickness) under nodal loads [(node, fx, fy)], the dofs
+    def pair(self, x, y):
+        """The two nodes at the crack-face point (x, y): (left face, right face)."""
+        at = np.flatnonzero(np.hypot(self.xy[:, 0] - x, self.xy[:, 1] - y) < 1e-6 * self.h)
+        if at.size != 2:
+            raise ValueError(f"fe_crack: ({x:g}, {y:g}) is not a point of the crack's faces")
+        return int(at[0]), int(at[1])          # the copies (the right face's) are numbered last
+
+    def solve(self, loads, fixed):
+        """(f, u) (per unit thickness) under nodal loads [(node, fx, fy)], the dofs
         fixed = [(node, component)] held at zero (the loads must leave them unloaded or be
         supports)."""
         n = self.K.shape[0]
@@ -89,6 +107,11 @@ class Body:
         free = np.setdiff1d(np.arange(n), held)
         u = np.zeros(n)
         u[free] = spla.spsolve(self.K[free][:, free].tocsc(), f[free])
+        return f, u
+
+    def work(self, loads, fixed):
+        """U = f.u / 2 (per unit thickness), as solve."""
+        f, u = self.solve(loads, fixed)
         return 0.5 * f @ u
 
 
@@ -159,23 +182,111 @@ def scb(R, h, span):
     return make
 
 
-def strip(W, H, h):
+def turned(beta):
+    """(to_grid, inside_of): the rotation by beta degrees that takes a specimen's direction
+    (sin beta, cos beta) onto the grid's +y (an inclined crack onto a grid line), and the
+    specimen-frame test inside(x, y) made a grid-frame one."""
+    c, s = math.cos(math.radians(beta)), math.sin(math.radians(beta))
+    to_grid = lambda x, y: (c * x - s * y, s * x + c * y)
+    return to_grid, lambda inside: (lambda x, y: inside(c * x + s * y, -s * x + c * y))
+
+
+def balanced(b, pin, supports, n):
+    """The loads of a pin (unit force -n at node pin) and two supports pushing along n, their
+    shares from the statics of the nodes that carry them (force and moment balance), so that
+    the three dofs held against rigid motion carry nothing; and those dofs."""
+    (kl, kr), p = supports, b.xy
+    m = [(p[k, 0] - p[pin, 0]) * n[1] - (p[k, 1] - p[pin, 1]) * n[0] for k in (kl, kr)]
+    fl, fr = m[1] / (m[1] - m[0]), -m[0] / (m[1] - m[0])
+    loads = [(pin, -n[0], -n[1]), (kl, fl * n[0], fl * n[1]), (kr, fr * n[0], fr * n[1])]
+    dx, dy = p[kr] - p[kl]
+    return loads, [(kl, 0), (kl, 1), (kr, 1 if abs(dx) >= abs(dy) else 0)]
+
+
+def scb_inclined(R, h, span, beta):
+    """The SCB of scb() with its notch inclined by beta degrees from the load line (its tip at
+    a (sin beta, cos beta) from the flat edge's centre), built on a grid turned by beta so that
+    the notch lies on the grid line x = 0: the specimen's edges become steps of the grid, like
+    its arc, and converge with h. The supports' and the pin's forces are loads along the
+    specimen's vertical (rollers: their reactions follow from statics), on the nodes nearest
+    their points."""
+    to_grid, inside_of = turned(beta)
+    inside = inside_of(lambda x, y: (x * x + y * y < R * R) & (y > 0))
+    n = to_grid(0.0, 1.0)
+
+    def make(a):
+        m = math.ceil(R / h) + 1
+        b = Body(inside, (-m * h, m * h, -m * h, m * h), h, 0.0, -m * h, a, mirrored=True)
+        pin = b.node(*to_grid(0.0, R))
+        supports = (b.node(*to_grid(-0.5 * span, 0.0)), b.node(*to_grid(0.5 * span, 0.0)))
+        return (b, *balanced(b, pin, supports, n))
+    return make
+
+
+def face_jumps(make, a, rs):
+    """(V, U): the faces' opening and sliding at the nodes r = rs behind the tip (0, a) of a
+    crack along x = 0 growing toward +y; the upper face is the left (tools/dlsm_sif.py's
+    convention: U > 0 when it slides toward the tip)."""
+    b, loads, fixed = make(a)
+    _, u = b.solve(loads, fixed)
+    pairs = [b.pair(0.0, a - r) for r in rs]
+    V = np.array([u[2 * right] - u[2 * left] for left, right in pairs])
+    U = np.array([u[2 * left + 1] - u[2 * right + 1] for left, right in pairs])
+    return V, U
+
+
+def face_mixity(make, a, rs):
+    """atan2(U, V) at the nodes r = rs behind the tip (face_jumps)."""
+    V, U = face_jumps(make, a, rs)
+    return np.unwrap(np.arctan2(U, V))
+
+
+def mixity(make_h, a, h, r_range):
+    """phi = atan2(K_II, K_I) at the tip (0, a), make_h(h) the specimen on cells of size h.
+    The faces' jumps are the leading sqrt(r) terms (K_I, K_II) plus r^(3/2) ones and higher
+    (the T-stress makes none), so atan2(U, V) is phi + O(r), and in a specimen of finite size
+    it turns by several degrees over a tenth of the crack (the SCB at beta 30: from -31.5 to
+    -26.6 degrees between r = 0.06 a and 0.2 a). On the grid the nodes nearest the tip lag
+    toward the opening by an error that falls with their number k = r / h, first order in h
+    at a fixed r. So: atan2(U, V) on cells of h and h / 2 at the coarse grid's nodes r in
+    r_range (lengths), extrapolated to h -> 0 at each r (richardson), then a quadratic in r
+    taken at r = 0. Returns (phi, bound): bound the larger change of the profile from h / 2 to
+    its limit, plus the change of phi from a straight line's intercept to the quadratic's."""
+    k0, k1 = math.ceil(r_range[0] / h - 1e-9), math.floor(r_range[1] / h + 1e-9)
+    if k1 - k0 < 4:
+        raise ValueError(f"fe_crack.mixity: r_range {r_range} holds fewer than 5 nodes of {h}")
+    rs = np.arange(k0, k1 + 1) * h
+    coarse, fine = face_mixity(make_h(h), a, rs), face_mixity(make_h(0.5 * h), a, rs)
+    limit, _ = richardson(coarse, fine)
+    line, quadratic = (float(np.polyfit(rs, limit, deg)[-1]) for deg in (1, 2))
+    return quadratic, float(np.max(np.abs(limit - fine))) + abs(quadratic - line)
+
+
+def strip(W, H, h, tension=1.0, shear=0.0, mirrored=False):
     """Griffith's crack: central crack of half-length a along x = 0 in a strip of width W
-    (along y) and height H (along x, the load direction), unit stress on its ends."""
+    (along y) and height H (along x, the load direction), unit stress on its ends; or any
+    uniform stress sigma_xx = tension, sigma_xy = shear on all its edges (mirrored: the
+    mesh of Body's option)."""
     def make(a):
         inside = lambda x, y: (np.abs(x) < 0.5 * H) & (np.abs(y) < 0.5 * W)
-        b = Body(inside, (-0.5 * H, 0.5 * H, -0.5 * W, 0.5 * W), h, 0.0, -a, a)
+        b = Body(inside, (-0.5 * H, 0.5 * H, -0.5 * W, 0.5 * W), h, 0.0, -a, a, mirrored)
         ends = [b.nodes_in(lambda x, y, s=s: np.abs(x - s * 0.5 * H) < 1e-9 * h) for s in (-1, 1)]
+        sides = [b.nodes_in(lambda x, y, s=s: np.abs(y - s * 0.5 * W) < 1e-9 * h) for s in (-1, 1)]
         loads = []
-        for s, nodes in zip((-1, 1), ends):
-            ys = np.sort(b.xy[nodes, 1])
-            for k in nodes:      # consistent nodal forces of a uniform traction: h, ends h / 2
-                share = h if (b.xy[k, 1] > ys[0] + 1e-9 * h and b.xy[k, 1] < ys[-1] - 1e-9 * h) else 0.5 * h
-                loads.append((k, s * share, 0.0))
+        # traction sigma.n on each edge; consistent nodal forces of a uniform traction: h, the
+        # edge's end nodes h / 2
+        for axis, edges, t in ((1, ends, (tension, shear)), (0, sides, (shear, 0.0))):
+            for s, nodes in zip((-1, 1), edges):
+                along = np.sort(b.xy[nodes, axis])
+                for k in nodes:
+                    inner = along[0] + 1e-9 * h < b.xy[k, axis] < along[-1] - 1e-9 * h
+                    share = h if inner else 0.5 * h
+                    if t[0] or t[1]:
+                        loads.append((k, s * share * t[0], s * share * t[1]))
         corner = b.node(-0.5 * H, -0.5 * W)
-        # hold one end's middle node and its y motion at one corner: no rigid modes
+        # hold one end's middle node, and one corner of that end in x (the end's rotation)
         mid = ends[0][np.argmin(np.abs(b.xy[ends[0], 1]))]
-        return b, loads, [(mid, 0), (mid, 1), (corner, 1)]
+        return b, loads, [(mid, 0), (mid, 1), (corner, 0)]
     return make
 
 
@@ -211,6 +322,21 @@ def y_scb(R, h, a, span):
     h = grid_step(h, a, R, 0.5 * span)
     g = energy_release(scb(R, h, span), a, h, 1)
     return k_from_g(g) * 2 * R / math.sqrt(math.pi * a)
+
+
+def y_scb_mixed(R, h, a, span, beta, r_range=(0.05, 0.25)):
+    """(Y_I, Y_II) of K = Y P sqrt(pi a) / (2 R B) for the SCB with its notch inclined by beta
+    (the paper's Eqs. 15-16), extrapolated from cells of h and h / 2: |Y| from the compliance
+    (|K| = sqrt(E G)), split by the mixity phi (faces read at r_range times a). Returns
+    (Y_I, Y_II, bound): bound the larger of |Y|'s change from h / 2 to the limit and |Y| times
+    the mixity's bound."""
+    h = grid_step(h, a, R)
+    make_h = lambda hh: scb_inclined(R, hh, span, beta)
+    y = [k_from_g(energy_release(make_h(hh), a, hh, 1)) * 2 * R / math.sqrt(math.pi * a)
+         for hh in (h, 0.5 * h)]
+    y, y_bound = richardson(*y)
+    phi, phi_bound = mixity(make_h, a, h, (r_range[0] * a, r_range[1] * a))
+    return y * math.cos(phi), y * math.sin(phi), max(y_bound, abs(y) * phi_bound)
 
 
 def y_griffith(W, H, h, a):
