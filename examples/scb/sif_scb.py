@@ -5,7 +5,7 @@ project itself, and the critical stress intensity factors of the paper's Eqs. 15
 
 (the normalisation of the ISRM SCB method, Kuruppu et al. 2014, for mode I).
 
-    /usr/bin/python3 sif_scb.py [--betas 0 30 54] [--d 0.001] [--np 2]   lattice, elastic runs
+    /usr/bin/python3 sif_scb.py [--betas 0 30 54] [--d 0.001] [--np 2] [--fit]   lattice
     /usr/bin/python3 sif_scb.py --fe [--betas 0 30 54]     finite elements -> factors_mixed.json
     /usr/bin/python3 sif_scb.py --table [--loads 0:193.4 30:199.6 54:259.3]
 
@@ -16,19 +16,21 @@ body do not depend on its thickness), the notch a sharp crack (bonds cut along t
 from the flat edge, `dlsm_crack`, half a spacing off the centre line so that no particle
 centre lies on it) instead of in.scb's slot, and the material unbreakable (Un = 0). The pin
 is driven down as in in.scb, then held while the damping settles the body; K and P are read
-in that state. An inclined crack's faces are steps of the square lattice: their particles are
-not at the positions k d behind the tip, nor upper opposite lower, so dlsm_sif.py
-interpolates each face's displacement along the crack to those positions (`interpolate`; for
-beta = 0 it changes the r at which each face is read by 0.1 d: the cut ends 0.4 d past a
-particle row). The ISRM formula for beta = 0, Y' = -1.297 + 9.516 (S/2R) - (0.47 + 16.457
-(S/2R)) a/R + (1.071 + 34.401 (S/2R)) (a/R)^2 (S/2R = 0.5 here: 2.655 at a/R = 0.345), is
-printed beside it.
+in that state, from the paper's 10th and 15th particles behind the tip or (--fit) a line
+through all those from 0.15 a to 0.45 a (read_points). An inclined crack's faces are steps
+of the square lattice: their particles are not at the positions k d behind the tip, nor upper
+opposite lower, so dlsm_sif.py interpolates each face's displacement along the crack to those
+positions (`interpolate`; for beta = 0 it changes the r at which each face is read by 0.1 d:
+the cut ends 0.4 d past a particle row). The ISRM formula for beta = 0, Y' = -1.297 + 9.516
+(S/2R) - (0.47 + 16.457 (S/2R)) a/R + (1.071 + 34.401 (S/2R)) (a/R)^2 (S/2R = 0.5 here: 2.655
+at a/R = 0.345), is printed beside it.
 
 **Finite elements** (`--fe`): ../toughness/fe_crack.py's plane-stress triangles on a grid
 turned so that the notch lies on a grid line, cells of 0.25 and 0.125 mm extrapolated, |K|
 from the compliance and the split into K_I and K_II from the faces' displacements
-(fe_crack.y_scb_mixed), at a = 16.5 mm (a/R 0.347: the tip on the grid). About a minute and a
-half per angle. The factors and their bounds go to factors_mixed.json.
+(fe_crack.y_scb_mixed), at a = 16.5 mm (a/R 0.347: the tip on the grid), and the lattice's
+two readings applied to the finite elements' faces at each d of READ_AT (fe_reading). About
+three minutes per angle. All go to factors_mixed.json.
 
 **Critical SIFs** (`--table`): K_If, K_IIf of each specimen of Table 3 (its own a, D, t and
 peak load; the factors of its angle at the nominal a/R) and, with --loads, of simulated peak
@@ -55,7 +57,8 @@ from run_modes import TABLE3  # noqa: E402
 FACTORS = HERE / "factors_mixed.json"
 A_FE = 0.0165        # m: the FE crack length (a multiple of its cells, like R)
 SPAN_S_OVER_R = 0.5  # supports at +-s, s / R (Table 3)
-READ_AT = (0.001, 0.0005, 0.00025)   # particle sizes (m) whose two-point reading --fe repeats
+READ_AT = (0.001, 0.0005, 0.00025)   # particle sizes (m) whose lattice reading --fe repeats
+READ_RANGE = (0.15, 0.45)   # r / a of the points k d read (a least-squares line through them)
 
 D_SCB, A_SCB, T_PLATE = 0.095, 0.0164, 2    # diameter, crack length (m), plate layers
 BAND = 1.0      # crack-face band of dlsm_sif (in d): an inclined cut has face particles up to d
@@ -96,7 +99,19 @@ def elastic_script(beta, d, ramp_steps, hold_steps):
     return text, tip
 
 
-def factors(lmp, np_, beta, d, work, ramp_steps=30000, hold_steps=20000):
+def read_points(d, a=A_SCB):
+    """The particles k behind the tip that the fitted reading (--fit) uses: all with k d in
+    READ_RANGE times a. On an inclined crack the values K*(r) zigzag by +-1.5 % from one
+    particle to the next (the faces' steps), which the paper's 10th and 15th points turn into
+    +-8 % at 0.25 mm; a line through all of them does not. At 1 mm they are the 3rd to 7th
+    particles, too near the tip for the lattice (README.md)."""
+    k0 = math.ceil(READ_RANGE[0] * a / d - 1e-9)
+    k1 = math.floor(READ_RANGE[1] * a / d + 1e-9)
+    return tuple(range(k0, k1 + 1))
+
+
+def factors(lmp, np_, beta, d, work, ramp_steps=30000, hold_steps=20000,
+            points=dlsm_sif.DEFAULT_POINTS):
     name, E, nu, rho, _, _ = material_line(HERE / "../../potentials/rock.dlsm", "johnstone")
     pot = Path(work) / "elastic.dlsm"
     pot.write_text(f"# DATE: elastic UNITS: si\n{name} {E} {nu} {rho} 0 0\n")
@@ -110,7 +125,8 @@ def factors(lmp, np_, beta, d, work, ramp_steps=30000, hold_steps=20000):
     pos = np.column_stack([c["x"], c["y"], c["z"]])
     disp = np.column_stack([c["c_disp[1]"], c["c_disp[2]"], c["c_disp[3]"]])
     r = dlsm_sif.sif(pos, disp, tip=tip, theta_deg=90.0 - beta, E=float(E), nu=float(nu),
-                     spacing=d, band=BAND * d, interpolate=True)
+                     spacing=d, band=BAND * d, interpolate=True,
+                     points=points or read_points(d))        # None: read_points
     norm = 2 * (0.5 * D_SCB) * t / (abs(load) * math.sqrt(math.pi * A_SCB))
     return r["KI"] * norm, r["KII"] * norm, load
 
@@ -130,17 +146,18 @@ def fe_factors(beta, h_mm=0.25):
     return _fe_crack().y_scb_mixed(R, h_mm, 1e3 * A_FE, 2 * SPAN_S_OVER_R * R, beta)
 
 
-def fe_two_point(beta, spacings, h_mm=0.25, points=dlsm_sif.DEFAULT_POINTS):
-    """{d: (Y_I, Y_II)}: the lattice's reading (dlsm_sif's two-point extrapolation from the
-    points k d behind the tip) applied to the finite-element faces (cells of h_mm), for each
-    particle size d (m): what the reading itself gives where the field is the continuum's."""
+def fe_reading(beta, spacings, h_mm=0.25, points=dlsm_sif.DEFAULT_POINTS):
+    """{d: (Y_I, Y_II)}: the lattice's reading (dlsm_sif's extrapolation from the points k d
+    behind the tip; points None: read_points) applied to the finite-element faces (cells of
+    h_mm), for each particle size d (m): what the reading itself gives where the field is the
+    continuum's."""
     fe = _fe_crack()
     R, a = 0.5e3 * D_SCB, 1e3 * A_FE
     make = fe.scb_inclined(R, h_mm, 2 * SPAN_S_OVER_R * R, beta)
     G, kap = dlsm_sif.shear_modulus(fe.E, fe.NU), dlsm_sif.kappa(fe.NU)
     out = {}
     for d in spacings:
-        rs = np.array(points) * 1e3 * d
+        rs = np.array(points or read_points(d, A_FE)) * 1e3 * d
         V, U = fe.face_jumps(make, a, rs)
         ki, kii, _, _ = dlsm_sif.extrapolate(rs, V, U, G, kap)
         norm = 2 * R / math.sqrt(math.pi * a)          # unit load per unit thickness
@@ -184,6 +201,10 @@ def main():
     ap.add_argument("--lmp", default=str(HERE / "../../build/lmp"))
     ap.add_argument("--ramp", type=int, default=30000, help="steps of the pin's travel")
     ap.add_argument("--hold", type=int, default=20000, help="steps held before reading")
+    ap.add_argument("--fit", action="store_true",
+                    help="read a line through all the particles with r / a in "
+                         f"{READ_RANGE[0]:g}-{READ_RANGE[1]:g} instead of the paper's 10th "
+                         "and 15th")
     ap.add_argument("--fe", action="store_true", help="finite elements, into factors_mixed.json")
     ap.add_argument("--table", action="store_true", help="K_If, K_IIf from factors_mixed.json")
     ap.add_argument("--loads", nargs="*", default=[], metavar="BETA:N",
@@ -222,16 +243,19 @@ def main():
         print(f"# SCB D {D_SCB * 1e3:g} mm, a {A_FE * 1e3:g} mm, s/R {SPAN_S_OVER_R:g}, "
               "finite elements; ISRM Y'(beta 0) = "
               f"{isrm_y(A_FE / (0.5 * D_SCB), SPAN_S_OVER_R):.4f}")
-        print("# beta  Y_I  Y_II  bound  then the lattice's two-point reading of these faces "
-              "(Y_I Y_II) for d = " + ", ".join(f"{1e3 * d:g}" for d in READ_AT) + " mm")
+        print("# beta  Y_I  Y_II  bound  then the lattice's readings of these faces (two "
+              "points, then fit: Y_I Y_II) for d = " + ", ".join(f"{1e3 * d:g}" for d in READ_AT)
+              + " mm")
         for beta in args.betas:
             yi, yii, bound = fe_factors(beta)
-            read = fe_two_point(beta, READ_AT)
+            two, fit = fe_reading(beta, READ_AT), fe_reading(beta, READ_AT, points=None)
             stored[f"{beta:g}"] = {"Y_I": yi, "Y_II": yii, "bound": bound,
                                    "a_over_R": A_FE / (0.5 * D_SCB), "s_over_R": SPAN_S_OVER_R,
-                                   "two_point": {f"{d:g}": y for d, y in read.items()}}
+                                   "read_two_points": {f"{d:g}": y for d, y in two.items()},
+                                   "read_fit": {f"{d:g}": y for d, y in fit.items()}}
             print(f"{beta:5.1f} {yi:7.4f} {yii:7.4f}  {bound:.4f}  "
-                  + "  ".join(f"{y[0]:.4f} {y[1]:.4f}" for y in read.values()), flush=True)
+                  + "  ".join(f"{y[0]:.4f} {y[1]:.4f}" for y in two.values()) + "  fit: "
+                  + "  ".join(f"{y[0]:.4f} {y[1]:.4f}" for y in fit.values()), flush=True)
             FACTORS.write_text(json.dumps(stored, indent=1, sort_keys=True) + "\n")
         return
     print(f"# SCB D {D_SCB * 1e3:g} mm, a {A_SCB * 1e3:g} mm, s/R 0.5, d {args.d * 1e3:g} mm; "
@@ -241,7 +265,7 @@ def main():
         with tempfile.TemporaryDirectory() as work:
             try:
                 yi, yii, load = factors(args.lmp, args.np, beta, args.d, work, args.ramp,
-                                        args.hold)
+                                        args.hold, None if args.fit else dlsm_sif.DEFAULT_POINTS)
             except dlsm_sif.SIFError as e:        # e.g. a face shorter than 15 d
                 print(f"{beta:5.1f} not read: {e}", flush=True)
                 continue
