@@ -29,7 +29,7 @@ at a/R = 0.345), is printed beside it.
 turned so that the notch lies on a grid line, cells of 0.25 and 0.125 mm extrapolated, |K|
 from the compliance and the split into K_I and K_II from the faces' displacements
 (fe_crack.y_scb_mixed), at a = 16.5 mm (a/R 0.347: the tip on the grid), and the lattice's
-two readings applied to the finite elements' faces at each d of READ_AT (fe_reading). About
+two readings applied to the finite elements' faces at each d of READ_AT (fe_readings). About
 three minutes per angle. All go to factors_mixed.json.
 
 **Critical SIFs** (`--table`): K_If, K_IIf of each specimen of Table 3 (its own a, D, t and
@@ -50,7 +50,9 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE / "../../tools"))
+sys.path.insert(0, str(HERE / "../toughness"))
 import dlsm_sif  # noqa: E402
+import fe_crack  # noqa: E402
 from calibrate import material_line, run_scb  # noqa: E402
 from run_modes import TABLE3  # noqa: E402
 
@@ -131,37 +133,32 @@ def factors(lmp, np_, beta, d, work, ramp_steps=30000, hold_steps=20000,
     return r["KI"] * norm, r["KII"] * norm, load
 
 
-def _fe_crack():
-    import importlib.util
-    spec = importlib.util.spec_from_file_location("fe_crack", HERE / "../toughness/fe_crack.py")
-    fe_crack = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(fe_crack)
-    return fe_crack
-
-
 def fe_factors(beta, h_mm=0.25):
     """(Y_I, Y_II, bound) of the SCB of D_SCB with a crack of A_FE inclined by beta, from
     ../toughness/fe_crack.py (lengths in mm there)."""
     R = 0.5e3 * D_SCB
-    return _fe_crack().y_scb_mixed(R, h_mm, 1e3 * A_FE, 2 * SPAN_S_OVER_R * R, beta)
+    return fe_crack.y_scb_mixed(R, h_mm, 1e3 * A_FE, 2 * SPAN_S_OVER_R * R, beta)
 
 
-def fe_reading(beta, spacings, h_mm=0.25, points=dlsm_sif.DEFAULT_POINTS):
-    """{d: (Y_I, Y_II)}: the lattice's reading (dlsm_sif's extrapolation from the points k d
-    behind the tip; points None: read_points) applied to the finite-element faces (cells of
-    h_mm), for each particle size d (m): what the reading itself gives where the field is the
-    continuum's."""
-    fe = _fe_crack()
+def fe_readings(beta, spacings, h_mm=0.25):
+    """{"two_points": {d: (Y_I, Y_II)}, "fit": {...}}: the lattice's two readings (dlsm_sif's
+    extrapolation from the paper's points k d behind the tip, and from read_points) applied
+    to the finite-element faces (cells of h_mm, one solution), for each particle size d (m):
+    what the readings themselves give where the field is the continuum's."""
     R, a = 0.5e3 * D_SCB, 1e3 * A_FE
-    make = fe.scb_inclined(R, h_mm, 2 * SPAN_S_OVER_R * R, beta)
-    G, kap = dlsm_sif.shear_modulus(fe.E, fe.NU), dlsm_sif.kappa(fe.NU)
-    out = {}
-    for d in spacings:
-        rs = np.array(points or read_points(d, A_FE)) * 1e3 * d
-        V, U = fe.face_jumps(make, a, rs)
-        ki, kii, _, _ = dlsm_sif.extrapolate(rs, V, U, G, kap)
-        norm = 2 * R / math.sqrt(math.pi * a)          # unit load per unit thickness
-        out[d] = (ki * norm, kii * norm)
+    G, kap = dlsm_sif.shear_modulus(fe_crack.E, fe_crack.NU), dlsm_sif.kappa(fe_crack.NU)
+    points = {(name, d): np.array(ks) * 1e3 * d for d in spacings
+              for name, ks in (("two_points", dlsm_sif.DEFAULT_POINTS),
+                               ("fit", read_points(d, A_FE)))}
+    rs = np.unique(np.concatenate(list(points.values())))
+    make = fe_crack.scb_inclined(R, h_mm, 2 * SPAN_S_OVER_R * R, beta)
+    V, U = fe_crack.face_jumps(make, a, rs)
+    norm = 2 * R / math.sqrt(math.pi * a)          # unit load per unit thickness
+    out = {"two_points": {}, "fit": {}}
+    for (name, d), r in points.items():
+        at = np.searchsorted(rs, r)
+        ki, kii, _, _ = dlsm_sif.extrapolate(r, V[at], U[at], G, kap)
+        out[name][d] = (ki * norm, kii * norm)
     return out
 
 
@@ -248,7 +245,8 @@ def main():
               + " mm")
         for beta in args.betas:
             yi, yii, bound = fe_factors(beta)
-            two, fit = fe_reading(beta, READ_AT), fe_reading(beta, READ_AT, points=None)
+            read = fe_readings(beta, READ_AT)
+            two, fit = read["two_points"], read["fit"]
             stored[f"{beta:g}"] = {"Y_I": yi, "Y_II": yii, "bound": bound,
                                    "a_over_R": A_FE / (0.5 * D_SCB), "s_over_R": SPAN_S_OVER_R,
                                    "read_two_points": {f"{d:g}": y for d, y in two.items()},
