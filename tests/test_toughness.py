@@ -66,8 +66,8 @@ def test_fe_mixity_against_the_energy_split():
         return lambda hh: fe_crack.strip(5.0, 5.0, hh, tension, shear, mirrored=True)
     g = {}
     for case, load in (("A", (1.0, 0.0)), ("B", (0.0, -1.0))):
-        g[case] = fe_crack.richardson(*[fe_crack.energy_release(plate(*load)(hh), a, hh, 2)
-                                        for hh in (h, 0.5 * h)])[0]
+        g[case] = fe_crack.extrapolated(
+            lambda hh, load=load: fe_crack.energy_release(plate(*load)(hh), a, hh, 2), h)[0]
     ref = math.atan2(math.sqrt(g["B"]), math.sqrt(g["A"]))
     phi, bound = fe_crack.mixity(plate(1.0, -1.0), a, h, (0.05 * a, 0.25 * a))
     print(f"phi {math.degrees(phi):.3f} energies {math.degrees(ref):.3f} "

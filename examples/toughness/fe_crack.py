@@ -332,9 +332,8 @@ def y_scb_mixed(R, h, a, span, beta, r_range=(0.05, 0.25)):
     the mixity's bound."""
     h = grid_step(h, a, R)
     make_h = lambda hh: scb_inclined(R, hh, span, beta)
-    y = [k_from_g(energy_release(make_h(hh), a, hh, 1)) * 2 * R / math.sqrt(math.pi * a)
-         for hh in (h, 0.5 * h)]
-    y, y_bound = richardson(*y)
+    y, y_bound = extrapolated(lambda hh: k_from_g(energy_release(make_h(hh), a, hh, 1))
+                              * 2 * R / math.sqrt(math.pi * a), h)
     phi, phi_bound = mixity(make_h, a, h, (r_range[0] * a, r_range[1] * a))
     return y * math.cos(phi), y * math.sin(phi), max(y_bound, abs(y) * phi_bound)
 
