@@ -22,14 +22,15 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-PAIR, PHYS = "src/DLSM/pair_dlsm.cpp", "src/DLSM/dlsm_physics.h"
+PAIR, PHYS, LAW = "src/DLSM/pair_dlsm.cpp", "src/DLSM/dlsm_physics.h", "src/DLSM/dlsm_bond_law.h"
 
 # name: (file, text, replacement); the text must occur exactly once in the file
 MUTANTS = {
     # once missed by the suite (issue 12), now caught by tests/test_sensitivity.py
-    "shear-failure-off": (PHYS, "return mode == FAIL_NORMAL_SHEAR && us_mag > Us;", "return false;"),
-    "shear-criterion-not-passed": (PAIR, "lambda * Us[itype][jtype], (DLSM::Failure) failure)",
-                                   "lambda * Us[itype][jtype], DLSM::FAIL_NORMAL)"),
+    "shear-failure-off": (LAW, "return failure == FAIL_NORMAL_SHEAR && std::sqrt(us2) > lambda * Us;",
+                          "return false;"),
+    "shear-criterion-not-passed": (PAIR, "const DLSM::Failure fmode = (DLSM::Failure) failure;",
+                                   "const DLSM::Failure fmode = DLSM::FAIL_NORMAL;"),
     "damage-over-capacity": ("src/DLSM/compute_dlsm_damage.cpp", "damage[i] = (double) nbroken / n;",
                              "damage[i] = (double) nbroken / fix->maxpartner;"),
     "strain-engineering-shear": (
@@ -45,15 +46,15 @@ MUTANTS = {
                                   "jlocal_of(i)[m] != ABSENT) nnotintact++;"),
     "crack-lattice-units-ignored": ("src/DLSM/dlsm_crack.cpp", "  if (lattice_units) {", "  if (false) {"),
     # caught before
-    "shear-force-dropped": (PAIR, "DLSM::intact_bond_force(fn, ks_ij, l0, n, T, Tn, F);",
+    "shear-force-dropped": (PAIR, "DLSM::intact_bond_force(fn, law.ks, l0, n, T, Tn, F);",
                             "DLSM::intact_bond_force(fn, 0.0, l0, n, T, Tn, F);"),
-    "contact-sign-flipped": (PHYS, "return un < 0.0 ? un : 0.0;", "return un < 0.0 ? -un : 0.0;"),
+    "contact-sign-flipped": (LAW, "return un < 0.0 ? un : 0.0;", "return un < 0.0 ? -un : 0.0;"),
     "alpha-10-percent-off": (PAIR, ": sall[0] / sall[1] / vpart;", ": 1.1 * sall[0] / sall[1] / vpart;"),
     "weibull-draw-skipped": (PAIR, "  return DLSM::weibull_from_uniform(", "  return 1.0 + 0.0 * DLSM::weibull_from_uniform("),
     "shear-one-end-strain": (PAIR, "Tn = DLSM::bond_traction(epsi, &eps[NSTRAIN * j], n, T);",
                              "Tn = DLSM::bond_traction(epsi, epsi, n, T);"),
-    "un-10-percent-low": (PAIR, "std::sqrt(us2) : 0.0, lambda * Un[itype][jtype],",
-                          "std::sqrt(us2) : 0.0, 0.9 * lambda * Un[itype][jtype],"),
+    "un-10-percent-low": (PAIR, "if (law.fails(un, us2, fix->strength_of(i, m))) {",
+                          "if (law.fails(un, us2, 0.9 * fix->strength_of(i, m))) {"),
     # the robustness fixes of issue 12 undone, one at a time
     "timestep-never-renewed": (PAIR, "if (dtcrit_measured <= 0.0 || signature != dtcrit_signature) {",
                                "if (dtcrit_measured <= 0.0) {"),

@@ -6,14 +6,17 @@
 
 /* ----------------------------------------------------------------------
    The physics of the model as small pure functions, without LAMMPS:
-   spring stiffnesses from E and nu, spring deformations, the
-   least-squares particle strain, failure and contact laws, and the
-   stable time step. Units: E in pressure units, lengths in distance
+   spring stiffnesses from E and nu, the surface correction, the
+   least-squares particle strain, size scaling and heterogeneity of the
+   strengths, crack crossings and the stable time step. The law of one
+   bond (deformations, forces, failure, contact) is dlsm_bond_law.h. Units: E in pressure units, lengths in distance
    units, alpha in 1/distance, k in force/distance.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_DLSM_PHYSICS_H
 #define LMP_DLSM_PHYSICS_H
+
+#include "dlsm_bond_law.h"
 
 #include <Eigen/Dense>
 
@@ -28,9 +31,6 @@ using Mat3 = Eigen::Matrix3d;
 
 // the continuum a lattice represents
 enum Model { SOLID3D = 0, PLANE_STRESS = 1, PLANE_STRAIN = 2 };
-
-// "never breaks": an ultimate deformation no spring reaches
-static constexpr double UNBREAKABLE = std::numeric_limits<double>::infinity();
 
 struct Springs {
   double kn;    // normal spring stiffness (force/distance)
@@ -160,20 +160,6 @@ inline Vec3 reflect(const Vec3 &v, const Vec3 &m)
   return v - 2.0 * v.dot(m) * m;
 }
 
-/* normal spring deformation (paper Eq. 1) from the current bond length r
-   and the reference length l0: positive in tension (distance)            */
-
-inline double normal_deformation(double r, double l0)
-{
-  return r - l0;
-}
-
-// squared length of a vector (the same operations wherever a bond length is needed)
-inline double length2(const double *v)
-{
-  return v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-}
-
 /* Strains are stored as the six Voigt-ordered tensor components
    (xx yy zz xy xz yz); the off-diagonal ones are tensor, not engineering,
    components.                                                            */
@@ -195,48 +181,6 @@ inline Mat3 voigt_to_strain(const double *v)
   Mat3 e;
   e << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
   return e;
-}
-
-/* shear spring deformation vector us (distance) of a bond with unit vector
-   n and reference length l0: the bond strain eps_b = (eps_i + eps_j) / 2
-   applied to n, minus its normal part, times l0 (the paper's Eq. 3 is a
-   strain; times l0 it is a length and the elastic constants are
-   size-independent). eps_i, eps_j in Voigt order.
-   In two parts, as the force pass uses them: bond_traction() gives T = (eps_i + eps_j) n (twice
-   the bond strain applied to n) and Tn = n.T, so that us = (l0/2) (T - Tn n); leaving the 1/2
-   out of the sums is exact (a power of two).                             */
-
-inline double bond_traction(const double *eps_i, const double *eps_j, const double *n, double *T)
-{
-  const double e0 = eps_i[0] + eps_j[0], e1 = eps_i[1] + eps_j[1], e2 = eps_i[2] + eps_j[2],
-               e3 = eps_i[3] + eps_j[3], e4 = eps_i[4] + eps_j[4], e5 = eps_i[5] + eps_j[5];
-  T[0] = e0 * n[0] + e3 * n[1] + e4 * n[2];
-  T[1] = e3 * n[0] + e1 * n[1] + e5 * n[2];
-  T[2] = e4 * n[0] + e5 * n[1] + e2 * n[2];
-  return T[0] * n[0] + T[1] * n[1] + T[2] * n[2];
-}
-
-inline void shear_deformation(const double *eps_i, const double *eps_j, const double *n, double l0,
-                              double *us)
-{
-  double T[3];
-  const double Tn = bond_traction(eps_i, eps_j, n, T);
-  const double hl = 0.5 * l0;
-  for (int k = 0; k < 3; k++) us[k] = hl * (T[k] - Tn * n[k]);
-}
-
-/* force on atom i of an intact bond (n from i to j): the normal spring's fn n plus the shear
-   spring's ks us, without forming us: ks us = ks (l0/2) (T - Tn n), so
-   F = (fn - ks (l0/2) Tn) n + ks (l0/2) T, with T, Tn of bond_traction() (force units) */
-
-inline void intact_bond_force(double fn, double ks, double l0, const double *n, const double *T,
-                              double Tn, double *F)
-{
-  const double b = ks * (0.5 * l0);
-  const double a = fn - b * Tn;
-  F[0] = a * n[0] + b * T[0];
-  F[1] = a * n[1] + b * T[1];
-  F[2] = a * n[2] + b * T[2];
 }
 
 /* least-squares particle strain: accumulate A = sum dX (x) dX and
@@ -262,6 +206,14 @@ inline void add_reference(double *A, const double *dX)
   A[5] += dX[1] * dX[2];
 }
 
+// the current part of a fit: D += dx (x) dX (row-major)
+inline void add_current(double *D, const double *dx, const double *dX)
+{
+  for (int r = 0; r < 3; r++)
+    for (int c = 0; c < 3; c++) D[3 * r + c] += dx[r] * dX[c];
+}
+
+// a whole fit, accumulated bond by bond (the strain pass keeps A^-1 apart: DLSM::FitTable)
 struct StrainFit {
   double A[NVOIGT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // symmetric, Voigt order
   double D[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // row-major
@@ -271,8 +223,7 @@ struct StrainFit {
   void add(const double *dX, const double *dx)
   {
     add_reference(A, dX);
-    for (int r = 0; r < 3; r++)
-      for (int c = 0; c < 3; c++) D[3 * r + c] += dx[r] * dX[c];
+    add_current(D, dx, dX);
     ++nbond;
   }
 };
@@ -379,49 +330,12 @@ inline bool solve_strain(const StrainFit &fit, int dim, double *eps)
   return strain_from_fit(Ainv, fit.D, dim, eps);
 }
 
-/* The conservative shear spring (pair_style dlsm ... shear conservative): the force that is
-   the exact gradient of the shear energy sum_b ks/2 |us_b|^2 that the paper's force also
-   tallies. us depends on the positions through the bond direction n and through the strain
-   fits of both ends, so the gradient has two parts:
-   (a) at fixed strains, through n: with E = eps_i + eps_j, T = E n, Tn = n.T,
-       |us|^2 = (l0^2/4) (T.T - Tn^2), d|us|^2/dn = (l0^2/2) (E T - 2 Tn T), and n = dx / r
-       changes by (I - n n) d(dx) / r; shear_force_at_fixed_strain() gives the force on i.
-   (b) through each particle's strain: dU/d(eps_i) = G_i = sum over i's bonds of
-       ks (l0/2) sym(us (x) n) (bond_strain_work() adds one bond), and the Almansi strain of
-       the fit F = D A^-1, D = sum dx (x) dX, varies as G : d(eps) = sum_k d(dx_k) . (Q dX_k) with
-       Q = M F A^-1, M = B^-1 G B^-1, B^-1 = I - 2 eps (fit_gradient_matrix()). A bond in the
-       fits of both ends thus carries the pair force (Q_i + Q_j) dX on i and its negative on j.
-   Tensors are symmetric 3x3 in Voigt order (xx yy zz xy xz yz, tensor components); Q is a
-   general 3x3, row-major.                                                               */
-
-// T and Tn: bond_traction(eps_i, eps_j, n, T)
-inline void shear_force_at_fixed_strain(const double *eps_i, const double *eps_j, const double *n,
-                                        const double *T, double Tn, double r, double l0,
-                                        double ks, double *F)
-{
-  const double e0 = eps_i[0] + eps_j[0], e1 = eps_i[1] + eps_j[1], e2 = eps_i[2] + eps_j[2],
-               e3 = eps_i[3] + eps_j[3], e4 = eps_i[4] + eps_j[4], e5 = eps_i[5] + eps_j[5];
-  // g = E T - 2 Tn T, then its part normal to n
-  double g[3] = {e0 * T[0] + e3 * T[1] + e4 * T[2] - 2.0 * Tn * T[0],
-                 e3 * T[0] + e1 * T[1] + e5 * T[2] - 2.0 * Tn * T[1],
-                 e4 * T[0] + e5 * T[1] + e2 * T[2] - 2.0 * Tn * T[2]};
-  const double gn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
-  // F_i = +dU/d(dx) (dx = x_j - x_i): (ks/2) (l0^2/2) (I - n n) g / r
-  const double c = 0.25 * ks * l0 * l0 / r;
-  for (int k = 0; k < 3; k++) F[k] = c * (g[k] - gn * n[k]);
-}
-
-// G += ks (l0/2) sym(us (x) n), the work conjugate of a particle's strain, for one bond
-inline void bond_strain_work(const double *us, const double *n, double l0, double ks, double *G)
-{
-  const double c = 0.5 * ks * l0;
-  G[0] += c * us[0] * n[0];
-  G[1] += c * us[1] * n[1];
-  G[2] += c * us[2] * n[2];
-  G[3] += 0.5 * c * (us[0] * n[1] + us[1] * n[0]);
-  G[4] += 0.5 * c * (us[0] * n[2] + us[2] * n[0]);
-  G[5] += 0.5 * c * (us[1] * n[2] + us[2] * n[1]);
-}
+/* The conservative shear spring (pair_style dlsm ... shear conservative), the part through
+   each particle's strain (the bond's part is in dlsm_bond_law.h): the Almansi strain of the
+   fit F = D A^-1, D = sum dx (x) dX, varies as G : d(eps) = sum_k d(dx_k) . (Q dX_k) with
+   Q = M F A^-1, M = B^-1 G B^-1, B^-1 = I - 2 eps, where G = dU/d(eps) is the particle's strain
+   work (DLSM::bond_strain_work()). A bond in the fits of both ends thus carries the pair force
+   (Q_i + Q_j) dX on i and its negative on j. Q is a general 3x3, row-major.              */
 
 // Q = M F A^-1 with M = B^-1 G B^-1 and B^-1 = I - 2 eps (eps, G, Ainv in Voigt order, F
 // row-major); the force on partner k of the fit is -Q dX_k, on the particle +Q dX_k
@@ -453,40 +367,6 @@ inline double scaled_ultimate(double Un0, double d0, double d, UnScaling law)
 {
   const double ratio = d / d0;
   return Un0 * (law == SCALE_ENERGY ? std::sqrt(ratio) : ratio);
-}
-
-/* failure law: a bond breaks when its normal deformation exceeds Un
-   (the paper's default) or, with the shear criterion on, when the
-   magnitude of its shear deformation exceeds Us                          */
-
-enum Failure { FAIL_NORMAL = 0, FAIL_NORMAL_SHEAR = 1 };
-
-// the normal criterion alone, from the bond's length r and reference length l0
-inline bool normal_fails(double r, double l0, double Un)
-{
-  return normal_deformation(r, l0) > Un;
-}
-
-inline bool bond_fails(double un, double us_mag, double Un, double Us, Failure mode)
-{
-  if (un > Un) return true;
-  return mode == FAIL_NORMAL_SHEAR && us_mag > Us;
-}
-
-/* contact law of a broken pair: compression-only normal spring of the
-   same stiffness, no strength; returns the (non-positive) normal deformation
-   that carries force                                                     */
-
-inline double contact_deformation(double un)
-{
-  return un < 0.0 ? un : 0.0;
-}
-
-// spring energies (energy units)
-
-inline double spring_energy(double k, double d2)
-{
-  return 0.5 * k * d2;
 }
 
 /* local non-viscous damping (paper Eq. 12): the force added to a force

@@ -1372,8 +1372,7 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
         const double u = fix->strength_of(i, m) * Un[type[i]][type[j]];
         if (DLSM::normal_fails(std::sqrt(DLSM::length2(dx)), l0, u)) return nullptr;
       }
-      for (int r = 0; r < 3; r++)
-        for (int c = 0; c < 3; c++) D[3 * r + c] += dx[r] * dX[c];
+      DLSM::add_current(D, dx, dX);
       return dX;
     };
 
@@ -1508,10 +1507,9 @@ template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
       double us[3];
       DLSM::shear_deformation(epsi, &eps[NSTRAIN * j], n, l0, us);
       if (brk) {
-        const double lambda = fix->strength_of(i, m);
-        if (DLSM::bond_fails(DLSM::normal_deformation(r, l0), std::sqrt(DLSM::length2(us)),
-                             lambda * Un[itype][jtype], lambda * Us[itype][jtype],
-                             (DLSM::Failure) failure))
+        const DLSM::BondLaw law = {0.0, ks_ij, Un[itype][jtype], Us[itype][jtype],
+                                   (DLSM::Failure) failure};
+        if (law.fails(DLSM::normal_deformation(r, l0), DLSM::length2(us), fix->strength_of(i, m)))
           continue;    // breaks in this computation: no shear energy
       }
       DLSM::bond_strain_work(us, n, l0, ks_ij, gi);
@@ -1665,6 +1663,9 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
     const int itype = type[i];
     const double *kni = kn[itype];
     const double *ksi = ks[itype];
+    const double *Uni = Un[itype];
+    const double *Usi = Us[itype];
+    const DLSM::Failure fmode = (DLSM::Failure) failure;
     // with the correction, the stiffnesses of each partner type and surface code
     const double *knsi = mirror ? knsurf[itype] : nullptr;
     const double *kssi = mirror ? kssurf[itype] : nullptr;
@@ -1693,10 +1694,12 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
       const double l0 = COMPACT ? dX[3] : std::sqrt(dX[0] * dX[0] + dX[1] * dX[1] + dX[2] * dX[2]);
       const int jtype = type[j];
-      // the springs of a bond at a surface, scaled by the correction (surface mirror)
+      // the springs of this bond, scaled by the surface correction at a surface (surface
+      // mirror); its failure test scales Un and Us by its strength factor
       const int ks_at = mirror ? DLSM::NSURFACE_CODES * jtype + surfi[m] : 0;
-      const double kn_ij = mirror ? knsi[ks_at] : kni[jtype];
-      const double ks_ij = mirror ? kssi[ks_at] : ksi[jtype];
+      const DLSM::BondLaw law = {mirror ? knsi[ks_at] : kni[jtype],
+                                 !SHEAR ? 0.0 : mirror ? kssi[ks_at] : ksi[jtype], Uni[jtype],
+                                 Usi[jtype], fmode};
       const double un = DLSM::normal_deformation(r, l0);
       double F[3];
       double energy = 0.0;
@@ -1706,25 +1709,17 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       if (SHEAR == 2) {
         if (intact)
           in_fit = !(fit_drops_overstretched &&
-                     DLSM::normal_fails(r, l0, fix->strength_of(i, m) * Un[itype][jtype]));
+                     DLSM::normal_fails(r, l0, fix->strength_of(i, m) * law.Un));
         else
           in_fit = setup_pass && st[m] == FixDLSMBonds::JUST_BROKEN;
       }
-      // shear spring: T = (eps_i + eps_j) n and Tn = n.T give us (DLSM::shear_deformation)
+      // shear spring: T = (eps_i + eps_j) n and Tn = n.T give us (DLSM::shear_from_traction)
       double T[3] = {0.0, 0.0, 0.0}, Tn = 0.0;
       if (SHEAR && intact) Tn = DLSM::bond_traction(epsi, &eps[NSTRAIN * j], n, T);
-      // |us|^2, only where a failure check or the energy needs it
-      auto shear2 = [&]() {
-        const double hl = 0.5 * l0;
-        const double s0 = hl * (T[0] - Tn * n[0]), s1 = hl * (T[1] - Tn * n[1]),
-                     s2 = hl * (T[2] - Tn * n[2]);
-        return s0 * s0 + s1 * s1 + s2 * s2;
-      };
       if (BREAK && intact) {
-        const double us2 = SHEAR ? shear2() : 0.0;
-        const double lambda = fix->strength_of(i, m);
-        if (DLSM::bond_fails(un, SHEAR ? std::sqrt(us2) : 0.0, lambda * Un[itype][jtype],
-                             lambda * Us[itype][jtype], (DLSM::Failure) failure)) {
+        // |us|^2, only where a failure check or the energy needs it
+        const double us2 = SHEAR ? DLSM::shear2_from_traction(T, Tn, n, l0) : 0.0;
+        if (law.fails(un, us2, fix->strength_of(i, m))) {
           intact = false;
           // with shear springs the strain fit of this step counted the bond (JUST_BROKEN);
           // without, no force depends on a fit
@@ -1732,11 +1727,9 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
           st[m] = broken;
           nbreak++;
           fitid[i] = FIT_STALE;
-          // the spring energy beyond what the contact keeps is released; half of it is
-          // booked on each atom (the other half of a bond to a ghost on the other rank)
-          const double c = DLSM::contact_deformation(un);
-          const double e = DLSM::spring_energy(kn_ij, un * un - c * c) +
-              DLSM::spring_energy(SHEAR ? ks_ij : 0.0, us2);
+          // half of the released energy is booked on each atom (the other half of a bond to a
+          // ghost on the other rank)
+          const double e = law.released_energy(un, us2);
           fix->erel[i] += 0.5 * e;
           if (jowned) {
             const PartnerBreak b = {j, tag[i], static_cast<signed char>(broken), 0.5 * e};
@@ -1749,25 +1742,20 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
         }
       }
       if (intact) {
-        const double fn = kn_ij * un;
+        const double fn = law.kn * un;
         if (SHEAR == 2) {
-          DLSM::shear_force_at_fixed_strain(epsi, &eps[NSTRAIN * j], n, T, Tn, r, l0, ks_ij, F);
+          DLSM::shear_force_at_fixed_strain(epsi, &eps[NSTRAIN * j], n, T, Tn, r, l0, law.ks, F);
           for (int k = 0; k < 3; k++) F[k] += fn * n[k];
-          if (EVFLAG && eflag_either)
-            energy = DLSM::spring_energy(kn_ij, un * un) + DLSM::spring_energy(ks_ij, shear2());
-        } else if (SHEAR) {
-          DLSM::intact_bond_force(fn, ks_ij, l0, n, T, Tn, F);
-          if (EVFLAG && eflag_either)
-            energy = DLSM::spring_energy(kn_ij, un * un) + DLSM::spring_energy(ks_ij, shear2());
-        } else {
+        } else if (SHEAR)
+          DLSM::intact_bond_force(fn, law.ks, l0, n, T, Tn, F);
+        else
           for (int k = 0; k < 3; k++) F[k] = fn * n[k];
-          if (EVFLAG && eflag_either) energy = DLSM::spring_energy(kn_ij, un * un);
-        }
+        if (EVFLAG && eflag_either)
+          energy = law.intact_energy(un, SHEAR ? DLSM::shear2_from_traction(T, Tn, n, l0) : 0.0);
       } else {
-        const double c = DLSM::contact_deformation(un);
-        const double fn = kn_ij * c;
+        const double fn = law.contact_force(un);
         for (int k = 0; k < 3; k++) F[k] = fn * n[k];
-        if (EVFLAG && eflag_either) energy = DLSM::spring_energy(kn_ij, c * c);
+        if (EVFLAG && eflag_either) energy = law.contact_energy(un);
       }
 
       if (SHEAR == 2 && in_fit) {    // the bond in both ends' fits: (Q_i + Q_j) dX on i

@@ -544,12 +544,54 @@ TEST(Springs, BondForceIsNormalPlusShearSpring)
 
 TEST(Failure, NormalAndShearCriteria)
 {
-  EXPECT_FALSE(bond_fails(0.9, 5.0, 1.0, 2.0, FAIL_NORMAL));    // shear ignored by default
-  EXPECT_TRUE(bond_fails(1.1, 0.0, 1.0, 2.0, FAIL_NORMAL));
-  EXPECT_TRUE(bond_fails(0.9, 2.1, 1.0, 2.0, FAIL_NORMAL_SHEAR));
-  EXPECT_FALSE(bond_fails(0.9, 1.9, 1.0, 2.0, FAIL_NORMAL_SHEAR));
-  EXPECT_FALSE(bond_fails(1.0e30, 1.0e30, UNBREAKABLE, UNBREAKABLE, FAIL_NORMAL_SHEAR));
-  EXPECT_FALSE(bond_fails(-5.0, 0.0, 1.0, 2.0, FAIL_NORMAL));    // compression never breaks
+  const BondLaw normal = {2.0, 1.0, 1.0, 2.0, FAIL_NORMAL}, both = {2.0, 1.0, 1.0, 2.0, FAIL_NORMAL_SHEAR};
+  EXPECT_FALSE(normal.fails(0.9, 5.0 * 5.0, 1.0));    // shear ignored by default
+  EXPECT_TRUE(normal.fails(1.1, 0.0, 1.0));
+  EXPECT_TRUE(both.fails(0.9, 2.1 * 2.1, 1.0));
+  EXPECT_FALSE(both.fails(0.9, 1.9 * 1.9, 1.0));
+  const BondLaw never = {2.0, 1.0, UNBREAKABLE, UNBREAKABLE, FAIL_NORMAL_SHEAR};
+  EXPECT_FALSE(never.fails(1.0e30, 1.0e60, 1.0));
+  EXPECT_FALSE(normal.fails(-5.0, 0.0, 1.0));    // compression never breaks
+  // a bond's strength factor scales both ultimate deformations
+  EXPECT_FALSE(both.fails(1.4, 2.9 * 2.9, 1.5));
+  EXPECT_TRUE(both.fails(1.6, 0.0, 1.5));
+  EXPECT_TRUE(both.fails(1.4, 3.1 * 3.1, 1.5));
+  EXPECT_EQ(normal_fails(2.1, 1.0, 1.0), normal.fails(normal_deformation(2.1, 1.0), 0.0, 1.0));
+}
+
+// a break releases the springs' energy less the contact's: all of it in tension, none of the
+// normal spring's in compression (the contact keeps it), the shear spring's always; the
+// contact's force is the derivative of its energy, and nothing in tension
+TEST(Failure, ReleasedEnergyIsIntactLessContact)
+{
+  const BondLaw law = {3.0, -0.7, 0.1, 0.2, FAIL_NORMAL_SHEAR};
+  for (double un : {0.25, 1.0e-3, 0.0, -2.0e-3, -0.4})
+    for (double us2 : {0.0, 4.0e-4}) {
+      const double intact = law.intact_energy(un, us2), contact = law.contact_energy(un);
+      EXPECT_NEAR(law.released_energy(un, us2), intact - contact, 1e-15 * std::fabs(intact));
+      EXPECT_EQ(contact, un < 0.0 ? spring_energy(law.kn, un * un) : 0.0);
+      const double h = 1.0e-7;
+      const double dE = (law.contact_energy(un + h) - law.contact_energy(un - h)) / (2 * h);
+      if (std::fabs(un) > h) EXPECT_NEAR(law.contact_force(un), dE, 1e-7 * law.kn);
+    }
+  EXPECT_DOUBLE_EQ(law.released_energy(0.25, 0.0), 0.5 * 3.0 * 0.25 * 0.25);
+  EXPECT_DOUBLE_EQ(law.released_energy(-0.25, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(law.released_energy(-0.25, 0.01), 0.5 * -0.7 * 0.01);
+}
+
+// the force pass forms |us|^2 from the traction: the same number as from shear_deformation()
+TEST(Springs, ShearFromTractionIsTheShearDeformation)
+{
+  double ei[NVOIGT], ej[NVOIGT];
+  strain_to_voigt(test_strain(3), ei);
+  strain_to_voigt(0.3 * test_strain(3).transpose() * test_strain(3) + 2.0 * test_strain(3), ej);
+  const Vec3 n = Vec3(0.3, -0.2, 0.9).normalized();
+  Vec3 us;
+  shear_deformation(ei, ej, n.data(), 1.3, us.data());
+  double T[3];
+  const double Tn = bond_traction(ei, ej, n.data(), T);
+  EXPECT_EQ(shear2_from_traction(T, Tn, n.data(), 1.3), length2(us.data()));
+  EXPECT_GT(us.squaredNorm(), 1e-8);
 }
 
 // the fracture energy per crack area of the sc lattice: the energy of its springs at failure,
