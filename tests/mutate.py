@@ -29,7 +29,7 @@ MUTANTS = {
     # once missed by the suite (issue 12), now caught by tests/test_sensitivity.py
     "shear-failure-off": (LAW, "return failure == FAIL_NORMAL_SHEAR && std::sqrt(us2) > lambda * Us;",
                           "return false;"),
-    "shear-criterion-not-passed": (PAIR, "const DLSM::Failure fmode = (DLSM::Failure) failure;",
+    "shear-criterion-not-passed": (PAIR, "const DLSM::Failure fmode = (DLSM::Failure) par.failure;",
                                    "const DLSM::Failure fmode = DLSM::FAIL_NORMAL;"),
     "damage-over-capacity": ("src/DLSM/compute_dlsm_damage.cpp", "damage[i] = (double) nbroken / n;",
                              "damage[i] = (double) nbroken / fix->maxpartner;"),
@@ -39,7 +39,7 @@ MUTANTS = {
         "strain[i][k] = (mask[i] & groupbit) ? (k < 3 ? 1.0 : 2.0) * eps[NCOL * i + k] : 0.0;"),
     "damp-half-chi": ("src/DLSM/fix_dlsm_damp.cpp", "DLSM::damping_force_of_sign(f[i][k], s[k], chi)",
                       "DLSM::damping_force_of_sign(f[i][k], s[k], 0.5 * chi)"),
-    "weibull-seed-ignored": (PAIR, "DLSM::point_uniform(q[0], q[1], q[2], weibull_seed)",
+    "weibull-seed-ignored": (PAIR, "DLSM::point_uniform(q[0], q[1], q[2], par.weibull_seed)",
                              "DLSM::point_uniform(q[0], q[1], q[2], 1)"),
     "absent-broken-not-counted": (PAIR, "      if (fix->state[i][m] != FixDLSMBonds::INTACT) nnotintact++;",
                                   "      if (fix->state[i][m] != FixDLSMBonds::INTACT && "
@@ -49,7 +49,7 @@ MUTANTS = {
     "shear-force-dropped": (PAIR, "DLSM::intact_bond_force(fn, law.ks, l0, n, T, Tn, F);",
                             "DLSM::intact_bond_force(fn, 0.0, l0, n, T, Tn, F);"),
     "contact-sign-flipped": (LAW, "return un < 0.0 ? un : 0.0;", "return un < 0.0 ? -un : 0.0;"),
-    "alpha-10-percent-off": (PAIR, ": sall[0] / sall[1] / vpart;", ": 1.1 * sall[0] / sall[1] / vpart;"),
+    "alpha-10-percent-off": (PAIR, ": sall[0] / sall[1] / par.vpart;", ": 1.1 * sall[0] / sall[1] / par.vpart;"),
     "weibull-draw-skipped": (PAIR, "  return DLSM::weibull_from_uniform(", "  return 1.0 + 0.0 * DLSM::weibull_from_uniform("),
     "shear-one-end-strain": (PAIR, "Tn = DLSM::bond_traction(epsi, &eps[NSTRAIN * j], n, T);",
                              "Tn = DLSM::bond_traction(epsi, epsi, n, T);"),
@@ -65,10 +65,10 @@ MUTANTS = {
     # the loaded faces (surface/exclude): the body's images not added, the in-face bonds whole
     "exclude-without-images": (PAIR, "bits[c / 32] |= 1U << (c % 32);", "(void) bits;"),
     "exclude-in-face-full-weight": (PHYS, "return (excluded && partner_excluded ? 1 : 2)", "return (false ? 1 : 2)"),
-    "mirror-shear-spring-unscaled": (PAIR, "= kssurf[j][DLSM::NSURFACE_CODES * i + c] = fc * ks[i][j];",
-                                     "= kssurf[j][DLSM::NSURFACE_CODES * i + c] = ks[i][j];"),
-    "thin-alpha-of-the-particles": (PAIR, "alpha = thin ? 0.5 * suml2_lattice / vpart :",
-                                    "alpha = false ? 0.5 * suml2_lattice / vpart :"),
+    "mirror-shear-spring-unscaled": (PAIR, "= par.kssurf[j][DLSM::NSURFACE_CODES * i + c] = fc * par.ks[i][j];",
+                                     "= par.kssurf[j][DLSM::NSURFACE_CODES * i + c] = par.ks[i][j];"),
+    "thin-alpha-of-the-particles": (PAIR, "alpha = thin ? 0.5 * suml2_lattice / par.vpart :",
+                                    "alpha = false ? 0.5 * suml2_lattice / par.vpart :"),
     "conservative-fit-term-dropped": (PAIR, "      if (SHEAR == 2 && in_fit) {", "      if (false) {"),
     "conservative-partner-fit-ignored": (PAIR, "(qi[3 * k] + qj[3 * k]) * dX[0]", "(qi[3 * k] + qi[3 * k]) * dX[0]"),
     "no-break-in-setup": (PAIR, "const int brk = break_active && !measuring_dt;",
@@ -82,7 +82,7 @@ MUTANTS = {
     # a restart file that loses the law
     "energy-scaling-as-strain": (PHYS, "return Un0 * (law == SCALE_ENERGY ? std::sqrt(ratio) : ratio);",
                                  "return Un0 * ratio;"),
-    "restart-drops-scaling-law": (PAIR, "Unscaling[i][j] = v[6] == DLSM::SCALE_ENERGY ? DLSM::SCALE_ENERGY",
+    "restart-drops-scaling-law": ("src/DLSM/dlsm_params.cpp", "Unscaling[i][j] = v[6] == DLSM::SCALE_ENERGY ? DLSM::SCALE_ENERGY",
                                   "Unscaling[i][j] = false ? DLSM::SCALE_ENERGY"),
 }
 

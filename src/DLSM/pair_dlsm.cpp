@@ -23,6 +23,7 @@
 #include "domain.h"
 #include "dlsm_checksum.h"
 #include "dlsm_fit_table.h"
+#include "dlsm_params.h"
 #include "dlsm_physics.h"
 #include "error.h"
 #include "fix_dlsm_bonds.h"
@@ -62,10 +63,7 @@ static constexpr double DIR_MATCH = 1.0e-6;
 /* ---------------------------------------------------------------------- */
 
 PairDLSM::PairDLSM(LAMMPS *lmp) :
-    Pair(lmp), rbond(0.0), shearflag(1), failure(DLSM::FAIL_NORMAL), model(DLSM::SOLID3D),
-    thick(1.0), vuser(0.0), weibull_m(0.0), weibull_seed(0), surface(DLSM::SURFACE_NONE), exclude_bit(0),
-    E(nullptr), nu(nullptr), Un(nullptr), Us(nullptr),
-    Unref(nullptr), dref(nullptr), Unscaling(nullptr), kn(nullptr), ks(nullptr), knsurf(nullptr), kssurf(nullptr), density(nullptr), alpha(0.0), nbond_lattice(0), vpart(0.0), dsize(0.0),
+    Pair(lmp), par(lmp), exclude_bit(0), alpha(0.0), nbond_lattice(0), dsize(0.0),
     shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
     nmax_own(0), strain(nullptr), fgrad(nullptr), qmat(nullptr), jlocal(nullptr), nend(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
     first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0), dtcrit_signature(0), measuring_dt(false), normal_break_active(0), nentries(0), nnotintact(0)
@@ -99,24 +97,14 @@ PairDLSM::~PairDLSM()
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
-    memory->destroy(E);
-    memory->destroy(nu);
-    memory->destroy(Un);
-    memory->destroy(Us);
-    memory->destroy(Unref);
-    memory->destroy(dref);
-    memory->destroy(Unscaling);
-    memory->destroy(kn);
-    memory->destroy(knsurf);
-    memory->destroy(kssurf);
-    memory->destroy(ks);
-    memory->destroy(density);
   }
   // the bond store (fix DLSM_BONDS) is the state of the material: it outlives a redefinition
   // of the pair style (e.g. to switch shear springs off); unfix DLSM_BONDS starts afresh
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the settings and the material table (DLSMParams); the pair's own setflag and cutsq
+------------------------------------------------------------------------- */
 
 void PairDLSM::allocate()
 {
@@ -126,363 +114,18 @@ void PairDLSM::allocate()
   for (int i = 1; i < n; i++)
     for (int j = i; j < n; j++) setflag[i][j] = 0;
   memory->create(cutsq, n, n, "pair:cutsq");
-  memory->create(E, n, n, "pair:E");
-  memory->create(nu, n, n, "pair:nu");
-  memory->create(Un, n, n, "pair:Un");
-  memory->create(Us, n, n, "pair:Us");
-  memory->create(Unref, n, n, "pair:Unref");
-  memory->create(dref, n, n, "pair:dref");
-  memory->create(Unscaling, n, n, "pair:Unscaling");
-  memory->create(kn, n, n, "pair:kn");
-  memory->create(ks, n, n, "pair:ks");
-  memory->create(knsurf, n, DLSM::NSURFACE_CODES * n, "pair:knsurf");
-  memory->create(kssurf, n, DLSM::NSURFACE_CODES * n, "pair:kssurf");
-  memory->create(density, n, "pair:density");
-  for (int i = 0; i < n; i++) density[i] = 0.0;
-}
-
-/* ----------------------------------------------------------------------
-   pair_style dlsm rbond keyword value ...
-------------------------------------------------------------------------- */
-
-// a pair_style value that must be > 0 (utils::numeric() refuses values out of range)
-static double positive_value(const char *file, int line, const char *what, const std::string &s,
-                             LAMMPS *lmp)
-{
-  const double v = utils::numeric(file, line, s, false, lmp);
-  if (v <= 0.0) lmp->error->all(file, line, "Pair style dlsm: {} must be > 0, got {}", what, s);
-  return v;
+  par.allocate();
 }
 
 void PairDLSM::settings(int narg, char **arg)
 {
-  if (narg < 1) utils::missing_cmd_args(FLERR, "pair_style dlsm", error);
-  rbond = positive_value(FLERR, "rbond", arg[0], lmp);
-
-  const int dim = domain->dimension;
-  shearflag = SHEAR_PAPER;
-  failure = DLSM::FAIL_NORMAL;
-  model = (dim == 2) ? DLSM::PLANE_STRESS : DLSM::SOLID3D;
-  thick = 1.0;
-  vuser = 0.0;
-  weibull_m = 0.0;
-  weibull_seed = 0;
-  surface = DLSM::SURFACE_NONE;
-  surface_exclude.clear();
-
-  int iarg = 1;
-  while (iarg < narg) {
-    const std::string key = arg[iarg];
-    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style dlsm " + key, error);
-    const std::string val = arg[iarg + 1];
-    if (key == "shear") {
-      if (val == "conservative")
-        shearflag = SHEAR_CONSERVATIVE;
-      else if (val == "yes" || val == "no" || val == "on" || val == "off" || val == "true" ||
-               val == "false")
-        shearflag = utils::logical(FLERR, val, false, lmp) ? SHEAR_PAPER : SHEAR_OFF;
-      else
-        error->all(FLERR, "Pair style dlsm: unknown shear value {} (allowed: yes, no, "
-                   "conservative)", val);
-    } else if (key == "failure") {
-      if (val == "normal")
-        failure = DLSM::FAIL_NORMAL;
-      else if (val == "normal/shear")
-        failure = DLSM::FAIL_NORMAL_SHEAR;
-      else
-        error->all(FLERR, "Pair style dlsm: unknown failure value {} (allowed: normal, normal/shear)",
-                   val);
-    } else if (key == "plane") {
-      if (dim != 2) error->all(FLERR, "Pair style dlsm: keyword plane requires dimension 2");
-      if (val == "stress")
-        model = DLSM::PLANE_STRESS;
-      else if (val == "strain")
-        model = DLSM::PLANE_STRAIN;
-      else
-        error->all(FLERR, "Pair style dlsm: unknown plane value {} (allowed: stress, strain)", val);
-    } else if (key == "thickness") {
-      if (dim != 2) error->all(FLERR, "Pair style dlsm: keyword thickness requires dimension 2");
-      thick = positive_value(FLERR, "thickness", val, lmp);
-    } else if (key == "weibull") {
-      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "pair_style dlsm weibull", error);
-      weibull_m = positive_value(FLERR, "weibull shape m", val, lmp);
-      weibull_seed = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
-      if (weibull_seed <= 0)
-        error->all(FLERR, "Pair style dlsm: weibull seed must be > 0, got {}", arg[iarg + 2]);
-      iarg++;
-    } else if (key == "volume") {
-      vuser = positive_value(FLERR, "volume", val, lmp);
-    } else if (key == "surface") {
-      if (val == "none")
-        surface = DLSM::SURFACE_NONE;
-      else if (val == "mirror")
-        surface = DLSM::SURFACE_MIRROR;
-      else
-        error->all(FLERR, "Pair style dlsm: unknown surface value {} (allowed: none, mirror)", val);
-    } else if (key == "surface/exclude") {
-      surface_exclude = val;    // (a group ID, found at init: groups may come later)
-      if (surface_exclude.size() > MAX_GROUP_ID)
-        error->all(FLERR, "Pair style dlsm: surface/exclude group ID is longer than {} characters",
-                   MAX_GROUP_ID);
-    } else {
-      error->all(FLERR,
-                 "Pair style dlsm: unknown keyword {} (allowed: shear, failure, plane, thickness, "
-                 "volume, weibull, surface, surface/exclude)",
-                 key);
-    }
-    iarg += 2;
-  }
-  if (!shearflag && failure == DLSM::FAIL_NORMAL_SHEAR)
-    error->all(FLERR, "Pair style dlsm: failure normal/shear requires shear yes");
-  if (!surface_exclude.empty() && surface != DLSM::SURFACE_MIRROR)
-    error->all(FLERR, "Pair style dlsm: keyword surface/exclude requires surface mirror");
-}
-
-/* ----------------------------------------------------------------------
-   pair_coeff I J E nu Un [Us]
-   pair_coeff * * file.dlsm name1 ... nameN   (one material per atom type)
-   Un, Us: ultimate deformations (distance) or "none" (never breaks)
-------------------------------------------------------------------------- */
-
-static double parse_ultimate(const char *file, int line, const std::string &s, const char *what,
-                             LAMMPS *lmp)
-{
-  if (s == "none") return DLSM::UNBREAKABLE;
-  const double v = utils::numeric(file, line, s, false, lmp);
-  if (v <= 0.0) lmp->error->all(file, line, "Pair coeff dlsm: {} must be > 0 or none, got {}", what, s);
-  return v;
-}
-
-// E > 0 and -1 < nu < 1/2: the range in which the lattice's bulk and shear moduli are positive
-
-static void check_elastic(double E, double nu, const std::string &what, Error *error)
-{
-  if (!(E > 0.0)) error->all(FLERR, "Pair coeff dlsm: E must be > 0, got {} ({})", E, what);
-  if (!(nu > -1.0 && nu < 0.5))
-    error->all(FLERR, "Pair coeff dlsm: nu must lie in (-1, 0.5), got {} ({})", nu, what);
-}
-
-/* a type range of pair_coeff; utils::bounds() of LAMMPS 4 Feb 2025 lets std::stol throw on
-   some malformed ranges (such as "-"), which would abort the run without a message          */
-
-static void type_range(const char *file, int line, const char *str, int ntypes, int &lo, int &hi,
-                       Error *error)
-{
-  try {
-    utils::bounds(file, line, str, 1, ntypes, lo, hi, error);
-  } catch (std::logic_error &) {
-    error->all(file, line, "Pair coeff dlsm: invalid atom type range {} (allowed: N, *, N*, *M, N*M)",
-               str);
-  }
-}
-
-/* ----------------------------------------------------------------------
-   a potential file of materials (rank 0): one per line, name E nu density
-   Un d0 [scaling], every value checked; errors name the file, the line and
-   the field. scaling (strain or energy, default strain) is returned as a
-   DLSM::UnScaling in the sixth value
-------------------------------------------------------------------------- */
-
-static constexpr int MATERIAL_VALUES = 6;    // E nu density Un d0 scaling
-using MaterialValues = std::array<double, MATERIAL_VALUES>;
-
-static std::map<std::string, MaterialValues> read_material_file(const std::string &file, LAMMPS *lmp)
-{
-  static constexpr const char *FIELDS[7] = {"name", "E", "nu", "density", "Un", "d0", "scaling"};
-  Error *error = lmp->error;
-  FILE *fp = utils::open_potential(file, lmp, nullptr);
-  if (!fp)
-    error->one(FLERR, "Pair coeff dlsm: cannot open potential file {}: {}", file,
-               utils::getsyserror());
-  std::map<std::string, MaterialValues> materials;
-  std::map<std::string, int> line_of;
-  static constexpr int MAXLINE = 4096;
-  char buf[MAXLINE];
-  int lineno = 0;
-  while (utils::fgets_trunc(buf, MAXLINE, fp)) {
-    lineno++;
-    const auto words = utils::split_words(utils::trim_comment(buf));
-    if (words.empty()) continue;
-    if (words.size() != 6 && words.size() != 7)
-      error->one(FLERR,
-                 "Pair coeff dlsm: potential file {} line {}: expected 6 or 7 words (name E nu "
-                 "density Un d0 [scaling]), got {}",
-                 file, lineno, words.size());
-    MaterialValues v;
-    for (int k = 0; k < 5; k++) {
-      if (!utils::is_double(words[k + 1]))
-        error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: {} is not a number: {}", file,
-                   lineno, FIELDS[k + 1], words[k + 1]);
-      v[k] = std::strtod(words[k + 1].c_str(), nullptr);    // (overflow: inf, refused below)
-      if (!std::isfinite(v[k]))
-        error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: {} is not finite: {}", file,
-                   lineno, FIELDS[k + 1], words[k + 1]);
-    }
-    auto bad = [&](int k, const char *allowed) {
-      error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: {} must be {}, got {}", file,
-                 lineno, FIELDS[k + 1], allowed, words[k + 1]);
-    };
-    if (!(v[0] > 0.0)) bad(0, "> 0");
-    if (!(v[1] > -1.0 && v[1] < 0.5)) bad(1, "in (-1, 0.5)");
-    if (!(v[2] > 0.0)) bad(2, "> 0");
-    if (!(v[3] >= 0.0)) bad(3, ">= 0 (0: never breaks)");
-    if (!(v[4] >= 0.0)) bad(4, ">= 0 (0: Un is absolute)");
-    v[5] = DLSM::SCALE_STRAIN;
-    if (words.size() == 7) {
-      if (words[6] == "energy")
-        v[5] = DLSM::SCALE_ENERGY;
-      else if (words[6] != "strain")
-        bad(5, "strain or energy");
-      if (v[4] == 0.0)
-        error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: scaling {} needs d0 > 0 "
-                   "(d0 = 0: Un is absolute and does not scale)", file, lineno, words[6]);
-    }
-    const auto seen = line_of.find(words[0]);
-    if (seen != line_of.end())
-      error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: material {} is already defined "
-                 "on line {}", file, lineno, words[0], seen->second);
-    line_of[words[0]] = lineno;
-    materials[words[0]] = v;
-  }
-  fclose(fp);
-  return materials;
+  par.settings(narg, arg);
 }
 
 void PairDLSM::coeff(int narg, char **arg)
 {
   if (!allocated) allocate();
-  if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff dlsm", error);
-
-  int ilo, ihi, jlo, jhi;
-  type_range(FLERR, arg[0], atom->ntypes, ilo, ihi, error);
-  type_range(FLERR, arg[1], atom->ntypes, jlo, jhi, error);
-
-  const bool numeric = utils::is_double(arg[2]);
-  int count = 0;
-
-  if (numeric) {
-    if (narg < 5 || narg > 6)
-      error->all(FLERR, "Pair coeff dlsm: expected I J E nu Un [Us], got {} arguments", narg);
-    const double E_one = utils::numeric(FLERR, arg[2], false, lmp);
-    const double nu_one = utils::numeric(FLERR, arg[3], false, lmp);
-    const double Un_one = parse_ultimate(FLERR, arg[4], "Un", lmp);
-    double Us_one = DLSM::UNBREAKABLE;
-    if (narg == 6) {
-      if (failure != DLSM::FAIL_NORMAL_SHEAR)
-        error->all(FLERR, "Pair coeff dlsm: Us requires pair_style dlsm keyword failure normal/shear");
-      Us_one = parse_ultimate(FLERR, arg[5], "Us", lmp);
-    } else if (failure == DLSM::FAIL_NORMAL_SHEAR)
-      error->all(FLERR, "Pair coeff dlsm: failure normal/shear requires Us (I J E nu Un Us)");
-    check_elastic(E_one, nu_one, fmt::format("types {} {}", arg[0], arg[1]), error);
-    for (int i = ilo; i <= ihi; i++)
-      for (int j = MAX(jlo, i); j <= jhi; j++) {
-        E[i][j] = E_one;
-        nu[i][j] = nu_one;
-        Un[i][j] = Un_one;
-        Us[i][j] = Us_one;
-        Unref[i][j] = dref[i][j] = 0.0;
-        Unscaling[i][j] = DLSM::SCALE_STRAIN;
-        setflag[i][j] = 1;
-        count++;
-      }
-  } else {
-    // potential file: pair_coeff * * file name1 ... nameN
-    if (ilo != 1 || ihi != atom->ntypes || jlo != 1 || jhi != atom->ntypes)
-      error->all(FLERR, "Pair coeff dlsm: a potential file requires pair_coeff * *");
-    if (narg != 3 + atom->ntypes)
-      error->all(FLERR, "Pair coeff dlsm: expected {} material names after the file, got {}",
-                 atom->ntypes, narg - 3);
-    if (failure == DLSM::FAIL_NORMAL_SHEAR)
-      error->all(FLERR, "Pair coeff dlsm: failure normal/shear needs Us: use numeric pair_coeff");
-
-    // rank 0 reads the file; each type gets the material named for it:
-    // E, nu, density, Un, d0 (d0 > 0: Un is for particles of size d0 and scales with size),
-    // scaling (the law it scales by)
-    static constexpr int NVAL = MATERIAL_VALUES;
-    const int ntypes = atom->ntypes;
-    std::vector<double> mat((ntypes + 1) * NVAL, 0.0);
-    std::string missing;
-    if (comm->me == 0) {
-      const auto materials = read_material_file(arg[2], lmp);
-      for (int i = 1; i <= ntypes; i++) {
-        const auto it = materials.find(arg[2 + i]);
-        if (it == materials.end())
-          missing += std::string(" ") + arg[2 + i];
-        else
-          for (int k = 0; k < NVAL; k++) mat[i * NVAL + k] = it->second[k];
-      }
-    }
-    int nmissing = missing.size();
-    MPI_Bcast(&nmissing, 1, MPI_INT, 0, world);
-    if (nmissing)
-      error->all(FLERR, "Pair coeff dlsm: material(s){} not found in potential file {}", missing,
-                 arg[2]);
-    MPI_Bcast(mat.data(), mat.size(), MPI_DOUBLE, 0, world);
-
-    struct Material {
-      double E, nu, rho, Un, d0;
-      DLSM::UnScaling law;
-    };
-    std::vector<Material> per_type(ntypes + 1);
-    for (int i = 1; i <= ntypes; i++) {
-      const double *v = &mat[i * NVAL];
-      per_type[i] = {v[0], v[1], v[2], v[3], v[4],
-                     v[5] == DLSM::SCALE_ENERGY ? DLSM::SCALE_ENERGY : DLSM::SCALE_STRAIN};
-      density[i] = v[2];
-      check_elastic(v[0], v[1], fmt::format("material {} in {}", arg[2 + i], arg[2]), error);
-    }
-    // a material without a strength (Un = 0, e.g. one not yet calibrated) never breaks: said
-    // once per material, since a fracture run with it shows no crack
-    std::vector<std::string> unbreakable;
-    for (int i = 1; i <= ntypes; i++)
-      if (per_type[i].Un == 0.0 &&
-          std::find(unbreakable.begin(), unbreakable.end(), arg[2 + i]) == unbreakable.end()) {
-        unbreakable.emplace_back(arg[2 + i]);
-        if (comm->me == 0)
-          error->warning(FLERR, "Pair coeff dlsm: material {} in {} has Un = 0: its bonds never "
-                         "break (give it a strength to model fracture)", arg[2 + i], arg[2]);
-      }
-    // cross pairs: mean E and nu, the weaker strength
-    for (int i = 1; i <= atom->ntypes; i++)
-      for (int j = i; j <= atom->ntypes; j++) {
-        const Material &a = per_type[i], &b = per_type[j];
-        E[i][j] = 0.5 * (a.E + b.E);
-        nu[i][j] = 0.5 * (a.nu + b.nu);
-        Us[i][j] = DLSM::UNBREAKABLE;
-        // size-scaled: Un > 0 and d0 > 0 (Un = 0: never breaks, at any size)
-        const bool scaled_a = a.Un > 0.0 && a.d0 > 0.0, scaled_b = b.Un > 0.0 && b.d0 > 0.0;
-        if (a.Un > 0.0 && b.Un > 0.0 && scaled_a != scaled_b)
-          error->all(FLERR, "Pair coeff dlsm: materials of types {} and {} mix absolute and "
-                     "size-scaled ultimate deformations", i, j);
-        if (scaled_a && scaled_b && a.law != b.law)
-          error->all(FLERR, "Pair coeff dlsm: materials of types {} and {} scale their ultimate "
-                     "deformations by different laws (strain and energy)", i, j);
-        Unref[i][j] = dref[i][j] = 0.0;
-        Unscaling[i][j] = DLSM::SCALE_STRAIN;
-        if (scaled_a || scaled_b) {
-          // the weaker at every size: both scale by one law (compared at a size of 1)
-          const auto at_unit = [](const Material &m) {
-            return m.Un > 0.0 ? DLSM::scaled_ultimate(m.Un, m.d0, 1.0, m.law) : DLSM::UNBREAKABLE;
-          };
-          const Material &w = at_unit(a) <= at_unit(b) ? a : b;
-          Unref[i][j] = w.Un;
-          dref[i][j] = w.d0;
-          Unscaling[i][j] = w.law;
-          Un[i][j] = DLSM::UNBREAKABLE;    // (set from the particle size in init)
-        } else {
-          // absolute, or Un = 0 in a file: never breaks
-          const double ua = a.Un > 0.0 ? a.Un : DLSM::UNBREAKABLE;
-          const double ub = b.Un > 0.0 ? b.Un : DLSM::UNBREAKABLE;
-          Un[i][j] = MIN(ua, ub);
-        }
-        setflag[i][j] = 1;
-        count++;
-      }
-  }
-
-  if (count == 0)
-    error->all(FLERR, "Pair coeff dlsm: types {} {} name no pair I <= J (give the lower type first)",
-               arg[0], arg[1]);
+  par.coeff(narg, arg, setflag);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -492,9 +135,9 @@ void PairDLSM::init_style()
   if (!atom->tag_enable) error->all(FLERR, "Pair style dlsm requires atom IDs");
   if (atom->map_style == Atom::MAP_NONE)
     error->all(FLERR, "Pair style dlsm requires an atom map (atom_modify map array or hash)");
-  if (domain->dimension == 3 && model != DLSM::SOLID3D)
+  if (domain->dimension == 3 && par.model != DLSM::SOLID3D)
     error->all(FLERR, "Pair style dlsm: plane stress/strain requires dimension 2");
-  if (domain->dimension == 2 && model == DLSM::SOLID3D)
+  if (domain->dimension == 2 && par.model == DLSM::SOLID3D)
     error->all(FLERR, "Pair style dlsm: pair_style was defined before dimension 2; redefine it");
 
   // the bond store, created once and kept across runs
@@ -513,11 +156,11 @@ void PairDLSM::init_style()
 
   // the particles of loaded faces, which surface mirror weighs as the body's boundary
   exclude_bit = 0;
-  if (!surface_exclude.empty()) {
-    const int igroup = group->find(surface_exclude);
+  if (!par.surface_exclude.empty()) {
+    const int igroup = group->find(par.surface_exclude);
     if (igroup < 0)
       error->all(FLERR, "Pair style dlsm: surface/exclude group {} does not exist",
-                 surface_exclude);
+                 par.surface_exclude);
     exclude_bit = group->bitmask[igroup];
   }
 }
@@ -535,9 +178,8 @@ double PairDLSM::init_one(int i, int j)
 {
   if (setflag[i][j] == 0)
     error->all(FLERR, "Pair style dlsm: no pair_coeff for types {} {} (no mixing)", i, j);
-  for (double **p : {E, nu, Un, Us, Unref, dref}) p[j][i] = p[i][j];
-  Unscaling[j][i] = Unscaling[i][j];
-  return rbond;
+  par.symmetrize(i, j);
+  return par.rbond;
 }
 
 /* ----------------------------------------------------------------------
@@ -601,11 +243,11 @@ std::uint64_t PairDLSM::timestep_signature() const
   std::uint64_t h = DLSM::fnv1a(&shear_active, sizeof shear_active);
   // the surface factors scale springs, and the conservative shear force is stiffer than the
   // paper's: both change the highest frequency
-  h = DLSM::fnv1a(&surface, sizeof surface, h);
-  h = DLSM::fnv1a(&shearflag, sizeof shearflag, h);
+  h = DLSM::fnv1a(&par.surface, sizeof par.surface, h);
+  h = DLSM::fnv1a(&par.shearflag, sizeof par.shearflag, h);
   for (int i = 1; i <= ntypes; i++) {
-    h = DLSM::fnv1a(kn[i] + 1, ntypes * sizeof(double), h);
-    h = DLSM::fnv1a(ks[i] + 1, ntypes * sizeof(double), h);
+    h = DLSM::fnv1a(par.kn[i] + 1, ntypes * sizeof(double), h);
+    h = DLSM::fnv1a(par.ks[i] + 1, ntypes * sizeof(double), h);
   }
   if (atom->mass) h = DLSM::fnv1a(atom->mass + 1, ntypes * sizeof(double), h);
   std::uint64_t atoms = 0, all = 0;
@@ -681,7 +323,7 @@ double PairDLSM::measure_critical_timestep()
   MPI_Allreduce(&fmax_local, &fmax, 1, MPI_DOUBLE, MPI_MAX, world);
   for (int a = 1; a <= atom->ntypes; a++)
     for (int b = 1; b <= atom->ntypes; b++)
-      kmax = MAX(kmax, MAX(std::fabs(kn[a][b]), shear_active ? std::fabs(ks[a][b]) : 0.0));
+      kmax = MAX(kmax, MAX(std::fabs(par.kn[a][b]), shear_active ? std::fabs(par.ks[a][b]) : 0.0));
   if (fmax > F0_NEGLIGIBLE * kmax * PERTURB * dsize) {
     f0.resize(3 * nlocal);
     for (int i = 0; i < nlocal; i++)
@@ -734,7 +376,7 @@ void PairDLSM::build_bonds()
   int **firstneigh = list->firstneigh;
   double **x = atom->x;
   tagint *tag = atom->tag;
-  const double rbsq = rbond * rbond;
+  const double rbsq = par.rbond * par.rbond;
   auto bonded = [&](int i, int j, double *d) {
     for (int k = 0; k < 3; k++) d[k] = x[j][k] - x[i][k];
     return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < rbsq;
@@ -749,7 +391,7 @@ void PairDLSM::build_bonds()
     int n = 0;
     for (int jj = 0; jj < numneigh[i]; jj++) {
       if (!bonded(i, firstneigh[i][jj] & NEIGHMASK, d)) continue;
-      fix->add_direction(d, rbond);
+      fix->add_direction(d, par.rbond);
       n++;
     }
     nlocal_max = MAX(nlocal_max, n);
@@ -757,10 +399,10 @@ void PairDLSM::build_bonds()
   int maxp = 0;
   MPI_Allreduce(&nlocal_max, &maxp, 1, MPI_INT, MPI_MAX, world);
   if (maxp == 0)
-    error->all(FLERR, "Pair style dlsm: rbond = {} creates no bonds (lattice spacing larger?)", rbond);
+    error->all(FLERR, "Pair style dlsm: rbond = {} creates no bonds (lattice spacing larger?)", par.rbond);
   // a lattice's few distinct reference vectors are stored once, as a table (collective)
   const int compact = fix->make_direction_table();
-  fix->set_maxpartner(maxp, weibull_m > 0.0 ? 1 : 0, compact);
+  fix->set_maxpartner(maxp, par.weibull_m > 0.0 ? 1 : 0, compact);
 
   // pass 2: store partner tags and reference vectors, in decreasing order of the partner's
   // tag: the bonds computed from this end (to a larger tag, see eval) come first, so that the
@@ -819,13 +461,13 @@ void PairDLSM::build_bonds()
 
 double PairDLSM::strength_of(const double *xi, const double *d) const
 {
-  if (weibull_m <= 0.0) return 1.0;
+  if (par.weibull_m <= 0.0) return 1.0;
   double mid[3] = {xi[0] + 0.5 * d[0], xi[1] + 0.5 * d[1], xi[2] + 0.5 * d[2]};
   domain->remap(mid);
   std::int64_t q[3];
   for (int k = 0; k < 3; k++)
-    q[k] = std::llround((mid[k] - domain->boxlo[k]) / (DLSM::MIDPOINT_GRID * rbond));
-  return DLSM::weibull_from_uniform(DLSM::point_uniform(q[0], q[1], q[2], weibull_seed), weibull_m);
+    q[k] = std::llround((mid[k] - domain->boxlo[k]) / (DLSM::MIDPOINT_GRID * par.rbond));
+  return DLSM::weibull_from_uniform(DLSM::point_uniform(q[0], q[1], q[2], par.weibull_seed), par.weibull_m);
 }
 
 /* ----------------------------------------------------------------------
@@ -841,9 +483,9 @@ void PairDLSM::derive_constants()
   // (and written to restart files) afterwards, like the bonds
 
   const int dim = domain->dimension;
-  if (vuser > 0.0)
-    vpart = vuser * (dim == 2 ? thick : 1.0);
-  else if (vpart == 0.0) {
+  if (par.vuser > 0.0)
+    par.vpart = par.vuser * (dim == 2 ? par.thick : 1.0);
+  else if (par.vpart == 0.0) {
     Lattice *lat = domain->lattice;
     if (!lat || lat->style == Lattice::NONE)
       error->all(FLERR, "Pair style dlsm needs the volume per particle: define a lattice or use "
@@ -861,7 +503,7 @@ void PairDLSM::derive_constants()
       cell = std::fabs(e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
                        e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
                        e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]));
-    vpart = cell / lat->nbasis * (dim == 2 ? thick : 1.0);
+    par.vpart = cell / lat->nbasis * (dim == 2 ? par.thick : 1.0);
   }
 
   // alpha over the fully coordinated particles (the interior of a lattice): sum over bonds,
@@ -881,7 +523,7 @@ void PairDLSM::derive_constants()
   MPI_Allreduce(&nb_local, &nbfull, 1, MPI_INT, MPI_MAX, world);
   MPI_Allreduce(&dmin_local, &dsize, 1, MPI_DOUBLE, MPI_MIN, world);
   double suml2_lattice = 0.0;
-  nbond_lattice = (vuser > 0.0) ? 0 : lattice_bonds(suml2_lattice);
+  nbond_lattice = (par.vuser > 0.0) ? 0 : lattice_bonds(suml2_lattice);
   double s[2] = {0.0, 0.0}, sall[2];
   for (int i = 0; i < nlocal; i++) {
     if (npartner[i] != nbfull) continue;
@@ -898,15 +540,15 @@ void PairDLSM::derive_constants()
   MPI_Allreduce(&nbond_local, &nbond_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (nbond_all == 0) error->all(FLERR, "Pair style dlsm: the model has no bonds");
   const bool thin = nbond_lattice > nbfull;    // no particle has all the lattice's bonds
-  alpha = thin ? 0.5 * suml2_lattice / vpart : sall[0] / sall[1] / vpart;
-  if (thin && surface == DLSM::SURFACE_NONE && comm->me == 0 && first_setup)
+  alpha = thin ? 0.5 * suml2_lattice / par.vpart : sall[0] / sall[1] / par.vpart;
+  if (thin && par.surface == DLSM::SURFACE_NONE && comm->me == 0 && first_setup)
     error->warning(FLERR,
                    "Pair style dlsm: no particle has all {} bonds of the lattice (at most {}: a "
                    "plate of few layers?); its in-plane stiffness lacks the bonds beyond its faces "
                    "(use pair_style dlsm ... surface mirror)",
                    nbond_lattice, nbfull);
 
-  if (surface == DLSM::SURFACE_MIRROR) surface_codes();
+  if (par.surface == DLSM::SURFACE_MIRROR) surface_codes();
 
   // spring constants, failure thresholds, and the stable time step
 
@@ -926,28 +568,28 @@ void PairDLSM::derive_constants()
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
       // E * length is a force per length in lj, si, cgs; nktv2p converts it elsewhere
-      const auto k = DLSM::springs_from_elastic(E[i][j], nu[i][j], alpha, (DLSM::Model) model);
-      kn[i][j] = kn[j][i] = k.kn / force->nktv2p;
-      ks[i][j] = ks[j][i] = shearflag ? k.ks / force->nktv2p : 0.0;
+      const auto k = DLSM::springs_from_elastic(par.E[i][j], par.nu[i][j], alpha, (DLSM::Model) par.model);
+      par.kn[i][j] = par.kn[j][i] = k.kn / force->nktv2p;
+      par.ks[i][j] = par.ks[j][i] = par.shearflag ? k.ks / force->nktv2p : 0.0;
       for (int c = 0; c < DLSM::NSURFACE_CODES; c++) {
         const double fc = DLSM::surface_factor(c);
-        knsurf[i][DLSM::NSURFACE_CODES * j + c] = knsurf[j][DLSM::NSURFACE_CODES * i + c] = fc * kn[i][j];
-        kssurf[i][DLSM::NSURFACE_CODES * j + c] = kssurf[j][DLSM::NSURFACE_CODES * i + c] = fc * ks[i][j];
+        par.knsurf[i][DLSM::NSURFACE_CODES * j + c] = par.knsurf[j][DLSM::NSURFACE_CODES * i + c] = fc * par.kn[i][j];
+        par.kssurf[i][DLSM::NSURFACE_CODES * j + c] = par.kssurf[j][DLSM::NSURFACE_CODES * i + c] = fc * par.ks[i][j];
       }
-      if (ks[i][j] != 0.0) shear_active = 1;
-      if (dref[i][j] > 0.0)
-        Un[i][j] = Un[j][i] = DLSM::scaled_ultimate(Unref[i][j], dref[i][j], dsize,
-                                                    (DLSM::UnScaling) Unscaling[i][j]);
-      if (std::isfinite(Un[i][j]) || (failure == DLSM::FAIL_NORMAL_SHEAR && std::isfinite(Us[i][j])))
+      if (par.ks[i][j] != 0.0) shear_active = 1;
+      if (par.dref[i][j] > 0.0)
+        par.Un[i][j] = par.Un[j][i] = DLSM::scaled_ultimate(par.Unref[i][j], par.dref[i][j], dsize,
+                                                    (DLSM::UnScaling) par.Unscaling[i][j]);
+      if (std::isfinite(par.Un[i][j]) || (par.failure == DLSM::FAIL_NORMAL_SHEAR && std::isfinite(par.Us[i][j])))
         break_active = 1;
-      if (std::isfinite(Un[i][j])) normal_break_active = 1;
+      if (std::isfinite(par.Un[i][j])) normal_break_active = 1;
       const double m = atom->rmass_flag ? mmin : MIN(mass[i], mass[j]);
       // a = f / m * ftm2v: the time step of a mass m / ftm2v in the run's units
-      const double dt_ij = DLSM::critical_timestep(m / force->ftm2v, kn[i][j], ks[i][j], spring_sum);
+      const double dt_ij = DLSM::critical_timestep(m / force->ftm2v, par.kn[i][j], par.ks[i][j], spring_sum);
       dtcrit = MIN(dtcrit, dt_ij);
       summary += fmt::format("  types {} {}: E {:.6g} nu {:.6g} kn {:.6g} ks {:.6g} Un {:.6g} "
                              "dt bound {:.6g}\n",
-                             i, j, E[i][j], nu[i][j], kn[i][j], ks[i][j], Un[i][j], dt_ij);
+                             i, j, par.E[i][j], par.nu[i][j], par.kn[i][j], par.ks[i][j], par.Un[i][j], dt_ij);
     }
 
   if (comm->me == 0 && first_setup) {
@@ -955,22 +597,22 @@ void PairDLSM::derive_constants()
     static constexpr double MASS_TOL = 1.0e-6;
     if (!atom->rmass_flag)
       for (int i = 1; i <= ntypes; i++)
-        if (density[i] > 0.0 && std::fabs(mass[i] - density[i] * vpart) > MASS_TOL * mass[i])
+        if (par.density[i] > 0.0 && std::fabs(mass[i] - par.density[i] * par.vpart) > MASS_TOL * mass[i])
           error->warning(FLERR,
                          "Pair style dlsm: mass {:.6g} of type {} differs from density * volume "
                          "per particle = {:.6g}",
-                         mass[i], i, density[i] * vpart);
+                         mass[i], i, par.density[i] * par.vpart);
     utils::logmesg(lmp,
                    "pair dlsm: {} bonds, {:.4g} bonds per particle (max {}), particle size {:.6g}, "
                    "volume per particle {:.6g}, alpha {:.6g}{}, shear springs {}, "
                    "{}, surface {}\n{}",
-                   nbond_all / 2, (double) nbond_all / atom->natoms, nbfull, dsize, vpart, alpha,
+                   nbond_all / 2, (double) nbond_all / atom->natoms, nbfull, dsize, par.vpart, alpha,
                    thin ? fmt::format(" (of the lattice's {} bonds per site)", nbond_lattice) : "",
                    shear_active ? "on" : "off", break_active ? "breakable" : "unbreakable",
-                   surface == DLSM::SURFACE_MIRROR ? "mirror" : "none", summary);
+                   par.surface == DLSM::SURFACE_MIRROR ? "mirror" : "none", summary);
   }
   // the shear failure criterion needs the strain pass even where ks = 0 (nu = 1/4)
-  if (failure == DLSM::FAIL_NORMAL_SHEAR) shear_active = 1;
+  if (par.failure == DLSM::FAIL_NORMAL_SHEAR) shear_active = 1;
   first_setup = 0;
   dtcrit_bound = dtcrit;
 }
@@ -996,9 +638,9 @@ int PairDLSM::lattice_bonds(double &suml2) const
   int reach[3] = {0, 0, 0};
   for (int k = 0; k < dim; k++) {
     const double height = cell / e[(k + 1) % 3].cross(e[(k + 2) % 3]).norm();
-    reach[k] = static_cast<int>(std::ceil(rbond / height)) + 1;
+    reach[k] = static_cast<int>(std::ceil(par.rbond / height)) + 1;
   }
-  const double rbsq = rbond * rbond;
+  const double rbsq = par.rbond * par.rbond;
   int nmax_bonds = 0;
   for (int b = 0; b < lat->nbasis; b++) {
     double o[3] = {lat->basis[b][0], lat->basis[b][1], lat->basis[b][2]};
@@ -1075,7 +717,7 @@ void PairDLSM::surface_codes()
   if (all[1])
     error->all(FLERR, "Pair style dlsm: surface/exclude group {} holds a particle with all {} "
                "bonds, inside the body: the group is for the particles of loaded faces",
-               surface_exclude, nbond_lattice);
+               par.surface_exclude, nbond_lattice);
   if (all[0])
     error->all(FLERR, "Pair style dlsm: surface mirror needs a lattice whose sites are centres of "
                "symmetry (sc, fcc, bcc, hex); a particle with all {} bonds lacks the opposite of "
@@ -1130,7 +772,7 @@ double PairDLSM::max_spring_sum() const
   double smax = 0.0, sall = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     double sum = fix->npartner[i];
-    if (surface == DLSM::SURFACE_MIRROR)
+    if (par.surface == DLSM::SURFACE_MIRROR)
       for (int m = 0; m < fix->npartner[i]; m++) sum += DLSM::surface_factor(fix->surf[i][m]) - 1.0;
     smax = MAX(smax, sum);
   }
@@ -1153,7 +795,7 @@ void PairDLSM::grow_work()
     memory->destroy(qmat);
     strain_step = -1;
   }
-  if (shearflag == SHEAR_CONSERVATIVE && !qmat) {
+  if (par.shearflag == DLSMParams::SHEAR_CONSERVATIVE && !qmat) {
     memory->create(fgrad, nmax * NMAT3, "pair:fgrad");
     memory->create(qmat, nmax * NMAT3, "pair:qmat");
     strain_step = -1;
@@ -1369,7 +1011,7 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
       const double dx[3] = {xj[0] - xi0, xj[1] - xi1, xj[2] - xi2};
       if (BREAK_FIRST && test) {
         const double l0 = COMPACT ? dX[3] : std::sqrt(DLSM::length2(dX));
-        const double u = fix->strength_of(i, m) * Un[type[i]][type[j]];
+        const double u = fix->strength_of(i, m) * par.Un[type[i]][type[j]];
         if (DLSM::normal_fails(std::sqrt(DLSM::length2(dx)), l0, u)) return nullptr;
       }
       DLSM::add_current(D, dx, dX);
@@ -1479,7 +1121,7 @@ template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const double *tab = fix->dirtab.data();
-  const bool mirror = COMPACT && surface == DLSM::SURFACE_MIRROR;
+  const bool mirror = COMPACT && par.surface == DLSM::SURFACE_MIRROR;
   const bool brk = break_active && !measuring_dt;
   for (int i = from; i < to; i++) {
     const int itype = type[i];
@@ -1487,8 +1129,8 @@ template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
     const signed char *st = fix->state[i];
     const unsigned char *diri = COMPACT ? fix->dir[i] : nullptr;
     const double *refi = COMPACT ? nullptr : fix->ref[i];
-    const double *ksi = ks[itype];
-    const double *kssi = mirror ? kssurf[itype] : nullptr;
+    const double *ksi = par.ks[itype];
+    const double *kssi = mirror ? par.kssurf[itype] : nullptr;
     const unsigned char *surfi = mirror ? fix->surf[i] : nullptr;
     const double *epsi = &eps[NSTRAIN * i];
     const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
@@ -1507,8 +1149,8 @@ template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
       double us[3];
       DLSM::shear_deformation(epsi, &eps[NSTRAIN * j], n, l0, us);
       if (brk) {
-        const DLSM::BondLaw law = {0.0, ks_ij, Un[itype][jtype], Us[itype][jtype],
-                                   (DLSM::Failure) failure};
+        const DLSM::BondLaw law = {0.0, ks_ij, par.Un[itype][jtype], par.Us[itype][jtype],
+                                   (DLSM::Failure) par.failure};
         if (law.fails(DLSM::normal_deformation(r, l0), DLSM::length2(us), fix->strength_of(i, m)))
           continue;    // breaks in this computation: no shear energy
       }
@@ -1548,7 +1190,7 @@ void PairDLSM::begin_compute(int eflag, int vflag)
   if (shear_active) {
     compute_strain();
     comm->forward_comm(this);
-    if (shearflag == SHEAR_CONSERVATIVE) strain_gradient_pass();
+    if (par.shearflag == DLSMParams::SHEAR_CONSERVATIVE) strain_gradient_pass();
   }
 }
 
@@ -1562,7 +1204,7 @@ void PairDLSM::force_range(int from, int to, double *f, BondTally &tally,
   // correction (compiled apart, so that a model without it does not pay for its factors)
   if (!fix->compact)
     eval_flags<0>(from, to, f, tally, log, thr);
-  else if (surface == DLSM::SURFACE_MIRROR)
+  else if (par.surface == DLSM::SURFACE_MIRROR)
     eval_flags<2>(from, to, f, tally, log, thr);
   else
     eval_flags<1>(from, to, f, tally, log, thr);
@@ -1583,7 +1225,7 @@ void PairDLSM::eval_flags(int from, int to, double *f, BondTally &tally,
   using On = std::integral_constant<int, 1>;
   using Off = std::integral_constant<int, 0>;
   using Conservative = std::integral_constant<int, 2>;
-  const bool conservative = shearflag == SHEAR_CONSERVATIVE;
+  const bool conservative = par.shearflag == DLSMParams::SHEAR_CONSERVATIVE;
   auto run_shear = [&](auto evf, auto brkf) {
     if (!shear_active)
       run(evf, Off(), brkf);
@@ -1661,14 +1303,14 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
 
   for (int i = from; i < to; i++) {
     const int itype = type[i];
-    const double *kni = kn[itype];
-    const double *ksi = ks[itype];
-    const double *Uni = Un[itype];
-    const double *Usi = Us[itype];
-    const DLSM::Failure fmode = (DLSM::Failure) failure;
+    const double *kni = par.kn[itype];
+    const double *ksi = par.ks[itype];
+    const double *Uni = par.Un[itype];
+    const double *Usi = par.Us[itype];
+    const DLSM::Failure fmode = (DLSM::Failure) par.failure;
     // with the correction, the stiffnesses of each partner type and surface code
-    const double *knsi = mirror ? knsurf[itype] : nullptr;
-    const double *kssi = mirror ? kssurf[itype] : nullptr;
+    const double *knsi = mirror ? par.knsurf[itype] : nullptr;
+    const double *kssi = mirror ? par.kssurf[itype] : nullptr;
     const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
     const double *epsi = SHEAR ? &eps[NSTRAIN * i] : nullptr;
     const double *refi = COMPACT ? nullptr : ref[i];
@@ -1839,153 +1481,34 @@ void PairDLSM::unpack_forward_comm(int n, int first, double *buf)
 }
 
 /* ----------------------------------------------------------------------
-   restart: a format tag, the settings, the coefficients, and the checksum
-   of all of it (DLSM::fnv1a); what is read is checked like the commands'
-   arguments, so a corrupted file stops with an error naming it
+   restart: the settings and the coefficients (DLSMParams), with their checksum
 ------------------------------------------------------------------------- */
-
-static constexpr int RESTART_FORMAT = 20261219;    // the format's tag (a date, raised at each change)
-
-// per type pair: E, nu, Un, Us, Unref, dref, Unscaling
-static constexpr int NRESTART_COEFFS = 7;
-
-// the settings in their restart order: their addresses and sizes (one list for write and read)
-std::vector<std::pair<void *, size_t>> PairDLSM::restart_settings()
-{
-  return {{&rbond, sizeof(double)},     {&shearflag, sizeof(int)}, {&failure, sizeof(int)},
-          {&model, sizeof(int)},        {&thick, sizeof(double)},  {&vuser, sizeof(double)},
-          {&vpart, sizeof(double)},     {&weibull_m, sizeof(double)},
-          {&weibull_seed, sizeof(int)}, {&surface, sizeof(int)}};
-}
 
 void PairDLSM::write_restart_settings(FILE *fp)
 {
   std::uint64_t h = DLSM::FNV_OFFSET;
-  write_restart_settings(fp, h);
-}
-
-void PairDLSM::write_restart_settings(FILE *fp, std::uint64_t &h)
-{
-  fwrite(&RESTART_FORMAT, sizeof(int), 1, fp);
-  for (const auto &v : restart_settings()) {
-    fwrite(v.first, v.second, 1, fp);
-    h = DLSM::fnv1a(v.first, v.second, h);
-  }
-  // the surface/exclude group's ID: its length, then its characters
-  const int n = surface_exclude.size();
-  fwrite(&n, sizeof(int), 1, fp);
-  fwrite(surface_exclude.data(), 1, n, fp);
-  h = DLSM::fnv1a(&n, sizeof(int), h);
-  h = DLSM::fnv1a(surface_exclude.data(), n, h);
+  par.write_restart_settings(fp, h);
 }
 
 void PairDLSM::read_restart_settings(FILE *fp)
 {
   std::uint64_t h = DLSM::FNV_OFFSET;
-  read_restart_settings(fp, h);
-}
-
-// (all ranks; rank 0 reads)
-void PairDLSM::read_restart_settings(FILE *fp, std::uint64_t &h)
-{
-  // the restart file being read, for messages (here and in the bond store's)
-  if (input->command && strcmp(input->command, "read_restart") == 0 && input->narg > 0)
-    restart_file_ = input->arg[0];
-  int format = 0;
-  if (comm->me == 0) utils::sfread(FLERR, &format, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&format, 1, MPI_INT, 0, world);
-  if (format != RESTART_FORMAT)
-    error->all(FLERR, "Pair style dlsm: restart file {} holds no dlsm settings of format {} "
-               "(corrupted, or written by another version of the DLSM package)",
-               restart_file_, RESTART_FORMAT);
-  for (const auto &v : restart_settings()) {
-    if (comm->me == 0) {
-      utils::sfread(FLERR, v.first, v.second, 1, fp, nullptr, error);
-      h = DLSM::fnv1a(v.first, v.second, h);
-    }
-    MPI_Bcast(v.first, v.second, MPI_BYTE, 0, world);
-  }
-  int n = 0;
-  if (comm->me == 0) {
-    utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
-    h = DLSM::fnv1a(&n, sizeof(int), h);
-  }
-  MPI_Bcast(&n, 1, MPI_INT, 0, world);
-  // (a group ID is shorter than this: a longer length is a corrupted file)
-  if (n < 0 || (std::size_t) n > MAX_GROUP_ID)
-    error->all(FLERR, "Pair style dlsm: restart file {} holds values no input could give (the "
-               "file is corrupted)", restart_file_);
-  std::string name(n, ' ');
-  if (comm->me == 0 && n > 0) {
-    utils::sfread(FLERR, &name[0], 1, n, fp, nullptr, error);
-    h = DLSM::fnv1a(name.data(), n, h);
-  }
-  MPI_Bcast(&name[0], n, MPI_CHAR, 0, world);
-  surface_exclude = name;
+  par.read_restart_settings(fp, h);
 }
 
 void PairDLSM::write_restart(FILE *fp)
 {
   std::uint64_t h = DLSM::FNV_OFFSET;
-  write_restart_settings(fp, h);
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      h = DLSM::fnv1a(&setflag[i][j], sizeof(int), h);
-      if (setflag[i][j]) {
-        double v[NRESTART_COEFFS] = {E[i][j],     nu[i][j],   Un[i][j], Us[i][j],
-                                     Unref[i][j], dref[i][j], (double) Unscaling[i][j]};
-        fwrite(v, sizeof(double), NRESTART_COEFFS, fp);
-        h = DLSM::fnv1a(v, sizeof(v), h);
-      }
-    }
-  fwrite(&h, sizeof(h), 1, fp);
+  par.write_restart_settings(fp, h);
+  par.write_restart_coeffs(fp, setflag, h);
 }
 
 void PairDLSM::read_restart(FILE *fp)
 {
   std::uint64_t h = DLSM::FNV_OFFSET;
-  read_restart_settings(fp, h);
+  par.read_restart_settings(fp, h);
   allocate();
-  int ok = 1;    // (rank 0)
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      if (comm->me == 0) {
-        utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-        h = DLSM::fnv1a(&setflag[i][j], sizeof(int), h);
-      }
-      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      if (setflag[i][j] != 0 && setflag[i][j] != 1)
-        error->all(FLERR, "Pair style dlsm: restart file {} is corrupted (coefficients of types "
-                   "{} {})", restart_file_, i, j);
-      if (setflag[i][j]) {
-        double v[NRESTART_COEFFS];
-        if (comm->me == 0) {
-          utils::sfread(FLERR, v, sizeof(double), NRESTART_COEFFS, fp, nullptr, error);
-          h = DLSM::fnv1a(v, sizeof(v), h);
-        }
-        MPI_Bcast(v, NRESTART_COEFFS, MPI_DOUBLE, 0, world);
-        E[i][j] = v[0];
-        nu[i][j] = v[1];
-        Un[i][j] = v[2];
-        Us[i][j] = v[3];
-        Unref[i][j] = v[4];
-        dref[i][j] = v[5];
-        // (a value other than a law's is refused by check_restart_values)
-        Unscaling[i][j] = v[6] == DLSM::SCALE_ENERGY ? DLSM::SCALE_ENERGY
-                          : v[6] == DLSM::SCALE_STRAIN ? DLSM::SCALE_STRAIN : -1;
-      }
-    }
-  if (comm->me == 0) {
-    std::uint64_t stored = 0;
-    utils::sfread(FLERR, &stored, sizeof(stored), 1, fp, nullptr, error);
-    ok = stored == h;
-  }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
-  if (!ok)
-    error->all(FLERR, "Pair style dlsm: the settings in restart file {} fail their checksum (the "
-               "file is corrupted)", restart_file_);
-  check_restart_values();
+  par.read_restart_coeffs(fp, setflag, h);
 }
 
 std::string PairDLSM::restart_file_of(LAMMPS *lmp)
@@ -1995,42 +1518,18 @@ std::string PairDLSM::restart_file_of(LAMMPS *lmp)
   return "(read_restart)";
 }
 
-// what a restart file gave: the values the commands would accept
-void PairDLSM::check_restart_values()
-{
-  const auto ultimate_ok = [](double u) { return u > 0.0; };    // (inf: unbreakable)
-  bool ok = rbond > 0.0 && std::isfinite(rbond) && (shearflag == SHEAR_OFF || shearflag == SHEAR_PAPER || shearflag == SHEAR_CONSERVATIVE) &&
-      (failure == DLSM::FAIL_NORMAL || failure == DLSM::FAIL_NORMAL_SHEAR) &&
-      (model == DLSM::SOLID3D || model == DLSM::PLANE_STRESS || model == DLSM::PLANE_STRAIN) &&
-      thick > 0.0 && std::isfinite(thick) && vuser >= 0.0 && std::isfinite(vuser) &&
-      vpart >= 0.0 && std::isfinite(vpart) && weibull_m >= 0.0 && std::isfinite(weibull_m) &&
-      weibull_seed >= 0 && (surface == DLSM::SURFACE_NONE || surface == DLSM::SURFACE_MIRROR) &&
-      (surface_exclude.empty() || surface == DLSM::SURFACE_MIRROR);
-  for (int i = 1; i <= atom->ntypes && ok; i++)
-    for (int j = i; j <= atom->ntypes && ok; j++)
-      if (setflag[i][j])
-        ok = E[i][j] > 0.0 && std::isfinite(E[i][j]) && nu[i][j] > -1.0 && nu[i][j] < 0.5 &&
-            ultimate_ok(Un[i][j]) && ultimate_ok(Us[i][j]) && Unref[i][j] >= 0.0 &&
-            std::isfinite(Unref[i][j]) && dref[i][j] >= 0.0 && std::isfinite(dref[i][j]) &&
-            (dref[i][j] == 0.0 || Unref[i][j] > 0.0) &&
-            (Unscaling[i][j] == DLSM::SCALE_STRAIN || Unscaling[i][j] == DLSM::SCALE_ENERGY);
-  if (!ok)
-    error->all(FLERR, "Pair style dlsm: restart file {} holds values no input could give (the "
-               "file is corrupted)", restart_file_);
-}
-
 /* ---------------------------------------------------------------------- */
 
 void *PairDLSM::extract(const char *name, int &dim)
 {
   dim = 2;
-  if (strcmp(name, "kn") == 0) return (void *) kn;
-  if (strcmp(name, "ks") == 0) return (void *) ks;
-  if (strcmp(name, "E") == 0) return (void *) E;
-  if (strcmp(name, "nu") == 0) return (void *) nu;
+  if (strcmp(name, "kn") == 0) return (void *) par.kn;
+  if (strcmp(name, "ks") == 0) return (void *) par.ks;
+  if (strcmp(name, "E") == 0) return (void *) par.E;
+  if (strcmp(name, "nu") == 0) return (void *) par.nu;
   dim = 0;
   if (strcmp(name, "alpha") == 0) return (void *) &alpha;
-  if (strcmp(name, "rbond") == 0) return (void *) &rbond;
+  if (strcmp(name, "rbond") == 0) return (void *) &par.rbond;
   return nullptr;
 }
 

@@ -16,6 +16,7 @@ PairStyle(dlsm,PairDLSM);
 #ifndef LMP_PAIR_DLSM_H
 #define LMP_PAIR_DLSM_H
 
+#include "dlsm_params.h"
 #include "pair.h"
 
 #include <climits>
@@ -63,42 +64,17 @@ class PairDLSM : public Pair {
   // (NSTRAIN = 6 values per atom, in local atom order)
   const double *strain_of_owned();
   // the restart file the model was read from, if any (for messages)
-  const std::string &restart_file() const { return restart_file_; }
+  const std::string &restart_file() const { return par.restart_file; }
   // the same for the package's fixes: the one pair_style dlsm recorded, if any
   static std::string restart_file_of(class LAMMPS *);
 
  protected:
-  // settings
-  double rbond;      // bond distance at set-up (distance)
-  int shearflag;     // SHEAR_OFF, SHEAR_PAPER (the paper's force) or SHEAR_CONSERVATIVE
-  int failure;       // DLSM::Failure
-  int model;         // DLSM::Model
-  double thick;      // thickness of a 2D model (distance)
-  double vuser;      // volume (3D) or area (2D) per particle given by the user, 0 if none
-  double weibull_m;  // Weibull shape of the bond strengths, 0 = homogeneous
-  int weibull_seed;  // seed of the bond strengths
-  int surface;       // DLSM::Surface: the correction of free surfaces
-  std::string surface_exclude;    // the group ID of the particles it leaves out ("": none)
-  int exclude_bit;                // that group's bitmask (init_style), 0 for none
-  // the longest such ID (a bound for reading restart files, whose length field may be corrupt)
-  static constexpr std::size_t MAX_GROUP_ID = 4096;
-
-  // per type pair
-  double **E, **nu;        // Young's modulus (pressure), Poisson's ratio
-  double **Un, **Us;       // ultimate normal / shear deformations (distance), inf: unbreakable
-  // a potential file's size-scaled Un: Un at the particle size dref (distance) and the law
-  // (DLSM::UnScaling) by which it scales to the model's size; dref 0: Un is absolute
-  double **Unref, **dref;
-  int **Unscaling;
-  double **kn, **ks;       // spring stiffnesses (force/distance)
-  // the same times DLSM::surface_factor(c), at [i][NSURFACE_CODES * j + c] (surface mirror)
-  double **knsurf, **kssurf;
-  double *density;         // per type, from a potential file (mass/volume), 0 if not given
+  DLSMParams par;    // the settings and the material table
+  int exclude_bit;   // the surface/exclude group's bitmask (init_style), 0 for none
 
   // derived at set-up
   double alpha;            // geometry coefficient sum(l0^2) / V (1/distance)
   int nbond_lattice;       // bonds per site of the lattice within rbond, 0 without a lattice
-  double vpart;            // volume per particle (distance^3)
   double dsize;            // particle size: the shortest reference bond (distance)
   int shear_active;        // shear springs on and some ks != 0
   int break_active;        // some pair can break
@@ -143,12 +119,6 @@ class PairDLSM : public Pair {
   // bond entries of the owned atoms (each bond has one at each end), and those not intact
   bigint nentries, nnotintact;
 
-  std::string restart_file_;
-  std::vector<std::pair<void *, size_t>> restart_settings();
-  void write_restart_settings(FILE *, std::uint64_t &checksum);
-  void read_restart_settings(FILE *, std::uint64_t &checksum);
-  void check_restart_values();
-
   void allocate();
   void grow_work();
   void build_bonds();
@@ -169,7 +139,6 @@ class PairDLSM : public Pair {
   // shear conservative: the deformation gradient of each owned atom's fit (9 per atom,
   // row-major; zero where the fit gave no strain) and Q of DLSM::fit_gradient_matrix for
   // owned and ghost atoms (9 per atom), both nmax rows; and G, the strain work (6 per owned atom)
-  enum { SHEAR_OFF = 0, SHEAR_PAPER = 1, SHEAR_CONSERVATIVE = 2 };
   static constexpr int NMAT3 = 9;    // values of a 3x3 matrix, row-major
   double *fgrad, *qmat;
   std::vector<double> gwork;
