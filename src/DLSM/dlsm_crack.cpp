@@ -21,7 +21,7 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "dlsm_physics.h"
+#include "dlsm_geometry.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_dlsm_bonds.h"

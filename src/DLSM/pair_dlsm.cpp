@@ -23,8 +23,10 @@
 #include "domain.h"
 #include "dlsm_checksum.h"
 #include "dlsm_fit_table.h"
+#include "dlsm_geometry.h"
 #include "dlsm_params.h"
 #include "dlsm_physics.h"
+#include "dlsm_timestep.h"
 #include "error.h"
 #include "fix_dlsm_bonds.h"
 #include "force.h"
@@ -207,7 +209,7 @@ void PairDLSM::setup()
 
   // the stable time step of the actual lattice, measured again only when what it depends on
   // changed since (a new pair_coeff, pair_style, mass, atom types or masses set between runs)
-  const std::uint64_t signature = timestep_signature();
+  const std::uint64_t signature = DLSMTimestep::signature(lmp, par, shear_active, exclude_bit);
   if (dtcrit_measured <= 0.0 || signature != dtcrit_signature) {
     dtcrit_measured = measure_critical_timestep();
     dtcrit_signature = signature;
@@ -229,140 +231,23 @@ bool PairDLSM::excluded(int i) const
 }
 
 /* ----------------------------------------------------------------------
-   checksum of what the critical time step depends on: the spring constants,
-   the surface correction and the shear force's form, the per-type masses and
-   each atom's type, per-atom mass and exclusion from the surface correction
-   (any order, any rank count). Bonds only break after they were made, which lowers the
-   lattice's frequencies: a measurement stays a safe limit then; new bonds
-   (build_bonds) measure again.
-------------------------------------------------------------------------- */
-
-std::uint64_t PairDLSM::timestep_signature() const
-{
-  const int ntypes = atom->ntypes;
-  std::uint64_t h = DLSM::fnv1a(&shear_active, sizeof shear_active);
-  // the surface factors scale springs, and the conservative shear force is stiffer than the
-  // paper's: both change the highest frequency
-  h = DLSM::fnv1a(&par.surface, sizeof par.surface, h);
-  h = DLSM::fnv1a(&par.shearflag, sizeof par.shearflag, h);
-  for (int i = 1; i <= ntypes; i++) {
-    h = DLSM::fnv1a(par.kn[i] + 1, ntypes * sizeof(double), h);
-    h = DLSM::fnv1a(par.ks[i] + 1, ntypes * sizeof(double), h);
-  }
-  if (atom->mass) h = DLSM::fnv1a(atom->mass + 1, ntypes * sizeof(double), h);
-  std::uint64_t atoms = 0, all = 0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    std::uint64_t a = DLSM::fnv1a(&atom->tag[i], sizeof(tagint));
-    a = DLSM::fnv1a(&atom->type[i], sizeof(int), a);
-    if (atom->rmass_flag) a = DLSM::fnv1a(&atom->rmass[i], sizeof(double), a);
-    // (a particle left out of the surface correction has softer springs)
-    const int left_out = excluded(i) ? 1 : 0;
-    a = DLSM::fnv1a(&left_out, sizeof left_out, a);
-    atoms += DLSM::set_term(a);
-  }
-  MPI_Allreduce(&atoms, &all, 1, MPI_UINT64_T, MPI_SUM, world);
-  return DLSM::fnv1a(&all, sizeof all, h);
-}
-
-/* ----------------------------------------------------------------------
-   critical time step 2 / omega_max of velocity Verlet for the actual bonds
-   and masses: omega_max^2 is the largest eigenvalue of M^-1 K, found by
-   power iteration with K applied as a difference of spring forces under a
-   small displacement (no breaking: this runs during set-up)
+   the critical time step of the actual bonds and masses (DLSMTimestep::measure); no bond
+   breaks under its small displacements (measuring_dt)
 ------------------------------------------------------------------------- */
 
 double PairDLSM::measure_critical_timestep()
 {
-  static constexpr int NITER = 100;         // power iterations (converge from below)
-  static constexpr double PERTURB = 1.0e-6; // largest displacement, in particle sizes
-  static constexpr double F0_NEGLIGIBLE = 1.0e-6;    // relative size of an f0 not stored
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int dim = domain->dimension;
-  double **x = atom->x;
-  double **f = atom->f;
-  const tagint *tag = atom->tag;
-
-  // at most two copies per atom (memory): the iteration vector u lives in the displacement
-  // x - x0, and M^-1 K u in f, as the iteration is indifferent to the scale of u; the
-  // forces f0 at x0 are kept only where they are not negligible (below)
-  std::vector<double> x0(3 * nlocal), f0;
-  measuring_dt = true;
-  auto mass = [&](int i) {
-    return (atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]]) / force->ftm2v;
-  };
-  auto forces = [&]() {
-    for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
-    comm->forward_comm();
-    // the single-thread pass: a threaded variant's per-thread arrays are set up only later
-    // (Verlet::setup calls this via Pair::setup before fix omp's setup_pre_force)
-    PairDLSM::compute(0, 0);
-  };
-  // x = x0 + u, u = w scaled to the largest displacement PERTURB dsize (w(i, k) on owned atoms)
-  auto displace = [&](auto w) {
-    double wmax_local = 0.0, wmax = 0.0;
-    for (int i = 0; i < nlocal; i++)
-      for (int k = 0; k < 3; k++) wmax_local = MAX(wmax_local, std::fabs(w(i, k)));
-    MPI_Allreduce(&wmax_local, &wmax, 1, MPI_DOUBLE, MPI_MAX, world);
-    if (wmax == 0.0) return false;
-    const double scale = PERTURB * dsize / wmax;
-    for (int i = 0; i < nlocal; i++)
-      for (int k = 0; k < 3; k++) x[i][k] = x0[3 * i + k] + scale * w(i, k);
-    return true;
-  };
-
-  for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < 3; k++) x0[3 * i + k] = x[i][k];
-  forces();
-  // K u = -(f(x0 + u) - f0). Bonds made at this set-up are at their reference lengths, so f0
-  // is round-off: below F0_NEGLIGIBLE of the force of the stiffest spring stretched by the
-  // perturbation it changes K u by less than that fraction, and is not stored
-  double fmax_local = 0.0, fmax = 0.0, kmax = 0.0;
-  for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < 3; k++) fmax_local = MAX(fmax_local, std::fabs(f[i][k]));
-  MPI_Allreduce(&fmax_local, &fmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  double kmax = 0.0;    // the stiffest spring
   for (int a = 1; a <= atom->ntypes; a++)
     for (int b = 1; b <= atom->ntypes; b++)
       kmax = MAX(kmax, MAX(std::fabs(par.kn[a][b]), shear_active ? std::fabs(par.ks[a][b]) : 0.0));
-  if (fmax > F0_NEGLIGIBLE * kmax * PERTURB * dsize) {
-    f0.resize(3 * nlocal);
-    for (int i = 0; i < nlocal; i++)
-      for (int k = 0; k < 3; k++) f0[3 * i + k] = f[i][k];
-  }
-  const bool with_f0 = !f0.empty();
-
-  // a start vector that depends on the atom IDs only
-  bool moved = displace([&](int i, int k) {
-    return (k < dim) ? DLSM::point_uniform(tag[i], k, 0, 2718281) - 0.5 : 0.0;
-  });
-  double lambda = 0.0;
-  for (int it = 0; it < NITER && moved; it++) {
-    forces();
-    // f <- M^-1 K u = -(f - f0) / m; lambda = |M^-1 K u|_M / |u|_M
-    double s[2] = {0.0, 0.0}, sall[2];
-    for (int i = 0; i < nlocal; i++) {
-      const double mi = mass(i);
-      for (int k = 0; k < 3; k++) {
-        const double u = x[i][k] - x0[3 * i + k];
-        const double y = -(f[i][k] - (with_f0 ? f0[3 * i + k] : 0.0)) / mi;
-        s[0] += mi * y * y;
-        s[1] += mi * u * u;
-        f[i][k] = y;
-      }
-    }
-    MPI_Allreduce(s, sall, 2, MPI_DOUBLE, MPI_SUM, world);
-    if (!(sall[0] > 0.0 && sall[1] > 0.0)) break;
-    lambda = std::sqrt(sall[0] / sall[1]);
-    moved = displace([&](int i, int k) { return f[i][k]; });
-  }
-
-  for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < 3; k++) x[i][k] = x0[3 * i + k];
-  comm->forward_comm();
-  for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
+  measuring_dt = true;
+  // the single-thread pass: a threaded variant's per-thread arrays are set up only later
+  // (Verlet::setup calls this via Pair::setup before fix omp's setup_pre_force)
+  const double dt = DLSMTimestep::measure(lmp, [this]() { PairDLSM::compute(0, 0); }, dsize, kmax);
   strain_step = -1;
   measuring_dt = false;
-  return (lambda > 0.0) ? 2.0 / std::sqrt(lambda) : BIG;
+  return dt;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -470,6 +355,16 @@ double PairDLSM::strength_of(const double *xi, const double *d) const
   return DLSM::weibull_from_uniform(DLSM::point_uniform(q[0], q[1], q[2], par.weibull_seed), par.weibull_m);
 }
 
+/* the edge vectors of the lattice's unit cell in box coordinates (scaled and oriented) */
+
+static void lattice_edges(Lattice *lat, double e[3][3])
+{
+  double c[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (auto &p : c) lat->lattice2box(p[0], p[1], p[2]);
+  for (int k = 0; k < 3; k++)
+    for (int d = 0; d < 3; d++) e[k][d] = c[k + 1][d] - c[0][d];
+}
+
 /* ----------------------------------------------------------------------
    alpha, particle size and spring constants from the stored bonds
 ------------------------------------------------------------------------- */
@@ -490,20 +385,9 @@ void PairDLSM::derive_constants()
     if (!lat || lat->style == Lattice::NONE)
       error->all(FLERR, "Pair style dlsm needs the volume per particle: define a lattice or use "
                  "pair_style dlsm keyword volume");
-    // the unit cell edge vectors in box coordinates (scaled and oriented)
-    double c[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    for (auto &p : c) lat->lattice2box(p[0], p[1], p[2]);
     double e[3][3];
-    for (int k = 0; k < 3; k++)
-      for (int d = 0; d < 3; d++) e[k][d] = c[k + 1][d] - c[0][d];
-    double cell;
-    if (dim == 2)
-      cell = std::fabs(e[0][0] * e[1][1] - e[0][1] * e[1][0]);
-    else
-      cell = std::fabs(e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-                       e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-                       e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]));
-    par.vpart = cell / lat->nbasis * (dim == 2 ? par.thick : 1.0);
+    lattice_edges(lat, e);
+    par.vpart = DLSM::cell_measure(e, dim) / lat->nbasis * (dim == 2 ? par.thick : 1.0);
   }
 
   // alpha over the fully coordinated particles (the interior of a lattice): sum over bonds,
@@ -560,7 +444,8 @@ void PairDLSM::derive_constants()
   double mmin = BIG;
   if (atom->rmass_flag) MPI_Allreduce(&mmin_local, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
   double dtcrit = BIG;
-  const double spring_sum = max_spring_sum();
+  const double spring_sum =
+      DLSMTimestep::max_spring_sum(lmp, fix, par.surface == DLSM::SURFACE_MIRROR);
   shear_active = 0;
   break_active = 0;
   normal_break_active = 0;
@@ -629,12 +514,11 @@ int PairDLSM::lattice_bonds(double &suml2) const
   Lattice *lat = domain->lattice;
   if (!lat || lat->style == Lattice::NONE) return 0;
   const int dim = domain->dimension;
-  double c[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  for (auto &p : c) lat->lattice2box(p[0], p[1], p[2]);
+  double edges[3][3];
+  lattice_edges(lat, edges);
+  const double cell = DLSM::cell_measure(edges, 3);
   DLSM::Vec3 e[3];
-  for (int k = 0; k < 3; k++) e[k] = DLSM::Vec3(c[k + 1][0] - c[0][0], c[k + 1][1] - c[0][1],
-                                                 c[k + 1][2] - c[0][2]);
-  const double cell = std::fabs(e[0].dot(e[1].cross(e[2])));
+  for (int k = 0; k < 3; k++) e[k] = DLSM::Vec3(edges[k][0], edges[k][1], edges[k][2]);
   int reach[3] = {0, 0, 0};
   for (int k = 0; k < dim; k++) {
     const double height = cell / e[(k + 1) % 3].cross(e[(k + 2) % 3]).norm();
@@ -762,22 +646,6 @@ void PairDLSM::loaded_face_images()
         if ((vec(c) - image).norm() < DIR_MATCH * v.norm()) bits[c / 32] |= 1U << (c % 32);
     }
   }
-}
-
-/* the largest sum over one particle's bonds of their spring factors (the number of bonds
-   without a surface correction): the Gershgorin bound of the stable time step            */
-
-double PairDLSM::max_spring_sum() const
-{
-  double smax = 0.0, sall = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    double sum = fix->npartner[i];
-    if (par.surface == DLSM::SURFACE_MIRROR)
-      for (int m = 0; m < fix->npartner[i]; m++) sum += DLSM::surface_factor(fix->surf[i][m]) - 1.0;
-    smax = MAX(smax, sum);
-  }
-  MPI_Allreduce(&smax, &sall, 1, MPI_DOUBLE, MPI_MAX, world);
-  return sall;
 }
 
 /* ----------------------------------------------------------------------

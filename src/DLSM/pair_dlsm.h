@@ -114,7 +114,7 @@ class PairDLSM : public Pair {
   int first_setup;         // 1 until the set-up summary was printed
   double dtcrit_bound;     // Gershgorin lower bound of the critical time step (time)
   double dtcrit_measured;  // critical time step from the highest lattice frequency (time)
-  std::uint64_t dtcrit_signature;    // timestep_signature() when it was measured
+  std::uint64_t dtcrit_signature;    // DLSMTimestep::signature() when it was measured
   bool measuring_dt;       // in measure_critical_timestep(): no bond breaks
   // bond entries of the owned atoms (each bond has one at each end), and those not intact
   bigint nentries, nnotintact;
@@ -129,7 +129,6 @@ class PairDLSM : public Pair {
   // whether owned or ghost atom i is in the surface/exclude group (LAMMPS communicates the mask
   // of ghosts: that of a bond partner is known)
   bool excluded(int i) const;
-  double max_spring_sum() const;
   std::vector<std::uint32_t> dirmask;    // per atom (owned and ghost) DIRWORDS words
   static constexpr int DIRWORDS = 8;     // 32 directions per word, FixDLSMBonds::MAXDIR in all
   // what forward_comm(this) sends: the strains, the direction masks, or the fit gradients
@@ -152,7 +151,6 @@ class PairDLSM : public Pair {
   virtual bigint cache_atoms();
   void missing_partner_error();
   double measure_critical_timestep();
-  std::uint64_t timestep_signature() const;
 
   // pass 1, the strains. The settings of one pass (strain_mode(): once per pass)
   struct StrainMode {

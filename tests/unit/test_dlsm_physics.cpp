@@ -1,10 +1,11 @@
-// Unit tests of the DLSM physics functions (src/DLSM/dlsm_physics.h) and the shared fit table
-// (dlsm_fit_table.h), without LAMMPS.
+// Unit tests of the DLSM physics functions (src/DLSM/dlsm_physics.h, dlsm_bond_law.h,
+// dlsm_geometry.h) and the shared fit table (dlsm_fit_table.h), without LAMMPS.
 // Each test checks a closed-form fact: Cauchy-Born energy of an isotropic lattice equals the
 // continuum energy; the strain fit is exact for affine fields; rigid rotations are strain-free.
 
 #include "dlsm_checksum.h"
 #include "dlsm_fit_table.h"
+#include "dlsm_geometry.h"
 #include "dlsm_physics.h"
 
 #include <gtest/gtest.h>
@@ -667,6 +668,26 @@ TEST(Weibull, KolmogorovSmirnov)
     }
     EXPECT_LT(dmax, 1.63 / std::sqrt(n)) << "m " << m;
   }
+}
+
+// the cell of a lattice: an orthogonal cell's volume is the product of its edges, a rotation or
+// a shear of the cell (edges plus multiples of the others) keeps it; in 2D the xy area
+TEST(Geometry, CellMeasureIsInvariant)
+{
+  const double a = 1.3, b = 0.7, c = 2.1;
+  double e[3][3] = {{a, 0, 0}, {0, b, 0}, {0, 0, c}};
+  EXPECT_DOUBLE_EQ(cell_measure(e, 3), a * b * c);
+  EXPECT_DOUBLE_EQ(cell_measure(e, 2), a * b);
+  const Mat3 R = Eigen::AngleAxisd(0.7, Vec3(1, -2, 0.5).normalized()).toRotationMatrix();
+  const Mat3 Rz = Eigen::AngleAxisd(-1.1, Vec3::UnitZ()).toRotationMatrix();
+  double r[3][3], rz[3][3];
+  for (int k = 0; k < 3; k++) {
+    const Vec3 v = Vec3(e[k][0], e[k][1], e[k][2]) + (k == 1 ? 0.4 : 0.0) * Vec3(a, 0, 0);
+    const Vec3 w = R * v, wz = Rz * v;
+    for (int d = 0; d < 3; d++) r[k][d] = w[d], rz[k][d] = wz[d];
+  }
+  EXPECT_NEAR(cell_measure(r, 3), a * b * c, 1e-14 * a * b * c);
+  EXPECT_NEAR(cell_measure(rz, 2), a * b, 1e-14 * a * b);
 }
 
 TEST(Cracks, PolygonAgreesWithParallelogram)
