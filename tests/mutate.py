@@ -41,8 +41,8 @@ MUTANTS = {
                       "DLSM::damping_force_of_sign(f[i][k], s[k], 0.5 * chi)"),
     "weibull-seed-ignored": (PAIR, "DLSM::point_uniform(q[0], q[1], q[2], par.weibull_seed)",
                              "DLSM::point_uniform(q[0], q[1], q[2], 1)"),
-    "absent-broken-not-counted": (PAIR, "      if (fix->state[i][m] != FixDLSMBonds::INTACT) nnotintact++;",
-                                  "      if (fix->state[i][m] != FixDLSMBonds::INTACT && "
+    "absent-broken-not-counted": (PAIR, "      if (bonds->state[i][m] != FixDLSMBonds::INTACT) nnotintact++;",
+                                  "      if (bonds->state[i][m] != FixDLSMBonds::INTACT && "
                                   "jlocal_of(i)[m] != ABSENT) nnotintact++;"),
     "crack-lattice-units-ignored": ("src/DLSM/dlsm_crack.cpp", "  if (lattice_units) {", "  if (false) {"),
     # caught before
@@ -53,8 +53,8 @@ MUTANTS = {
     "weibull-draw-skipped": (PAIR, "  return DLSM::weibull_from_uniform(", "  return 1.0 + 0.0 * DLSM::weibull_from_uniform("),
     "shear-one-end-strain": (PAIR, "Tn = DLSM::bond_traction(epsi, &eps[NSTRAIN * j], n, T);",
                              "Tn = DLSM::bond_traction(epsi, epsi, n, T);"),
-    "un-10-percent-low": (PAIR, "if (law.fails(un, us2, fix->strength_of(i, m))) {",
-                          "if (law.fails(un, us2, 0.9 * fix->strength_of(i, m))) {"),
+    "un-10-percent-low": (PAIR, "if (law.fails(un, us2, bonds->strength_of(i, m))) {",
+                          "if (law.fails(un, us2, 0.9 * bonds->strength_of(i, m))) {"),
     # the robustness fixes of issue 12 undone, one at a time
     "timestep-never-renewed": (PAIR, "if (dtcrit_measured <= 0.0 || signature != dtcrit_signature) {",
                                "if (dtcrit_measured <= 0.0) {"),

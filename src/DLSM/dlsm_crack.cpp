@@ -21,6 +21,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "dlsm_comm.h"
 #include "dlsm_geometry.h"
 #include "domain.h"
 #include "error.h"
@@ -152,25 +153,13 @@ void DLSMCrack::command(int narg, char **arg)
 
   // every rank learns every cut pair, then cuts its own ends of them
 
-  int nmine = cut.size(), nprocs = comm->nprocs;
-  std::vector<int> counts(nprocs), displs(nprocs, 0);
-  MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<tagint> all(displs[nprocs - 1] + counts[nprocs - 1]);
-  MPI_Allgatherv(cut.data(), nmine, MPI_LMP_TAGINT, all.data(), counts.data(), displs.data(),
-                 MPI_LMP_TAGINT, world);
+  const std::vector<tagint> all = DLSM::all_gather(cut, MPI_LMP_TAGINT, world);
   std::vector<std::pair<tagint, tagint>> pairs;
   for (size_t k = 0; k < all.size(); k += 2) pairs.emplace_back(all[k], all[k + 1]);
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
 
-  for (int i = 0; i < atom->nlocal; i++)
-    for (int m = 0; m < fix->npartner[i]; m++) {
-      const std::pair<tagint, tagint> key(MIN(tag[i], fix->partner[i][m]),
-                                          MAX(tag[i], fix->partner[i][m]));
-      if (std::binary_search(pairs.begin(), pairs.end(), key)) fix->state[i][m] = FixDLSMBonds::BROKEN;
-    }
-  fix->epoch++;    // the pair style's cached strain fits are stale
+  fix->cut_pairs(pairs);    // (the pair style's kept strain fits are then stale)
 
   if (comm->me == 0)
     utils::logmesg(lmp, "dlsm_crack {}: {} bonds cut\n", shape, pairs.size());

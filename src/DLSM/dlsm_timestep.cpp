@@ -38,12 +38,12 @@ using namespace LAMMPS_NS;
    (build_bonds) measure again.
 ------------------------------------------------------------------------- */
 
-std::uint64_t DLSMTimestep::signature(LAMMPS *lmp, const DLSMParams &par, int shear_active,
+std::uint64_t DLSMTimestep::signature(LAMMPS *lmp, const DLSMParams &par, int strain_needed,
                                        int exclude_bit)
 {
   Atom *atom = lmp->atom;
   const int ntypes = atom->ntypes;
-  std::uint64_t h = DLSM::fnv1a(&shear_active, sizeof shear_active);
+  std::uint64_t h = DLSM::fnv1a(&strain_needed, sizeof strain_needed);
   // the surface factors scale springs, and the conservative shear force is stiffer than the
   // paper's: both change the highest frequency
   h = DLSM::fnv1a(&par.surface, sizeof par.surface, h);

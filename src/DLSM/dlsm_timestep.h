@@ -39,7 +39,7 @@ namespace DLSMTimestep {
      correction, the shear force's form, masses, each atom's type, per-atom mass and
      exclusion from the surface correction by exclude_bit), on any order and rank count.
      Collective.                                                                        */
-  std::uint64_t signature(LAMMPS *, const DLSMParams &, int shear_active, int exclude_bit);
+  std::uint64_t signature(LAMMPS *, const DLSMParams &, int strain_needed, int exclude_bit);
 
   /* the largest sum over one particle's bonds of their spring factors (the number of bonds
      without the surface correction, mirror): the Gershgorin bound's sum. Collective.     */

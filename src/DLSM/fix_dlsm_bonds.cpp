@@ -13,15 +13,21 @@
 #include "comm.h"
 #include "error.h"
 #include "dlsm_checksum.h"
+#include "dlsm_comm.h"
 #include "dlsm_physics.h"
 #include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
 #include "pair_dlsm.h"
 
 #include <algorithm>
 #include <array>
 #include <climits>
 #include <cmath>
+#include <functional>
 #include <map>
+#include <utility>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -29,7 +35,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), created(0), epoch(0), maxpartner(1), npartner(nullptr), selftag(nullptr), erel(nullptr),
+    Fix(lmp, narg, arg), created(0), version(0), maxpartner(1), npartner(nullptr), selftag(nullptr), erel(nullptr),
     heterogeneous(0), compact(0), nmax(0), dirgrid(0.0), diroverflow(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: takes no arguments", style);
@@ -116,6 +122,81 @@ void FixDLSMBonds::set_maxpartner(int n, int heterogeneous_flag, int compact_fla
 }
 
 /* ----------------------------------------------------------------------
+   the bonds of the owned atoms from a full neighbor list: every pair closer
+   than rbond, at its reference vector, intact, with the strength factor
+   strength_of(x_i, d) (none: homogeneous). Once, collective
+------------------------------------------------------------------------- */
+
+void FixDLSMBonds::make_bonds(const NeighList *list, double rbond, const StrengthFn &strength_of)
+{
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  double **x = atom->x;
+  tagint *tag = atom->tag;
+  const double rbsq = rbond * rbond;
+  auto bonded = [&](int i, int j, double *d) {
+    for (int k = 0; k < 3; k++) d[k] = x[j][k] - x[i][k];
+    return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < rbsq;
+  };
+  double d[3];
+
+  // pass 1: capacity, and the distinct reference vectors
+
+  int nlocal_max = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    int n = 0;
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      if (!bonded(i, firstneigh[i][jj] & NEIGHMASK, d)) continue;
+      add_direction(d, rbond);
+      n++;
+    }
+    nlocal_max = MAX(nlocal_max, n);
+  }
+  int maxp = 0;
+  MPI_Allreduce(&nlocal_max, &maxp, 1, MPI_INT, MPI_MAX, world);
+  if (maxp == 0)
+    error->all(FLERR, "Pair style dlsm: rbond = {} creates no bonds (lattice spacing larger?)", rbond);
+  // a lattice's few distinct reference vectors are stored once, as a table (collective)
+  const int compact_flag = make_direction_table();
+  set_maxpartner(maxp, strength_of ? 1 : 0, compact_flag);
+
+  // pass 2: store partner tags and reference vectors, in decreasing order of the partner's
+  // tag: the bonds computed from this end (to a larger tag: PairDLSM::cache_range) come first,
+  // so that the force pass of an atom without ghost partners stops after them (nend)
+
+  std::vector<std::pair<tagint, int>> bonds_of_i;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    int n = 0;
+    bonds_of_i.clear();
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = firstneigh[i][jj] & NEIGHMASK;
+      if (bonded(i, j, d)) bonds_of_i.emplace_back(tag[j], j);
+    }
+    std::sort(bonds_of_i.begin(), bonds_of_i.end(), std::greater<>());
+    for (const auto &b : bonds_of_i) {
+      const int j = b.second;
+      bonded(i, j, d);    // (sets d, the bond vector, again)
+      if (find_partner(i, tag[j]) >= 0)
+        error->one(FLERR,
+                   "Pair style dlsm: atom {} sees two images of atom {} within rbond; the periodic "
+                   "box must be longer than 2 rbond",
+                   tag[i], tag[j]);
+      partner[i][n] = tag[j];
+      set_reference(i, n, d);
+      state[i][n] = INTACT;
+      if (strength) strength[i][n] = strength_of(x[i], d);
+      npartner[i] = ++n;
+    }
+    selftag[i] = tag[i];
+  }
+  created = 1;
+}
+
+/* ----------------------------------------------------------------------
    the table of a lattice's distinct reference vectors. Vectors on one grid
    point of spacing DIR_GRID rbond are one entry; the entry of a grid point
    is the smallest (lexicographic) vector on it over all ranks, with its exact
@@ -178,14 +259,7 @@ int FixDLSMBonds::make_direction_table()
   dircand.clear();
   diroverflow = 0;
   if (anyoverflow) return 0;
-  const int nprocs = comm->nprocs;
-  int nsend = send.size();
-  std::vector<int> counts(nprocs), displs(nprocs, 0);
-  MPI_Allgather(&nsend, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<double> all(displs[nprocs - 1] + counts[nprocs - 1]);
-  MPI_Allgatherv(send.data(), nsend, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
-                 world);
+  const std::vector<double> all = DLSM::all_gather(send, MPI_DOUBLE, world);
   std::map<DirKey, std::array<double, 3>> table;
   for (size_t k = 0; k < all.size(); k += 6) {
     const DirKey key = {std::llround(all[k]), std::llround(all[k + 1]), std::llround(all[k + 2])};
@@ -225,6 +299,32 @@ int FixDLSMBonds::find_partner(int i, tagint tag) const
   for (int m = 0; m < npartner[i]; m++)
     if (partner[i][m] == tag) return m;
   return -1;
+}
+
+/* ----------------------------------------------------------------------
+   state changes made between runs
+------------------------------------------------------------------------- */
+
+// every bond broken at the last force computation is now broken for good (a model without the
+// strain pass, which does it otherwise)
+void FixDLSMBonds::settle_just_broken()
+{
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < npartner[i]; m++)
+      if (state[i][m] == JUST_BROKEN) state[i][m] = BROKEN;
+}
+
+// the bonds (lower tag, higher tag) in pairs (sorted, on every rank) break at the ends owned
+// here; a new version
+void FixDLSMBonds::cut_pairs(const std::vector<std::pair<tagint, tagint>> &pairs)
+{
+  const tagint *tag = atom->tag;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < npartner[i]; m++) {
+      const std::pair<tagint, tagint> key(MIN(tag[i], partner[i][m]), MAX(tag[i], partner[i][m]));
+      if (std::binary_search(pairs.begin(), pairs.end(), key)) state[i][m] = BROKEN;
+    }
+  version++;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -20,8 +20,10 @@ FixStyle(DLSM/BONDS,FixDLSMBonds);
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -75,6 +77,12 @@ class FixDLSMBonds : public Fix {
     explicit operator bool() const { return data != nullptr; }
   };
 
+  // the strength factor of a bond from atom position x_i along its reference vector d
+  using StrengthFn = std::function<double(const double *xi, const double *d)>;
+  // make the bonds (once): every pair of the full list closer than rbond (distance), intact, with
+  // strength factors from strength_of (empty: homogeneous); collective
+  void make_bonds(const class NeighList *, double rbond, const StrengthFn &strength_of);
+
   // set the per-atom capacity (all ranks, collective), whether the bonds carry strength
   // factors, and whether their reference vectors are table entries (compact_flag: dirtab is
   // set, by make_direction_table() or from a restart file); only while no bonds exist
@@ -82,7 +90,9 @@ class FixDLSMBonds : public Fix {
   double strength_of(int i, int m) const { return strength ? strength[i][m] : 1.0; }
   // bond store state
   int created;       // 1 once the bonds of this simulation have been made
-  int epoch;         // incremented by commands that change bond states between runs
+  // raised by every change between runs of which bonds exist or are intact (what the pair
+  // style keeps derived from them is then stale)
+  int version;
   int maxpartner;    // capacity of the per-atom partner lists
   int *npartner;     // # of partners of each owned atom
   tagint *selftag;   // the atom's own tag when its bonds were made (detects renumbering)
@@ -125,6 +135,24 @@ class FixDLSMBonds : public Fix {
 
   // index of tag in the partner list of local atom i, -1 if absent
   int find_partner(int i, tagint tag) const;
+
+  // the state changes. In a force computation: entry m of owned atom i breaks (BROKEN, or
+  // JUST_BROKEN where a strain fit of this step counted it); its owned partner j's entry
+  // likewise (returns whether it was intact); a JUST_BROKEN entry that no fit counts any more
+  // becomes BROKEN (the strain pass)
+  void break_entry(int i, int m, signed char s) { state[i][m] = s; }
+  bool break_partner_entry(int j, tagint itag, signed char s)
+  {
+    signed char &st = state[j][find_partner(j, itag)];
+    const bool was_intact = st == INTACT;
+    st = s;
+    return was_intact;
+  }
+  void settle(int i, int m) { state[i][m] = BROKEN; }
+  // between runs: settle every JUST_BROKEN entry; break the bonds (lower tag, higher tag) of a
+  // sorted list (dlsm_crack)
+  void settle_just_broken();
+  void cut_pairs(const std::vector<std::pair<tagint, tagint>> &pairs);
   // the restart file the store was read from (for messages)
   std::string restart_file_name() const;
 

@@ -66,8 +66,8 @@ static constexpr double DIR_MATCH = 1.0e-6;
 
 PairDLSM::PairDLSM(LAMMPS *lmp) :
     Pair(lmp), par(lmp), exclude_bit(0), alpha(0.0), nbond_lattice(0), dsize(0.0),
-    shear_active(0), break_active(0), nsingular(0), ereleased(0.0), fix(nullptr), list(nullptr), nmax(0),
-    nmax_own(0), strain(nullptr), fgrad(nullptr), qmat(nullptr), jlocal(nullptr), nend(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_epoch(-1), strain_step(-1),
+    strain_needed(0), break_active(0), nsingular(0), ereleased(0.0), bonds(nullptr), list(nullptr), nmax(0),
+    nmax_own(0), strain(nullptr), fgrad(nullptr), qmat(nullptr), jlocal(nullptr), nend(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_version(-1), strain_step(-1),
     first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0), dtcrit_signature(0), measuring_dt(false), normal_break_active(0), nentries(0), nnotintact(0)
 {
   single_enable = 0;
@@ -146,8 +146,8 @@ void PairDLSM::init_style()
 
   Fix *store = modify->get_fix_by_id(FIX_ID);
   if (!store) store = modify->add_fix(fmt::format("{} all DLSM/BONDS", FIX_ID));
-  fix = dynamic_cast<FixDLSMBonds *>(store);
-  if (!fix)
+  bonds = dynamic_cast<FixDLSMBonds *>(store);
+  if (!bonds)
     error->all(FLERR, "Pair style dlsm: fix ID {} is taken by a fix of style {}; the pair style "
                "keeps its bonds in a fix of that ID: rename the other fix", FIX_ID, store->style);
 
@@ -197,19 +197,16 @@ void PairDLSM::setup()
     if (atom->type[i] < 1 || atom->type[i] > atom->ntypes)
       error->one(FLERR, "Pair style dlsm: atom {} has type {}, not in 1..{} (a corrupted restart "
                  "file?)", atom->tag[i], atom->type[i], atom->ntypes);
-  if (!fix->created) build_bonds();
+  if (!bonds->created) build_bonds();
   cache_ncalls = -1;
   update_cache();    // (the partners' local indices, for the surface codes)
   derive_constants();
   // a model without the strain pass (shear off now) never turns JUST_BROKEN into BROKEN
-  if (!shear_active)
-    for (int i = 0; i < atom->nlocal; i++)
-      for (int m = 0; m < fix->npartner[i]; m++)
-        if (fix->state[i][m] == FixDLSMBonds::JUST_BROKEN) fix->state[i][m] = FixDLSMBonds::BROKEN;
+  if (!strain_needed) bonds->settle_just_broken();
 
   // the stable time step of the actual lattice, measured again only when what it depends on
   // changed since (a new pair_coeff, pair_style, mass, atom types or masses set between runs)
-  const std::uint64_t signature = DLSMTimestep::signature(lmp, par, shear_active, exclude_bit);
+  const std::uint64_t signature = DLSMTimestep::signature(lmp, par, strain_needed, exclude_bit);
   if (dtcrit_measured <= 0.0 || signature != dtcrit_signature) {
     dtcrit_measured = measure_critical_timestep();
     dtcrit_signature = signature;
@@ -240,7 +237,7 @@ double PairDLSM::measure_critical_timestep()
   double kmax = 0.0;    // the stiffest spring
   for (int a = 1; a <= atom->ntypes; a++)
     for (int b = 1; b <= atom->ntypes; b++)
-      kmax = MAX(kmax, MAX(std::fabs(par.kn[a][b]), shear_active ? std::fabs(par.ks[a][b]) : 0.0));
+      kmax = MAX(kmax, MAX(std::fabs(par.kn[a][b]), strain_needed ? std::fabs(par.ks[a][b]) : 0.0));
   measuring_dt = true;
   // the single-thread pass: a threaded variant's per-thread arrays are set up only later
   // (Verlet::setup calls this via Pair::setup before fix omp's setup_pre_force)
@@ -255,71 +252,10 @@ double PairDLSM::measure_critical_timestep()
 void PairDLSM::build_bonds()
 {
   neighbor->build_one(list);
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  double **x = atom->x;
-  tagint *tag = atom->tag;
-  const double rbsq = par.rbond * par.rbond;
-  auto bonded = [&](int i, int j, double *d) {
-    for (int k = 0; k < 3; k++) d[k] = x[j][k] - x[i][k];
-    return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < rbsq;
-  };
-  double d[3];
-
-  // pass 1: capacity, and the distinct reference vectors
-
-  int nlocal_max = 0;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    int n = 0;
-    for (int jj = 0; jj < numneigh[i]; jj++) {
-      if (!bonded(i, firstneigh[i][jj] & NEIGHMASK, d)) continue;
-      fix->add_direction(d, par.rbond);
-      n++;
-    }
-    nlocal_max = MAX(nlocal_max, n);
-  }
-  int maxp = 0;
-  MPI_Allreduce(&nlocal_max, &maxp, 1, MPI_INT, MPI_MAX, world);
-  if (maxp == 0)
-    error->all(FLERR, "Pair style dlsm: rbond = {} creates no bonds (lattice spacing larger?)", par.rbond);
-  // a lattice's few distinct reference vectors are stored once, as a table (collective)
-  const int compact = fix->make_direction_table();
-  fix->set_maxpartner(maxp, par.weibull_m > 0.0 ? 1 : 0, compact);
-
-  // pass 2: store partner tags and reference vectors, in decreasing order of the partner's
-  // tag: the bonds computed from this end (to a larger tag, see eval) come first, so that the
-  // force pass of an atom without ghost partners stops after them (nend)
-
-  std::vector<std::pair<tagint, int>> bonds_of_i;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    int n = 0;
-    bonds_of_i.clear();
-    for (int jj = 0; jj < numneigh[i]; jj++) {
-      const int j = firstneigh[i][jj] & NEIGHMASK;
-      if (bonded(i, j, d)) bonds_of_i.emplace_back(tag[j], j);
-    }
-    std::sort(bonds_of_i.begin(), bonds_of_i.end(), std::greater<>());
-    for (const auto &b : bonds_of_i) {
-      const int j = b.second;
-      bonded(i, j, d);    // (sets d, the bond vector, again)
-      if (fix->find_partner(i, tag[j]) >= 0)
-        error->one(FLERR,
-                   "Pair style dlsm: atom {} sees two images of atom {} within rbond; the periodic "
-                   "box must be longer than 2 rbond",
-                   tag[i], tag[j]);
-      fix->partner[i][n] = tag[j];
-      fix->set_reference(i, n, d);
-      fix->state[i][n] = FixDLSMBonds::INTACT;
-      if (fix->strength) fix->strength[i][n] = strength_of(x[i], d);
-      fix->npartner[i] = ++n;
-    }
-    fix->selftag[i] = tag[i];
-  }
-  fix->created = 1;
+  std::function<double(const double *, const double *)> strength;    // (none: all 1)
+  if (par.weibull_m > 0.0)
+    strength = [this](const double *xi, const double *d) { return weibull_strength(xi, d); };
+  bonds->make_bonds(list, par.rbond, strength);
   dtcrit_measured = 0.0;    // new bonds: the critical time step is measured again
   // the list is not used again: give its pages back (MyPage::init frees them and keeps one)
   // and its per-atom arrays (NeighList::grow makes them anew if it is ever built again)
@@ -331,8 +267,8 @@ void PairDLSM::build_bonds()
   list->firstneigh = nullptr;
   list->maxatom = 0;
   if (comm->me == 0)
-    utils::logmesg(lmp, fix->compact ? fmt::format("pair dlsm: reference vectors stored as a table of "
-                                                   "{} lattice directions\n", fix->dirtab.size() / 4)
+    utils::logmesg(lmp, bonds->compact ? fmt::format("pair dlsm: reference vectors stored as a table of "
+                                                   "{} lattice directions\n", bonds->dirtab.size() / 4)
                                      : std::string("pair dlsm: reference vectors stored per bond (more "
                                                    "distinct ones than a lattice has)\n"));
 }
@@ -344,7 +280,7 @@ void PairDLSM::build_bonds()
    count, for any atom IDs
 ------------------------------------------------------------------------- */
 
-double PairDLSM::strength_of(const double *xi, const double *d) const
+double PairDLSM::weibull_strength(const double *xi, const double *d) const
 {
   if (par.weibull_m <= 0.0) return 1.0;
   double mid[3] = {xi[0] + 0.5 * d[0], xi[1] + 0.5 * d[1], xi[2] + 0.5 * d[2]};
@@ -372,7 +308,7 @@ static void lattice_edges(Lattice *lat, double e[3][3])
 void PairDLSM::derive_constants()
 {
   const int nlocal = atom->nlocal;
-  const int *npartner = fix->npartner;
+  const int *npartner = bonds->npartner;
 
   // volume per particle: keyword volume, else the lattice when the bonds are made; kept
   // (and written to restart files) afterwards, like the bonds
@@ -401,7 +337,7 @@ void PairDLSM::derive_constants()
   for (int i = 0; i < nlocal; i++) {
     nb_local = MAX(nb_local, npartner[i]);
     nbond_local += npartner[i];
-    for (int m = 0; m < npartner[i]; m++) dmin_local = MIN(dmin_local, fix->reflen(i, m));
+    for (int m = 0; m < npartner[i]; m++) dmin_local = MIN(dmin_local, bonds->reflen(i, m));
   }
   int nbfull = 0;
   MPI_Allreduce(&nb_local, &nbfull, 1, MPI_INT, MPI_MAX, world);
@@ -413,7 +349,7 @@ void PairDLSM::derive_constants()
     if (npartner[i] != nbfull) continue;
     double l2 = 0.0;
     for (int m = 0; m < npartner[i]; m++) {
-      const double *r = fix->refvec(i, m);
+      const double *r = bonds->refvec(i, m);
       l2 += r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
     }
     s[0] += 0.5 * l2;
@@ -445,8 +381,8 @@ void PairDLSM::derive_constants()
   if (atom->rmass_flag) MPI_Allreduce(&mmin_local, &mmin, 1, MPI_DOUBLE, MPI_MIN, world);
   double dtcrit = BIG;
   const double spring_sum =
-      DLSMTimestep::max_spring_sum(lmp, fix, par.surface == DLSM::SURFACE_MIRROR);
-  shear_active = 0;
+      DLSMTimestep::max_spring_sum(lmp, bonds, par.surface == DLSM::SURFACE_MIRROR);
+  int shear_springs = 0;    // some ks != 0
   break_active = 0;
   normal_break_active = 0;
   std::string summary;
@@ -461,7 +397,7 @@ void PairDLSM::derive_constants()
         par.knsurf[i][DLSM::NSURFACE_CODES * j + c] = par.knsurf[j][DLSM::NSURFACE_CODES * i + c] = fc * par.kn[i][j];
         par.kssurf[i][DLSM::NSURFACE_CODES * j + c] = par.kssurf[j][DLSM::NSURFACE_CODES * i + c] = fc * par.ks[i][j];
       }
-      if (par.ks[i][j] != 0.0) shear_active = 1;
+      if (par.ks[i][j] != 0.0) shear_springs = 1;
       if (par.dref[i][j] > 0.0)
         par.Un[i][j] = par.Un[j][i] = DLSM::scaled_ultimate(par.Unref[i][j], par.dref[i][j], dsize,
                                                     (DLSM::UnScaling) par.Unscaling[i][j]);
@@ -493,11 +429,11 @@ void PairDLSM::derive_constants()
                    "{}, surface {}\n{}",
                    nbond_all / 2, (double) nbond_all / atom->natoms, nbfull, dsize, par.vpart, alpha,
                    thin ? fmt::format(" (of the lattice's {} bonds per site)", nbond_lattice) : "",
-                   shear_active ? "on" : "off", break_active ? "breakable" : "unbreakable",
+                   shear_springs ? "on" : "off", break_active ? "breakable" : "unbreakable",
                    par.surface == DLSM::SURFACE_MIRROR ? "mirror" : "none", summary);
   }
   // the shear failure criterion needs the strain pass even where ks = 0 (nu = 1/4)
-  if (par.failure == DLSM::FAIL_NORMAL_SHEAR) shear_active = 1;
+  strain_needed = shear_springs || par.failure == DLSM::FAIL_NORMAL_SHEAR;
   first_setup = 0;
   dtcrit_bound = dtcrit;
 }
@@ -559,18 +495,18 @@ int PairDLSM::lattice_bonds(double &suml2) const
 
 void PairDLSM::surface_codes()
 {
-  if (!fix->compact)
+  if (!bonds->compact)
     error->all(FLERR, "Pair style dlsm: surface mirror needs a lattice packing, whose bonds have "
                "at most {} directions; these bonds have more (an irregular or perturbed packing)",
                FixDLSMBonds::MAXDIR);
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
-  const int *npartner = fix->npartner;
+  const int *npartner = bonds->npartner;
   auto has = [&](int i, int code) { return (dirmask[DIRWORDS * i + code / 32] >> (code % 32)) & 1U; };
   dirmask.assign((size_t) DIRWORDS * nall, 0U);
   for (int i = 0; i < nlocal; i++)
     for (int m = 0; m < npartner[i]; m++) {
-      const int code = fix->dir[i][m];
+      const int code = bonds->dir[i][m];
       dirmask[DIRWORDS * i + code / 32] |= 1U << (code % 32);
     }
   if (exclude_bit) loaded_face_images();
@@ -585,7 +521,7 @@ void PairDLSM::surface_codes()
     const int *jl = jlocal_of(i);
     if (excluded(i) && npartner[i] == nbond_lattice) inside = 1;
     for (int m = 0; m < npartner[i]; m++) {
-      const int code = fix->dir[i][m];
+      const int code = bonds->dir[i][m];
       int j = jl[m];
       if (j != ABSENT) j &= ~SKIP_BIT;
       if (npartner[i] == nbond_lattice && !has(i, code ^ 1)) asymmetric = 1;
@@ -593,7 +529,7 @@ void PairDLSM::surface_codes()
       const bool xj = j != ABSENT && excluded(j);
       const int hi = DLSM::end_weight(has(i, code ^ 1), excluded(i), xj);
       const int hj = (j == ABSENT) ? 2 : DLSM::end_weight(has(j, code), xj, excluded(i));
-      fix->surf[i][m] = DLSM::surface_code(hi, hj);
+      bonds->surf[i][m] = DLSM::surface_code(hi, hj);
     }
   }
   int any[2] = {asymmetric, inside}, all[2] = {0, 0};
@@ -620,9 +556,9 @@ void PairDLSM::surface_codes()
 void PairDLSM::loaded_face_images()
 {
   const int nlocal = atom->nlocal;
-  const int *npartner = fix->npartner;
-  auto vec = [&](int code) { return DLSM::Vec3(&fix->dirtab[4 * code]); };
-  const int ncode = fix->dirtab.size() / 4;
+  const int *npartner = bonds->npartner;
+  auto vec = [&](int code) { return DLSM::Vec3(&bonds->dirtab[4 * code]); };
+  const int ncode = bonds->dirtab.size() / 4;
   for (int i = 0; i < nlocal; i++) {
     if (!excluded(i)) continue;
     const int *jl = jlocal_of(i);
@@ -630,7 +566,7 @@ void PairDLSM::loaded_face_images()
     for (int m = 0; m < npartner[i]; m++) {
       const int j = jl[m];
       if (j == ABSENT || !excluded(j & ~SKIP_BIT)) continue;
-      const DLSM::Vec3 n = vec(fix->dir[i][m]).normalized();
+      const DLSM::Vec3 n = vec(bonds->dir[i][m]).normalized();
       snn += n * n.transpose();
     }
     DLSM::Vec3 normal;
@@ -640,7 +576,7 @@ void PairDLSM::loaded_face_images()
       continue;
     }
     for (int m = 0; m < npartner[i]; m++) {
-      const DLSM::Vec3 v = vec(fix->dir[i][m]);
+      const DLSM::Vec3 v = vec(bonds->dir[i][m]);
       const DLSM::Vec3 image = DLSM::reflect(v, normal);
       for (int c = 0; c < ncode; c++)
         if ((vec(c) - image).norm() < DIR_MATCH * v.norm()) bits[c / 32] |= 1U << (c % 32);
@@ -670,9 +606,9 @@ void PairDLSM::grow_work()
   }
   // the partner indices and fit entries are only needed for owned atoms, and are rebuilt
   // whenever the owned atoms change (update_cache)
-  if (atom->nlocal > nmax_own || fix->maxpartner != maxpartner_cache) {
+  if (atom->nlocal > nmax_own || bonds->maxpartner != maxpartner_cache) {
     nmax_own = atom->nlocal + static_cast<int>(OWNED_HEADROOM * atom->nlocal);
-    maxpartner_cache = fix->maxpartner;
+    maxpartner_cache = bonds->maxpartner;
     memory->destroy(jlocal);
     memory->destroy(nend);
     memory->destroy(fitid);
@@ -687,13 +623,13 @@ void PairDLSM::grow_work()
 void PairDLSM::update_cache()
 {
   grow_work();
-  if (cache_ncalls == neighbor->ncalls && cache_epoch == fix->epoch) return;
+  if (cache_ncalls == neighbor->ncalls && cache_version == bonds->version) return;
   const bigint nmissing = cache_atoms();
   bigint nmissing_all = 0;
   MPI_Allreduce(&nmissing, &nmissing_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (nmissing_all) missing_partner_error();
   cache_ncalls = neighbor->ncalls;
-  cache_epoch = fix->epoch;
+  cache_version = bonds->version;
   strain_step = -1;
   // atoms were reordered, or bonds cut by a command: the kept fits are stale
   const int nlocal = atom->nlocal;
@@ -706,10 +642,10 @@ void PairDLSM::update_cache()
   ereleased = 0.0;
   nentries = nnotintact = 0;
   for (int i = 0; i < nlocal; i++) {
-    ereleased += fix->erel[i];
-    nentries += fix->npartner[i];
-    for (int m = 0; m < fix->npartner[i]; m++)
-      if (fix->state[i][m] != FixDLSMBonds::INTACT) nnotintact++;
+    ereleased += bonds->erel[i];
+    nentries += bonds->npartner[i];
+    for (int m = 0; m < bonds->npartner[i]; m++)
+      if (bonds->state[i][m] != FixDLSMBonds::INTACT) nnotintact++;
   }
 }
 
@@ -724,11 +660,11 @@ void PairDLSM::missing_partner_error()
 {
   tagint mine[2] = {MAXTAGINT, MAXTAGINT}, first[2];
   for (int i = 0; i < atom->nlocal; i++)
-    for (int m = 0; m < fix->npartner[i]; m++)
-      if (jlocal_of(i)[m] == ABSENT && fix->state[i][m] == FixDLSMBonds::INTACT &&
+    for (int m = 0; m < bonds->npartner[i]; m++)
+      if (jlocal_of(i)[m] == ABSENT && bonds->state[i][m] == FixDLSMBonds::INTACT &&
           atom->tag[i] < mine[0]) {
         mine[0] = atom->tag[i];
-        mine[1] = fix->partner[i][m];
+        mine[1] = bonds->partner[i][m];
       }
   MPI_Allreduce(&mine[0], &first[0], 1, MPI_LMP_TAGINT, MPI_MIN, world);
   if (mine[0] != first[0]) mine[1] = MAXTAGINT;
@@ -755,17 +691,17 @@ bigint PairDLSM::cache_range(int from, int to)
   const double cutsq_neigh = neighbor->cutneighmax * neighbor->cutneighmax;
   bigint nmissing = 0;
   for (int i = from; i < to; i++) {
-    if (fix->npartner[i] > 0 && fix->selftag[i] != tag[i])
+    if (bonds->npartner[i] > 0 && bonds->selftag[i] != tag[i])
       error->one(FLERR,
                  "Pair style dlsm: atom IDs changed after the bonds were made (atom {} is now {}): "
                  "use delete_atoms ... compress no, and no reset_atoms id, once fix {} has bonds",
-                 fix->selftag[i], tag[i], FIX_ID);
+                 bonds->selftag[i], tag[i], FIX_ID);
     nend[i] = 0;
-    for (int m = 0; m < fix->npartner[i]; m++) {
-      int j = atom->map(fix->partner[i][m]);
+    for (int m = 0; m < bonds->npartner[i]; m++) {
+      int j = atom->map(bonds->partner[i][m]);
       if (j >= 0) j = domain->closest_image(i, j);
       if (j < 0) j = ABSENT;
-      const bool intact = fix->state[i][m] == FixDLSMBonds::INTACT;
+      const bool intact = bonds->state[i][m] == FixDLSMBonds::INTACT;
       if (j == ABSENT && intact) nmissing++;
       // two owned ends must see each other (one computes the bond for both): they may not
       // where the nearest image is beyond the ghost cutoff and so only one end has it
@@ -794,12 +730,12 @@ bigint PairDLSM::cache_range(int from, int to)
 
 void PairDLSM::compute_strain()
 {
-  nsingular = strain_range(strain_mode(), 0, atom->nlocal, nullptr, nullptr);
+  nsingular = strain_range(next_strain_mode(), 0, atom->nlocal, nullptr, nullptr);
   strain_step = update->ntimestep;
 }
 
 // the settings of one strain pass: called once per pass
-PairDLSM::StrainMode PairDLSM::strain_mode()
+PairDLSM::StrainMode PairDLSM::next_strain_mode()
 {
   StrainMode mode;
   // bonds that broke in the last force computation still count in a set-up fit (at the step
@@ -818,7 +754,7 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
 {
   // (set-up passes only: see BREAK_FIRST below)
   const bool check = normal_break_active && !measuring_dt && update->setupflag;
-  if (fix->compact)
+  if (bonds->compact)
     return check ? strain_range<1, 1>(mode, from, to, ids, defer)
                  : strain_range<1, 0>(mode, from, to, ids, defer);
   return check ? strain_range<0, 1>(mode, from, to, ids, defer)
@@ -841,11 +777,11 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
   // per-atom rows of LAMMPS's arrays are contiguous: flat views, one load less per partner
   const double *_noalias const x = atom->x[0];
   const int dim = domain->dimension;
-  const int *npartner = fix->npartner;
-  const auto &state = fix->state;
-  const auto &ref = fix->ref;
-  const auto &dir = fix->dir;
-  const double *tab = fix->dirtab.data();
+  const int *npartner = bonds->npartner;
+  const auto &state = bonds->state;
+  const auto &ref = bonds->ref;
+  const auto &dir = bonds->dir;
+  const double *tab = bonds->dirtab.data();
   const int *type = atom->type;
   const bool keep_just_broken = mode.keep_just_broken;
   const bool trust_kept = mode.trust_kept;
@@ -867,7 +803,7 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
     const double *refi = COMPACT ? nullptr : ref[i];
     const unsigned char *diri = COMPACT ? dir[i] : nullptr;
     const int *jl = jlocal_of(i);
-    signed char *st = state[i];
+    const signed char *st = state[i];
     // D = sum dx (x) dX, row-major
     double D[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     // adds bond m to D and returns its reference vector; none if it fails the test (test:
@@ -879,7 +815,7 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
       const double dx[3] = {xj[0] - xi0, xj[1] - xi1, xj[2] - xi2};
       if (BREAK_FIRST && test) {
         const double l0 = COMPACT ? dX[3] : std::sqrt(DLSM::length2(dX));
-        const double u = fix->strength_of(i, m) * par.Un[type[i]][type[j]];
+        const double u = bonds->strength_of(i, m) * par.Un[type[i]][type[j]];
         if (DLSM::normal_fails(std::sqrt(DLSM::length2(dx)), l0, u)) return nullptr;
       }
       DLSM::add_current(D, dx, dX);
@@ -907,7 +843,7 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
         if (s != FixDLSMBonds::INTACT) {
           if (s == FixDLSMBonds::BROKEN) continue;
           if (!keep_just_broken) {    // JUST_BROKEN, a step ago: now BROKEN
-            st[m] = FixDLSMBonds::BROKEN;
+            bonds->settle(i, m);
             if (!stale) restart_stale(m);
             continue;
           }
@@ -961,7 +897,7 @@ void PairDLSM::strain_gradient_pass()
 {
   const int nlocal = atom->nlocal;
   gwork.assign((size_t) NSTRAIN * nlocal, 0.0);
-  if (fix->compact)
+  if (bonds->compact)
     strain_work_range<1>(0, nlocal);
   else
     strain_work_range<0>(0, nlocal);
@@ -988,22 +924,22 @@ template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
   double *_noalias const G = gwork.data();
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
-  const double *tab = fix->dirtab.data();
+  const double *tab = bonds->dirtab.data();
   const bool mirror = COMPACT && par.surface == DLSM::SURFACE_MIRROR;
   const bool brk = break_active && !measuring_dt;
   for (int i = from; i < to; i++) {
     const int itype = type[i];
     const int *jl = jlocal_of(i);
-    const signed char *st = fix->state[i];
-    const unsigned char *diri = COMPACT ? fix->dir[i] : nullptr;
-    const double *refi = COMPACT ? nullptr : fix->ref[i];
+    const signed char *st = bonds->state[i];
+    const unsigned char *diri = COMPACT ? bonds->dir[i] : nullptr;
+    const double *refi = COMPACT ? nullptr : bonds->ref[i];
     const double *ksi = par.ks[itype];
     const double *kssi = mirror ? par.kssurf[itype] : nullptr;
-    const unsigned char *surfi = mirror ? fix->surf[i] : nullptr;
+    const unsigned char *surfi = mirror ? bonds->surf[i] : nullptr;
     const double *epsi = &eps[NSTRAIN * i];
     const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
     double gi[NSTRAIN] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    const int mend = nend[i] == NEND_ALL ? fix->npartner[i] : nend[i];
+    const int mend = nend[i] == NEND_ALL ? bonds->npartner[i] : nend[i];
     for (int m = 0; m < mend; m++) {
       const int j = jl[m];
       if (j < 0 || st[m] != FixDLSMBonds::INTACT) continue;
@@ -1019,7 +955,7 @@ template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
       if (brk) {
         const DLSM::BondLaw law = {0.0, ks_ij, par.Un[itype][jtype], par.Us[itype][jtype],
                                    (DLSM::Failure) par.failure};
-        if (law.fails(DLSM::normal_deformation(r, l0), DLSM::length2(us), fix->strength_of(i, m)))
+        if (law.fails(DLSM::normal_deformation(r, l0), DLSM::length2(us), bonds->strength_of(i, m)))
           continue;    // breaks in this computation: no shear energy
       }
       DLSM::bond_strain_work(us, n, l0, ks_ij, gi);
@@ -1033,7 +969,7 @@ template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
 
 const double *PairDLSM::strain_of_owned()
 {
-  if (!fix || !fix->created) error->all(FLERR, "Pair dlsm strain requested before the first run");
+  if (!bonds || !bonds->created) error->all(FLERR, "Pair dlsm strain requested before the first run");
   update_cache();
   if (strain_step != update->ntimestep) compute_strain();
   return strain;
@@ -1055,7 +991,7 @@ void PairDLSM::begin_compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   update_cache();
-  if (shear_active) {
+  if (strain_needed) {
     compute_strain();
     comm->forward_comm(this);
     if (par.shearflag == DLSMParams::SHEAR_CONSERVATIVE) strain_gradient_pass();
@@ -1070,7 +1006,7 @@ void PairDLSM::force_range(int from, int to, double *f, BondTally &tally,
 {
   // storage kind: 0 per-bond vectors, 1 the direction table, 2 the table with the surface
   // correction (compiled apart, so that a model without it does not pay for its factors)
-  if (!fix->compact)
+  if (!bonds->compact)
     eval_flags<0>(from, to, f, tally, log, thr);
   else if (par.surface == DLSM::SURFACE_MIRROR)
     eval_flags<2>(from, to, f, tally, log, thr);
@@ -1095,7 +1031,7 @@ void PairDLSM::eval_flags(int from, int to, double *f, BondTally &tally,
   using Conservative = std::integral_constant<int, 2>;
   const bool conservative = par.shearflag == DLSMParams::SHEAR_CONSERVATIVE;
   auto run_shear = [&](auto evf, auto brkf) {
-    if (!shear_active)
+    if (!strain_needed)
       run(evf, Off(), brkf);
     else if (conservative)
       run(evf, Conservative(), brkf);
@@ -1112,11 +1048,9 @@ void PairDLSM::eval_flags(int from, int to, double *f, BondTally &tally,
 // the other end of a bond that broke: its entry, its fit and its share of the released energy
 void PairDLSM::apply_partner_break(const PartnerBreak &b)
 {
-  signed char &st = fix->state[b.j][fix->find_partner(b.j, b.itag)];
-  if (st == FixDLSMBonds::INTACT) nnotintact++;
-  st = b.state;
+  if (bonds->break_partner_entry(b.j, b.itag, b.state)) nnotintact++;
   fitid[b.j] = FIT_STALE;
-  fix->erel[b.j] += b.erel;
+  bonds->erel[b.j] += b.erel;
 }
 
 void PairDLSM::finish_force_pass(const BondTally &tally)
@@ -1154,11 +1088,11 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const int *npartner = fix->npartner;
-  const auto &state = fix->state;
-  const auto &ref = fix->ref;
-  const auto &dir = fix->dir;
-  const double *tab = fix->dirtab.data();
+  const int *npartner = bonds->npartner;
+  const auto &state = bonds->state;
+  const auto &ref = bonds->ref;
+  const auto &dir = bonds->dir;
+  const double *tab = bonds->dirtab.data();
   constexpr bool mirror = COMPACT == 2;    // (the surface correction: see force_range)
   // SHEAR 2, shear conservative: the fit term (Q_i + Q_j) dX of every bond in the fits of this
   // computation (those of the strain pass: intact, less those a set-up pass left out as
@@ -1183,9 +1117,9 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
     const double *epsi = SHEAR ? &eps[NSTRAIN * i] : nullptr;
     const double *refi = COMPACT ? nullptr : ref[i];
     const unsigned char *diri = COMPACT ? dir[i] : nullptr;
-    const unsigned char *surfi = mirror ? fix->surf[i] : nullptr;
+    const unsigned char *surfi = mirror ? bonds->surf[i] : nullptr;
     const int *jl = jlocal_of(i);
-    signed char *st = state[i];
+    const signed char *st = state[i];
     // the entries after mend are all computed from the other end
     const int mend = nend[i] == NEND_ALL ? npartner[i] : nend[i];
     double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
@@ -1219,7 +1153,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       if (SHEAR == 2) {
         if (intact)
           in_fit = !(fit_drops_overstretched &&
-                     DLSM::normal_fails(r, l0, fix->strength_of(i, m) * law.Un));
+                     DLSM::normal_fails(r, l0, bonds->strength_of(i, m) * law.Un));
         else
           in_fit = setup_pass && st[m] == FixDLSMBonds::JUST_BROKEN;
       }
@@ -1229,18 +1163,18 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       if (BREAK && intact) {
         // |us|^2, only where a failure check or the energy needs it
         const double us2 = SHEAR ? DLSM::shear2_from_traction(T, Tn, n, l0) : 0.0;
-        if (law.fails(un, us2, fix->strength_of(i, m))) {
+        if (law.fails(un, us2, bonds->strength_of(i, m))) {
           intact = false;
           // with shear springs the strain fit of this step counted the bond (JUST_BROKEN);
           // without, no force depends on a fit
           const int broken = SHEAR ? FixDLSMBonds::JUST_BROKEN : FixDLSMBonds::BROKEN;
-          st[m] = broken;
+          bonds->break_entry(i, m, broken);
           nbreak++;
           fitid[i] = FIT_STALE;
           // half of the released energy is booked on each atom (the other half of a bond to a
           // ghost on the other rank)
           const double e = law.released_energy(un, us2);
-          fix->erel[i] += 0.5 * e;
+          bonds->erel[i] += 0.5 * e;
           if (jowned) {
             const PartnerBreak b = {j, tag[i], static_cast<signed char>(broken), 0.5 * e};
             if (log)

@@ -76,13 +76,14 @@ class PairDLSM : public Pair {
   double alpha;            // geometry coefficient sum(l0^2) / V (1/distance)
   int nbond_lattice;       // bonds per site of the lattice within rbond, 0 without a lattice
   double dsize;            // particle size: the shortest reference bond (distance)
-  int shear_active;        // shear springs on and some ks != 0
+  // the strain pass runs: some shear spring (ks != 0), or the shear failure criterion
+  int strain_needed;
   int break_active;        // some pair can break
   int normal_break_active; // some pair can break by its normal deformation (finite Un)
   bigint nsingular;        // # of owned particles whose strain fit was singular (last pass)
   double ereleased;        // energy released by bonds broken so far (this rank's share)
 
-  class FixDLSMBonds *fix;
+  class FixDLSMBonds *bonds;
   class NeighList *list;
 
   // per-atom work arrays
@@ -106,10 +107,10 @@ class PairDLSM : public Pair {
   int *fitid;
   static constexpr int FIT_STALE = -1;
   DLSM::FitTable *fits;
-  int setup_fits;          // 1 if the last strain pass was a set-up one (see strain_mode)
+  int setup_fits;          // 1 if the last strain pass was a set-up one (see next_strain_mode)
   int maxpartner_cache;
   bigint cache_ncalls;     // neighbor->ncalls when jlocal was built
-  int cache_epoch;         // fix->epoch then
+  int cache_version;       // fix->version then
   bigint strain_step;      // timestep of the last strain pass
   int first_setup;         // 1 until the set-up summary was printed
   double dtcrit_bound;     // Gershgorin lower bound of the critical time step (time)
@@ -143,7 +144,7 @@ class PairDLSM : public Pair {
   std::vector<double> gwork;
   void strain_gradient_pass();
   template <int COMPACT> void strain_work_range(int from, int to);
-  double strength_of(const double *, const double *) const;
+  double weibull_strength(const double *, const double *) const;
   void update_cache();
   // the partner indices of the owned atoms [from, to) (update_cache); return the number of
   // intact bonds whose partner is out of reach
@@ -152,13 +153,13 @@ class PairDLSM : public Pair {
   void missing_partner_error();
   double measure_critical_timestep();
 
-  // pass 1, the strains. The settings of one pass (strain_mode(): once per pass)
+  // pass 1, the strains. The settings of one pass (next_strain_mode(): once per pass)
   struct StrainMode {
     bool keep_just_broken;    // set-up: bonds broken at the last force pass still count
     bool trust_kept;          // a kept fit that counts all bonds needs no state checks
   };
   virtual void compute_strain();
-  StrainMode strain_mode();
+  StrainMode next_strain_mode();
   // an atom whose fit needs a new entry of the shared table: its fit matrix (Voigt order)
   struct DeferredFit {
     int i;

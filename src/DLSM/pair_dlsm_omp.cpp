@@ -66,7 +66,7 @@ void PairDLSMOMP::compute(int eflag, int vflag)
   {
     int ifrom, ito, tid;
     loop_setup_thr(ifrom, ito, tid, nlocal, nthreads);
-    ThrData *thr = ThrOMP::fix->get_thr(tid);
+    ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
 
@@ -92,7 +92,7 @@ void PairDLSMOMP::compute(int eflag, int vflag)
 
 void PairDLSMOMP::compute_strain()
 {
-  const StrainMode mode = strain_mode();
+  const StrainMode mode = next_strain_mode();
   const int nlocal = atom->nlocal;
   const int dim = domain->dimension;
   const int nthreads = comm->nthreads;
