@@ -65,8 +65,7 @@ MUTANTS = {
     # the loaded faces (surface/exclude): the body's images not added, the in-face bonds whole
     "exclude-without-images": (PAIR, "bits[c / 32] |= 1U << (c % 32);", "(void) bits;"),
     "exclude-in-face-full-weight": (PHYS, "return (excluded && partner_excluded ? 1 : 2)", "return (false ? 1 : 2)"),
-    "mirror-shear-spring-unscaled": (PAIR, "= par.kssurf[j][DLSM::NSURFACE_CODES * i + c] = fc * par.ks[i][j];",
-                                     "= par.kssurf[j][DLSM::NSURFACE_CODES * i + c] = par.ks[i][j];"),
+    "mirror-shear-spring-unscaled": (PAIR, "    fc * par.ks[i][j];", "    par.ks[i][j];"),
     "thin-alpha-of-the-particles": (PAIR, "alpha = thin ? 0.5 * suml2_lattice / par.vpart :",
                                     "alpha = false ? 0.5 * suml2_lattice / par.vpart :"),
     "conservative-fit-term-dropped": (PAIR, "      if (SHEAR == 2 && in_fit) {", "      if (false) {"),

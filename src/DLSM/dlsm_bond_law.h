@@ -133,8 +133,8 @@ inline void intact_bond_force(double fn, double ks, double l0, const double *n, 
 
 // T and Tn: bond_traction(eps_i, eps_j, n, T)
 inline void shear_force_at_fixed_strain(const double *eps_i, const double *eps_j, const double *n,
-                                        const double *T, double Tn, double r, double l0,
-                                        double ks, double *F)
+                                        const double *T, double Tn, double r, double l0, double ks,
+                                        double *F)
 {
   const double e0 = eps_i[0] + eps_j[0], e1 = eps_i[1] + eps_j[1], e2 = eps_i[2] + eps_j[2],
                e3 = eps_i[3] + eps_j[3], e4 = eps_i[4] + eps_j[4], e5 = eps_i[5] + eps_j[5];

@@ -66,7 +66,8 @@ void DLSMCrack::command(int narg, char **arg)
       first = 2;
     }
   } else
-    error->all(FLERR, "dlsm_crack: unknown crack shape {} (allowed: segment, rect, polygon)", shape);
+    error->all(FLERR, "dlsm_crack: unknown crack shape {} (allowed: segment, rect, polygon)",
+               shape);
   if (narg < first + nvalues)
     error->all(FLERR, "dlsm_crack {} needs {} coordinates, got {}", shape, nvalues, narg - first);
 
@@ -82,7 +83,8 @@ void DLSMCrack::command(int narg, char **arg)
       else if (strcmp(arg[iarg + 1], "lattice") == 0)
         lattice_units = true;
       else
-        error->all(FLERR, "dlsm_crack: unknown units value {} (allowed: box, lattice)", arg[iarg + 1]);
+        error->all(FLERR, "dlsm_crack: unknown units value {} (allowed: box, lattice)",
+                   arg[iarg + 1]);
       iarg += 2;
     } else
       error->all(FLERR, "dlsm_crack: unknown keyword {} (allowed: units)", arg[iarg]);
@@ -115,8 +117,10 @@ void DLSMCrack::command(int narg, char **arg)
       if (std::fabs(dist) > std::fabs(dmax)) dmax = dist, worst = k;
     }
     if (std::fabs(dmax) > PLANAR_TOL * span)
-      error->all(FLERR, "dlsm_crack polygon: the vertices are not in one plane (vertex {} is {} off "
-                 "their mean plane)", worst + 1, dmax);
+      error->all(FLERR,
+                 "dlsm_crack polygon: the vertices are not in one plane (vertex {} is {} off "
+                 "their mean plane)",
+                 worst + 1, dmax);
   }
   double a[3] = {v[0], v[1], 0.0}, b[3] = {v[2], v[3], 0.0};
   // a crack of no extent would cut nothing
@@ -161,6 +165,5 @@ void DLSMCrack::command(int narg, char **arg)
 
   fix->cut_pairs(pairs);    // (the pair style's kept strain fits are then stale)
 
-  if (comm->me == 0)
-    utils::logmesg(lmp, "dlsm_crack {}: {} bonds cut\n", shape, pairs.size());
+  if (comm->me == 0) utils::logmesg(lmp, "dlsm_crack {}: {} bonds cut\n", shape, pairs.size());
 }

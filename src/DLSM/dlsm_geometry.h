@@ -36,8 +36,8 @@ inline bool crosses_segment(const double *p, const double *q, const double *a, c
 }
 
 // 3D planar parallelogram with corner c and edge vectors u, v
-inline bool crosses_parallelogram(const double *p, const double *q, const double *c, const double *u,
-                                  const double *v)
+inline bool crosses_parallelogram(const double *p, const double *q, const double *c,
+                                  const double *u, const double *v)
 {
   const Vec3 P(p[0], p[1], p[2]), Q(q[0], q[1], q[2]), C(c[0], c[1], c[2]);
   const Vec3 U(u[0], u[1], u[2]), V(v[0], v[1], v[2]);
@@ -70,7 +70,8 @@ inline Vec3 polygon_normal(const double *verts, int nv)
    (polygon_normal()): the segment crosses the polygon's plane strictly between p and q at a
    point inside the polygon (even-odd rule, in the plane projected along the normal's largest
    component)                                                                               */
-inline bool crosses_polygon(const double *p, const double *q, const double *verts, int nv, const Vec3 &nrm)
+inline bool crosses_polygon(const double *p, const double *q, const double *verts, int nv,
+                            const Vec3 &nrm)
 {
   if (nv < 3) return false;
   const Vec3 P(p[0], p[1], p[2]), Q(q[0], q[1], q[2]), C(verts[0], verts[1], verts[2]);
@@ -84,7 +85,8 @@ inline bool crosses_polygon(const double *p, const double *q, const double *vert
   bool inside = false;
   for (int k = 0, l = nv - 1; k < nv; l = k++) {
     const double *a = verts + 3 * k, *b = verts + 3 * l;
-    if ((a[v] > X[v]) != (b[v] > X[v]) && X[u] < (b[u] - a[u]) * (X[v] - a[v]) / (b[v] - a[v]) + a[u])
+    if ((a[v] > X[v]) != (b[v] > X[v]) &&
+        X[u] < (b[u] - a[u]) * (X[v] - a[v]) / (b[v] - a[v]) + a[u])
       inside = !inside;
   }
   return inside;

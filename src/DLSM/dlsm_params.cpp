@@ -77,7 +77,6 @@ void DLSMParams::allocate()
   for (int i = 0; i < n; i++) density[i] = 0.0;
 }
 
-
 /* ----------------------------------------------------------------------
    pair_style dlsm rbond keyword value ...
 ------------------------------------------------------------------------- */
@@ -119,15 +118,18 @@ void DLSMParams::settings(int narg, char **arg)
                val == "false")
         shearflag = utils::logical(FLERR, val, false, lmp) ? SHEAR_PAPER : SHEAR_OFF;
       else
-        error->all(FLERR, "Pair style dlsm: unknown shear value {} (allowed: yes, no, "
-                   "conservative)", val);
+        error->all(FLERR,
+                   "Pair style dlsm: unknown shear value {} (allowed: yes, no, "
+                   "conservative)",
+                   val);
     } else if (key == "failure") {
       if (val == "normal")
         failure = DLSM::FAIL_NORMAL;
       else if (val == "normal/shear")
         failure = DLSM::FAIL_NORMAL_SHEAR;
       else
-        error->all(FLERR, "Pair style dlsm: unknown failure value {} (allowed: normal, normal/shear)",
+        error->all(FLERR,
+                   "Pair style dlsm: unknown failure value {} (allowed: normal, normal/shear)",
                    val);
     } else if (key == "plane") {
       if (dim != 2) error->all(FLERR, "Pair style dlsm: keyword plane requires dimension 2");
@@ -186,7 +188,8 @@ static double parse_ultimate(const char *file, int line, const std::string &s, c
 {
   if (s == "none") return DLSM::UNBREAKABLE;
   const double v = utils::numeric(file, line, s, false, lmp);
-  if (v <= 0.0) lmp->error->all(file, line, "Pair coeff dlsm: {} must be > 0 or none, got {}", what, s);
+  if (v <= 0.0)
+    lmp->error->all(file, line, "Pair coeff dlsm: {} must be > 0 or none, got {}", what, s);
   return v;
 }
 
@@ -208,8 +211,8 @@ static void type_range(const char *file, int line, const char *str, int ntypes, 
   try {
     utils::bounds(file, line, str, 1, ntypes, lo, hi, error);
   } catch (std::logic_error &) {
-    error->all(file, line, "Pair coeff dlsm: invalid atom type range {} (allowed: N, *, N*, *M, N*M)",
-               str);
+    error->all(file, line,
+               "Pair coeff dlsm: invalid atom type range {} (allowed: N, *, N*, *M, N*M)", str);
   }
 }
 
@@ -223,7 +226,8 @@ static void type_range(const char *file, int line, const char *str, int ntypes, 
 static constexpr int MATERIAL_VALUES = 6;    // E nu density Un d0 scaling
 using MaterialValues = std::array<double, MATERIAL_VALUES>;
 
-static std::map<std::string, MaterialValues> read_material_file(const std::string &file, LAMMPS *lmp)
+static std::map<std::string, MaterialValues> read_material_file(const std::string &file,
+                                                                LAMMPS *lmp)
 {
   static constexpr const char *FIELDS[7] = {"name", "E", "nu", "density", "Un", "d0", "scaling"};
   Error *error = lmp->error;
@@ -248,8 +252,8 @@ static std::map<std::string, MaterialValues> read_material_file(const std::strin
     MaterialValues v;
     for (int k = 0; k < 5; k++) {
       if (!utils::is_double(words[k + 1]))
-        error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: {} is not a number: {}", file,
-                   lineno, FIELDS[k + 1], words[k + 1]);
+        error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: {} is not a number: {}",
+                   file, lineno, FIELDS[k + 1], words[k + 1]);
       v[k] = std::strtod(words[k + 1].c_str(), nullptr);    // (overflow: inf, refused below)
       if (!std::isfinite(v[k]))
         error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: {} is not finite: {}", file,
@@ -271,13 +275,17 @@ static std::map<std::string, MaterialValues> read_material_file(const std::strin
       else if (words[6] != "strain")
         bad(5, "strain or energy");
       if (v[4] == 0.0)
-        error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: scaling {} needs d0 > 0 "
-                   "(d0 = 0: Un is absolute and does not scale)", file, lineno, words[6]);
+        error->one(FLERR,
+                   "Pair coeff dlsm: potential file {} line {}: scaling {} needs d0 > 0 "
+                   "(d0 = 0: Un is absolute and does not scale)",
+                   file, lineno, words[6]);
     }
     const auto seen = line_of.find(words[0]);
     if (seen != line_of.end())
-      error->one(FLERR, "Pair coeff dlsm: potential file {} line {}: material {} is already defined "
-                 "on line {}", file, lineno, words[0], seen->second);
+      error->one(FLERR,
+                 "Pair coeff dlsm: potential file {} line {}: material {} is already defined "
+                 "on line {}",
+                 file, lineno, words[0], seen->second);
     line_of[words[0]] = lineno;
     materials[words[0]] = v;
   }
@@ -305,7 +313,8 @@ void DLSMParams::coeff(int narg, char **arg, int **setflag)
     double Us_one = DLSM::UNBREAKABLE;
     if (narg == 6) {
       if (failure != DLSM::FAIL_NORMAL_SHEAR)
-        error->all(FLERR, "Pair coeff dlsm: Us requires pair_style dlsm keyword failure normal/shear");
+        error->all(FLERR,
+                   "Pair coeff dlsm: Us requires pair_style dlsm keyword failure normal/shear");
       Us_one = parse_ultimate(FLERR, arg[5], "Us", lmp);
     } else if (failure == DLSM::FAIL_NORMAL_SHEAR)
       error->all(FLERR, "Pair coeff dlsm: failure normal/shear requires Us (I J E nu Un Us)");
@@ -362,8 +371,9 @@ void DLSMParams::coeff(int narg, char **arg, int **setflag)
     std::vector<Material> per_type(ntypes + 1);
     for (int i = 1; i <= ntypes; i++) {
       const double *v = &mat[i * NVAL];
-      per_type[i] = {v[0], v[1], v[2], v[3], v[4],
-                     v[5] == DLSM::SCALE_ENERGY ? DLSM::SCALE_ENERGY : DLSM::SCALE_STRAIN};
+      per_type[i] = {v[0], v[1],
+                     v[2], v[3],
+                     v[4], v[5] == DLSM::SCALE_ENERGY ? DLSM::SCALE_ENERGY : DLSM::SCALE_STRAIN};
       density[i] = v[2];
       check_elastic(v[0], v[1], fmt::format("material {} in {}", arg[2 + i], arg[2]), error);
     }
@@ -375,8 +385,10 @@ void DLSMParams::coeff(int narg, char **arg, int **setflag)
           std::find(unbreakable.begin(), unbreakable.end(), arg[2 + i]) == unbreakable.end()) {
         unbreakable.emplace_back(arg[2 + i]);
         if (comm->me == 0)
-          error->warning(FLERR, "Pair coeff dlsm: material {} in {} has Un = 0: its bonds never "
-                         "break (give it a strength to model fracture)", arg[2 + i], arg[2]);
+          error->warning(FLERR,
+                         "Pair coeff dlsm: material {} in {} has Un = 0: its bonds never "
+                         "break (give it a strength to model fracture)",
+                         arg[2 + i], arg[2]);
       }
     // cross pairs: mean E and nu, the weaker strength
     for (int i = 1; i <= atom->ntypes; i++)
@@ -388,11 +400,15 @@ void DLSMParams::coeff(int narg, char **arg, int **setflag)
         // size-scaled: Un > 0 and d0 > 0 (Un = 0: never breaks, at any size)
         const bool scaled_a = a.Un > 0.0 && a.d0 > 0.0, scaled_b = b.Un > 0.0 && b.d0 > 0.0;
         if (a.Un > 0.0 && b.Un > 0.0 && scaled_a != scaled_b)
-          error->all(FLERR, "Pair coeff dlsm: materials of types {} and {} mix absolute and "
-                     "size-scaled ultimate deformations", i, j);
+          error->all(FLERR,
+                     "Pair coeff dlsm: materials of types {} and {} mix absolute and "
+                     "size-scaled ultimate deformations",
+                     i, j);
         if (scaled_a && scaled_b && a.law != b.law)
-          error->all(FLERR, "Pair coeff dlsm: materials of types {} and {} scale their ultimate "
-                     "deformations by different laws (strain and energy)", i, j);
+          error->all(FLERR,
+                     "Pair coeff dlsm: materials of types {} and {} scale their ultimate "
+                     "deformations by different laws (strain and energy)",
+                     i, j);
         Unref[i][j] = dref[i][j] = 0.0;
         Unscaling[i][j] = DLSM::SCALE_STRAIN;
         if (scaled_a || scaled_b) {
@@ -417,7 +433,8 @@ void DLSMParams::coeff(int narg, char **arg, int **setflag)
   }
 
   if (count == 0)
-    error->all(FLERR, "Pair coeff dlsm: types {} {} name no pair I <= J (give the lower type first)",
+    error->all(FLERR,
+               "Pair coeff dlsm: types {} {} name no pair I <= J (give the lower type first)",
                arg[0], arg[1]);
 }
 
@@ -437,7 +454,8 @@ void DLSMParams::symmetrize(int i, int j)
    arguments, so a corrupted file stops with an error naming it
 ------------------------------------------------------------------------- */
 
-static constexpr int RESTART_FORMAT = 20261219;    // the format's tag (a date, raised at each change)
+static constexpr int RESTART_FORMAT =
+    20261219;    // the format's tag (a date, raised at each change)
 
 // per type pair: E, nu, Un, Us, Unref, dref, Unscaling
 static constexpr int NRESTART_COEFFS = 7;
@@ -445,10 +463,10 @@ static constexpr int NRESTART_COEFFS = 7;
 // the settings in their restart order: their addresses and sizes (one list for write and read)
 std::vector<std::pair<void *, size_t>> DLSMParams::restart_settings()
 {
-  return {{&rbond, sizeof(double)},     {&shearflag, sizeof(int)}, {&failure, sizeof(int)},
-          {&model, sizeof(int)},        {&thick, sizeof(double)},  {&vuser, sizeof(double)},
-          {&vpart, sizeof(double)},     {&weibull_m, sizeof(double)},
-          {&weibull_seed, sizeof(int)}, {&surface, sizeof(int)}};
+  return {{&rbond, sizeof(double)}, {&shearflag, sizeof(int)},    {&failure, sizeof(int)},
+          {&model, sizeof(int)},    {&thick, sizeof(double)},     {&vuser, sizeof(double)},
+          {&vpart, sizeof(double)}, {&weibull_m, sizeof(double)}, {&weibull_seed, sizeof(int)},
+          {&surface, sizeof(int)}};
 }
 
 void DLSMParams::write_restart_settings(FILE *fp, std::uint64_t &h)
@@ -476,7 +494,8 @@ void DLSMParams::read_restart_settings(FILE *fp, std::uint64_t &h)
   if (comm->me == 0) utils::sfread(FLERR, &format, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&format, 1, MPI_INT, 0, world);
   if (format != RESTART_FORMAT)
-    error->all(FLERR, "Pair style dlsm: restart file {} holds no dlsm settings of format {} "
+    error->all(FLERR,
+               "Pair style dlsm: restart file {} holds no dlsm settings of format {} "
                "(corrupted, or written by another version of the DLSM package)",
                restart_file, RESTART_FORMAT);
   for (const auto &v : restart_settings()) {
@@ -494,8 +513,10 @@ void DLSMParams::read_restart_settings(FILE *fp, std::uint64_t &h)
   MPI_Bcast(&n, 1, MPI_INT, 0, world);
   // (a group ID is shorter than this: a longer length is a corrupted file)
   if (n < 0 || (std::size_t) n > MAX_GROUP_ID)
-    error->all(FLERR, "Pair style dlsm: restart file {} holds values no input could give (the "
-               "file is corrupted)", restart_file);
+    error->all(FLERR,
+               "Pair style dlsm: restart file {} holds values no input could give (the "
+               "file is corrupted)",
+               restart_file);
   std::string name(n, ' ');
   if (comm->me == 0 && n > 0) {
     utils::sfread(FLERR, &name[0], 1, n, fp, nullptr, error);
@@ -513,8 +534,13 @@ void DLSMParams::write_restart_coeffs(FILE *fp, int **setflag, std::uint64_t &h)
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       h = DLSM::fnv1a(&setflag[i][j], sizeof(int), h);
       if (setflag[i][j]) {
-        double v[NRESTART_COEFFS] = {E[i][j],     nu[i][j],   Un[i][j], Us[i][j],
-                                     Unref[i][j], dref[i][j], (double) Unscaling[i][j]};
+        double v[NRESTART_COEFFS] = {E[i][j],
+                                     nu[i][j],
+                                     Un[i][j],
+                                     Us[i][j],
+                                     Unref[i][j],
+                                     dref[i][j],
+                                     (double) Unscaling[i][j]};
         fwrite(v, sizeof(double), NRESTART_COEFFS, fp);
         h = DLSM::fnv1a(v, sizeof(v), h);
       }
@@ -534,8 +560,10 @@ void DLSMParams::read_restart_coeffs(FILE *fp, int **setflag, std::uint64_t &h)
       }
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (setflag[i][j] != 0 && setflag[i][j] != 1)
-        error->all(FLERR, "Pair style dlsm: restart file {} is corrupted (coefficients of types "
-                   "{} {})", restart_file, i, j);
+        error->all(FLERR,
+                   "Pair style dlsm: restart file {} is corrupted (coefficients of types "
+                   "{} {})",
+                   restart_file, i, j);
       if (setflag[i][j]) {
         double v[NRESTART_COEFFS];
         if (comm->me == 0) {
@@ -551,7 +579,8 @@ void DLSMParams::read_restart_coeffs(FILE *fp, int **setflag, std::uint64_t &h)
         dref[i][j] = v[5];
         // (a value other than a law's is refused by check_restart_values)
         Unscaling[i][j] = v[6] == DLSM::SCALE_ENERGY ? DLSM::SCALE_ENERGY
-                          : v[6] == DLSM::SCALE_STRAIN ? DLSM::SCALE_STRAIN : -1;
+            : v[6] == DLSM::SCALE_STRAIN             ? DLSM::SCALE_STRAIN
+                                                     : -1;
       }
     }
   if (comm->me == 0) {
@@ -561,22 +590,26 @@ void DLSMParams::read_restart_coeffs(FILE *fp, int **setflag, std::uint64_t &h)
   }
   MPI_Bcast(&ok, 1, MPI_INT, 0, world);
   if (!ok)
-    error->all(FLERR, "Pair style dlsm: the settings in restart file {} fail their checksum (the "
-               "file is corrupted)", restart_file);
+    error->all(FLERR,
+               "Pair style dlsm: the settings in restart file {} fail their checksum (the "
+               "file is corrupted)",
+               restart_file);
   check_restart_values(setflag);
 }
 
 // what a restart file gave: the values the commands would accept
 void DLSMParams::check_restart_values(int **setflag) const
 {
-  const auto ultimate_ok = [](double u) { return u > 0.0; };    // (inf: unbreakable)
+  const auto ultimate_ok = [](double u) {
+    return u > 0.0;
+  };    // (inf: unbreakable)
   bool ok = rbond > 0.0 && std::isfinite(rbond) &&
       (shearflag == SHEAR_OFF || shearflag == SHEAR_PAPER || shearflag == SHEAR_CONSERVATIVE) &&
       (failure == DLSM::FAIL_NORMAL || failure == DLSM::FAIL_NORMAL_SHEAR) &&
       (model == DLSM::SOLID3D || model == DLSM::PLANE_STRESS || model == DLSM::PLANE_STRAIN) &&
-      thick > 0.0 && std::isfinite(thick) && vuser >= 0.0 && std::isfinite(vuser) &&
-      vpart >= 0.0 && std::isfinite(vpart) && weibull_m >= 0.0 && std::isfinite(weibull_m) &&
-      weibull_seed >= 0 && (surface == DLSM::SURFACE_NONE || surface == DLSM::SURFACE_MIRROR) &&
+      thick > 0.0 && std::isfinite(thick) && vuser >= 0.0 && std::isfinite(vuser) && vpart >= 0.0 &&
+      std::isfinite(vpart) && weibull_m >= 0.0 && std::isfinite(weibull_m) && weibull_seed >= 0 &&
+      (surface == DLSM::SURFACE_NONE || surface == DLSM::SURFACE_MIRROR) &&
       (surface_exclude.empty() || surface == DLSM::SURFACE_MIRROR);
   for (int i = 1; i <= atom->ntypes && ok; i++)
     for (int j = i; j <= atom->ntypes && ok; j++)
@@ -587,7 +620,8 @@ void DLSMParams::check_restart_values(int **setflag) const
             (dref[i][j] == 0.0 || Unref[i][j] > 0.0) &&
             (Unscaling[i][j] == DLSM::SCALE_STRAIN || Unscaling[i][j] == DLSM::SCALE_ENERGY);
   if (!ok)
-    error->all(FLERR, "Pair style dlsm: restart file {} holds values no input could give (the "
-               "file is corrupted)", restart_file);
+    error->all(FLERR,
+               "Pair style dlsm: restart file {} holds values no input could give (the "
+               "file is corrupted)",
+               restart_file);
 }
-

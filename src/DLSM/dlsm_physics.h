@@ -50,7 +50,8 @@ inline Springs springs_from_elastic(double E, double nu, double alpha, Model mod
 {
   switch (model) {
     case PLANE_STRESS:
-      return {2.0 * E / (alpha * (1.0 - nu)), 2.0 * E * (1.0 - 3.0 * nu) / (alpha * (1.0 - nu * nu))};
+      return {2.0 * E / (alpha * (1.0 - nu)),
+              2.0 * E * (1.0 - 3.0 * nu) / (alpha * (1.0 - nu * nu))};
     case PLANE_STRAIN:
       return {2.0 * E / (alpha * (1.0 + nu) * (1.0 - 2.0 * nu)),
               2.0 * E * (1.0 - 4.0 * nu) / (alpha * (1.0 + nu) * (1.0 - 2.0 * nu))};
@@ -73,7 +74,8 @@ struct Lame {
 
 inline Lame lame_from_springs(const Springs &k, double alpha, Model model)
 {
-  if (model == SOLID3D) return {alpha * (k.kn - k.ks) / 15.0, alpha * (2.0 * k.kn + 3.0 * k.ks) / 30.0};
+  if (model == SOLID3D)
+    return {alpha * (k.kn - k.ks) / 15.0, alpha * (2.0 * k.kn + 3.0 * k.ks) / 30.0};
   return {alpha * (k.kn - k.ks) / 8.0, alpha * (k.kn + k.ks) / 8.0};
 }
 
@@ -188,8 +190,9 @@ inline Mat3 voigt_to_strain(const double *v)
    D = sum dx (x) dX over the intact bonds (dX reference, dx current bond
    vector); the best-fit deformation gradient is F = D A^-1 (the paper's
    I + B A^-1 with B = sum (dx - dX) (x) dX = D - A, without forming the
-   displacements: the same round-off, F to within a few ulps). The strain is the Euler-Almansi strain
-   e = (I - F^-T F^-1) / 2 of the current configuration: to first order it
+   displacements: the same round-off, F to within a few ulps). The strain is
+   the Euler-Almansi strain e = (I - F^-T F^-1) / 2 of the current
+   configuration: to first order it
    is the small strain sym(F) - I of the paper, and it vanishes exactly
    under a rigid rotation of any size, so a rotating fragment keeps no
    spurious shear forces (the small strain of a rotation by theta is of
@@ -216,7 +219,7 @@ inline void add_current(double *D, const double *dx, const double *dX)
 
 // a whole fit, accumulated bond by bond (the strain pass keeps A^-1 apart: DLSM::FitTable)
 struct StrainFit {
-  double A[NVOIGT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // symmetric, Voigt order
+  double A[NVOIGT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};              // symmetric, Voigt order
   double D[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // row-major
   int nbond = 0;
 
@@ -241,8 +244,8 @@ inline bool almansi_strain(const double *F, double *eps)
 {
   const double f00 = F[0], f01 = F[1], f02 = F[2], f10 = F[3], f11 = F[4], f12 = F[5], f20 = F[6],
                f21 = F[7], f22 = F[8];
-  const double detF = f00 * (f11 * f22 - f12 * f21) - f01 * (f10 * f22 - f12 * f20) +
-      f02 * (f10 * f21 - f11 * f20);
+  const double detF =
+      f00 * (f11 * f22 - f12 * f21) - f01 * (f10 * f22 - f12 * f20) + f02 * (f10 * f21 - f11 * f20);
   if (!(detF > 0.0)) return false;
   // b = F F^T: [[a d e] [d b f] [e f c]]
   const double a = f00 * f00 + f01 * f01 + f02 * f02, b = f10 * f10 + f11 * f11 + f12 * f12,
@@ -299,7 +302,8 @@ inline bool strain_from_fit(const double *Ainv, const double *D, int dim, double
                             double *Fout = nullptr)
 {
   // A^-1 symmetric, Voigt order (zero out of plane in 2D)
-  const double s00 = Ainv[0], s11 = Ainv[1], s22 = Ainv[2], s01 = Ainv[3], s02 = Ainv[4], s12 = Ainv[5];
+  const double s00 = Ainv[0], s11 = Ainv[1], s22 = Ainv[2], s01 = Ainv[3], s02 = Ainv[4],
+               s12 = Ainv[5];
   double F[9];
   for (int r = 0; r < 3; r++) {
     const double d0 = D[3 * r], d1 = D[3 * r + 1], d2 = D[3 * r + 2];

@@ -39,7 +39,7 @@ using namespace LAMMPS_NS;
 ------------------------------------------------------------------------- */
 
 std::uint64_t DLSMTimestep::signature(LAMMPS *lmp, const DLSMParams &par, int strain_needed,
-                                       int exclude_bit)
+                                      int exclude_bit)
 {
   Atom *atom = lmp->atom;
   const int ntypes = atom->ntypes;
@@ -74,14 +74,14 @@ std::uint64_t DLSMTimestep::signature(LAMMPS *lmp, const DLSMParams &par, int st
    small displacement (no breaking: this runs during set-up)
 ------------------------------------------------------------------------- */
 
-double DLSMTimestep::measure(LAMMPS *lmp, const std::function<void()> &compute_forces,
-                             double dsize, double kmax)
+double DLSMTimestep::measure(LAMMPS *lmp, const std::function<void()> &compute_forces, double dsize,
+                             double kmax)
 {
   Atom *atom = lmp->atom;
   Comm *comm = lmp->comm;
   MPI_Comm world = lmp->world;
-  static constexpr int NITER = 100;         // power iterations (converge from below)
-  static constexpr double PERTURB = 1.0e-6; // largest displacement, in particle sizes
+  static constexpr int NITER = 100;                  // power iterations (converge from below)
+  static constexpr double PERTURB = 1.0e-6;          // largest displacement, in particle sizes
   static constexpr double F0_NEGLIGIBLE = 1.0e-6;    // relative size of an f0 not stored
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
@@ -154,7 +154,9 @@ double DLSMTimestep::measure(LAMMPS *lmp, const std::function<void()> &compute_f
     MPI_Allreduce(s, sall, 2, MPI_DOUBLE, MPI_SUM, world);
     if (!(sall[0] > 0.0 && sall[1] > 0.0)) break;
     lambda = std::sqrt(sall[0] / sall[1]);
-    moved = displace([&](int i, int k) { return f[i][k]; });
+    moved = displace([&](int i, int k) {
+      return f[i][k];
+    });
   }
 
   for (int i = 0; i < nlocal; i++)
@@ -180,4 +182,3 @@ double DLSMTimestep::max_spring_sum(LAMMPS *lmp, const FixDLSMBonds *fix, bool m
   MPI_Allreduce(&smax, &sall, 1, MPI_DOUBLE, MPI_MAX, lmp->world);
   return sall;
 }
-

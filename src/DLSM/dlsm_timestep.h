@@ -32,8 +32,7 @@ namespace DLSMTimestep {
      current positions to atom->f (zeroed and the ghosts' positions sent before each call);
      kmax is the stiffest spring (force/distance), which tells which f(x0) is negligible.
      Positions and forces are as they were on return. Collective.                        */
-  double measure(LAMMPS *, const std::function<void()> &compute_forces, double dsize,
-                 double kmax);
+  double measure(LAMMPS *, const std::function<void()> &compute_forces, double dsize, double kmax);
 
   /* checksum of what the critical time step depends on (the spring constants, the surface
      correction, the shear force's form, masses, each atom's type, per-atom mass and

@@ -11,10 +11,10 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "error.h"
 #include "dlsm_checksum.h"
 #include "dlsm_comm.h"
 #include "dlsm_physics.h"
+#include "error.h"
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -35,8 +35,8 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixDLSMBonds::FixDLSMBonds(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), created(0), version(0), maxpartner(1), npartner(nullptr), selftag(nullptr), erel(nullptr),
-    heterogeneous(0), compact(0), nmax(0), dirgrid(0.0), diroverflow(0)
+    Fix(lmp, narg, arg), created(0), version(0), maxpartner(1), npartner(nullptr), selftag(nullptr),
+    erel(nullptr), heterogeneous(0), compact(0), nmax(0), dirgrid(0.0), diroverflow(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix {} command: takes no arguments", style);
 
@@ -158,7 +158,8 @@ void FixDLSMBonds::make_bonds(const NeighList *list, double rbond, const Strengt
   int maxp = 0;
   MPI_Allreduce(&nlocal_max, &maxp, 1, MPI_INT, MPI_MAX, world);
   if (maxp == 0)
-    error->all(FLERR, "Pair style dlsm: rbond = {} creates no bonds (lattice spacing larger?)", rbond);
+    error->all(FLERR, "Pair style dlsm: rbond = {} creates no bonds (lattice spacing larger?)",
+               rbond);
   // a lattice's few distinct reference vectors are stored once, as a table (collective)
   const int compact_flag = make_direction_table();
   set_maxpartner(maxp, strength_of ? 1 : 0, compact_flag);
@@ -206,7 +207,8 @@ void FixDLSMBonds::make_bonds(const NeighList *list, double rbond, const Strengt
 
 FixDLSMBonds::DirKey FixDLSMBonds::direction_key(double *v, int &flipped) const
 {
-  DirKey k = {std::llround(v[0] / dirgrid), std::llround(v[1] / dirgrid), std::llround(v[2] / dirgrid)};
+  DirKey k = {std::llround(v[0] / dirgrid), std::llround(v[1] / dirgrid),
+              std::llround(v[2] / dirgrid)};
   // canonical orientation: the first non-zero grid coordinate positive
   flipped = 0;
   for (int d = 0; d < 3; d++) {
@@ -287,7 +289,8 @@ void FixDLSMBonds::set_reference(int i, int m, const double *v)
   const DirKey k = direction_key(w, flipped);
   auto it = dircode.find(k);
   if (it == dircode.end())
-    error->one(FLERR, "Fix {}: a bond vector is missing from the direction table", style);    // internal
+    error->one(FLERR, "Fix {}: a bond vector is missing from the direction table",
+               style);    // internal
   dir[i][m] = 2 * it->second + flipped;
   surf[i][m] = DLSM::SURFACE_UNCORRECTED;    // (until pair_style dlsm sets it)
 }
@@ -449,14 +452,13 @@ static constexpr double RESTART_FORMAT = 20261216.0;    // the format's date
 static constexpr int GLOBAL_HEAD = 6;
 static constexpr int GLOBAL_SIZE = GLOBAL_HEAD + 4 * FixDLSMBonds::MAXDIR + 1;
 
-
 void FixDLSMBonds::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
     std::vector<double> list(GLOBAL_SIZE, 0.0);
-    const double head[GLOBAL_HEAD] = {RESTART_FORMAT,  (double) created, (double) maxpartner,
-                                      (double) heterogeneous, (double) compact,
-                                      (double) (dirtab.size() / 4)};
+    const double head[GLOBAL_HEAD] = {RESTART_FORMAT,      (double) created,
+                                      (double) maxpartner, (double) heterogeneous,
+                                      (double) compact,    (double) (dirtab.size() / 4)};
     std::copy(head, head + GLOBAL_HEAD, list.begin());
     std::copy(dirtab.begin(), dirtab.end(), list.begin() + GLOBAL_HEAD);
     DLSM::seal(list.data(), GLOBAL_SIZE);
@@ -478,12 +480,15 @@ void FixDLSMBonds::restart(char *buf)
 {
   auto list = (double *) buf;
   if (list[0] != RESTART_FORMAT)
-    error->all(FLERR, "Fix {}: the restart file {} holds no bond store of format {:.0f} (corrupted, "
-               "or written by another version of the DLSM package)", style,
-               restart_file_name(), RESTART_FORMAT);
+    error->all(FLERR,
+               "Fix {}: the restart file {} holds no bond store of format {:.0f} (corrupted, "
+               "or written by another version of the DLSM package)",
+               style, restart_file_name(), RESTART_FORMAT);
   if (!DLSM::sealed(list, GLOBAL_SIZE))
-    error->all(FLERR, "Fix {}: the global bond data in restart file {} fail their checksum (the "
-               "file is corrupted)", style, restart_file_name());
+    error->all(FLERR,
+               "Fix {}: the global bond data in restart file {} fail their checksum (the "
+               "file is corrupted)",
+               style, restart_file_name());
   const int ntab = static_cast<int>(list[5]);
   if (!(integer_in(list[1], 0, 1) && integer_in(list[2], 1, INT_MAX / (VALUES_PER_BOND + 1)) &&
         integer_in(list[3], 0, 1) && integer_in(list[4], 0, 1) && integer_in(list[5], 0, MAXDIR)))
@@ -531,8 +536,7 @@ void FixDLSMBonds::unpack_restart(int nlocal, int nth)
         buf[0] == size_of_block(static_cast<int>(buf[1]))))
     corrupted("have an invalid size");
   const int size = static_cast<int>(buf[0]);
-  if (!DLSM::sealed(buf, size))
-    corrupted("fail their checksum");
+  if (!DLSM::sealed(buf, size)) corrupted("fail their checksum");
   if (!block_valid(buf + 1)) corrupted("hold an impossible value");
   unpack_exchange(nlocal, buf + 1);
 }

@@ -32,8 +32,9 @@ namespace LAMMPS_NS {
    Persistent bond store of pair_style dlsm (internal fix, created by the
    pair style). Per owned atom: the number of partners, their tags, the
    reference bond vector (partner minus atom, at bond creation) and the
-   state (intact or broken), a strength factor (heterogeneity), plus the atom's own tag at bond creation, so
-   that a renumbering of atom IDs is detected instead of silently
+   state (intact or broken), a strength factor (heterogeneity), plus the
+   atom's own tag at bond creation, so that a renumbering of atom IDs is
+   detected instead of silently
    re-wiring the bonds. Each bond is stored at both ends. The data
    migrate with the atoms and go to restart files.
 ------------------------------------------------------------------------- */
@@ -47,8 +48,8 @@ class FixDLSMBonds : public Fix {
      step's strain pass turns it into BROKEN. */
   enum { INTACT = 0, BROKEN = 1, JUST_BROKEN = 2 };
   static constexpr const char *ID = "DLSM_BONDS";    // the one instance's fix ID
-  static constexpr int VALUES_PER_BOND = 6;    // tag, reference vector (3), state, strength
-  static constexpr int PER_ATOM = 3;           // npartner, selftag, erel
+  static constexpr int VALUES_PER_BOND = 6;          // tag, reference vector (3), state, strength
+  static constexpr int PER_ATOM = 3;                 // npartner, selftag, erel
 
   FixDLSMBonds(class LAMMPS *, int, char **);
   ~FixDLSMBonds() override;
@@ -89,27 +90,30 @@ class FixDLSMBonds : public Fix {
   void set_maxpartner(int, int heterogeneous_flag = 0, int compact_flag = 0);
   double strength_of(int i, int m) const { return strength ? strength[i][m] : 1.0; }
   // bond store state
-  int created;       // 1 once the bonds of this simulation have been made
+  int created;    // 1 once the bonds of this simulation have been made
   // raised by every change between runs of which bonds exist or are intact (what the pair
   // style keeps derived from them is then stale)
   int version;
-  int maxpartner;    // capacity of the per-atom partner lists
-  int *npartner;     // # of partners of each owned atom
-  tagint *selftag;   // the atom's own tag when its bonds were made (detects renumbering)
-  double *erel;      // energy released by the atom's broken bonds (half of each, energy units)
-  Rows<tagint> partner;  // partner tags
-  Rows<double> ref;      // reference bond vectors, 3 per partner (distance); empty when compact
+  int maxpartner;     // capacity of the per-atom partner lists
+  int *npartner;      // # of partners of each owned atom
+  tagint *selftag;    // the atom's own tag when its bonds were made (detects renumbering)
+  double *erel;       // energy released by the atom's broken bonds (half of each, energy units)
+  Rows<tagint> partner;    // partner tags
+  Rows<double> ref;        // reference bond vectors, 3 per partner (distance); empty when compact
   // compact storage of a lattice: each bond's reference vector is an entry of a table shared
   // by all ranks (x, y, z, length per entry; an entry's negative is its own entry, so both
   // ends of a bond see exactly opposite vectors); dir holds the entry per partner
   int compact;
   std::vector<double> dirtab;
   Rows<unsigned char> dir;
-  static constexpr int MAXDIR = 256;    // entries a code can address
+  static constexpr int MAXDIR = 256;          // entries a code can address
   using DirKey = std::array<long long, 3>;    // a vector's grid point (DIR_GRID rbond)
 
   // the reference vector of partner m of local atom i, and its length (distance)
-  const double *refvec(int i, int m) const { return compact ? &dirtab[4 * dir[i][m]] : &ref[i][3 * m]; }
+  const double *refvec(int i, int m) const
+  {
+    return compact ? &dirtab[4 * dir[i][m]] : &ref[i][3 * m];
+  }
   double reflen(int i, int m) const
   {
     if (compact) return dirtab[4 * dir[i][m] + 3];
@@ -124,7 +128,7 @@ class FixDLSMBonds : public Fix {
   void add_direction(const double *v, double rbond);
   int make_direction_table();
   void set_reference(int i, int m, const double *v);
-  Rows<signed char> state;  // INTACT, BROKEN or JUST_BROKEN
+  Rows<signed char> state;    // INTACT, BROKEN or JUST_BROKEN
   // surface correction code of each bond (DLSM::surface_code; its springs are scaled by
   // DLSM::surface_factor), set by pair_style dlsm surface mirror; compact storage only
   Rows<unsigned char> surf;
@@ -158,10 +162,10 @@ class FixDLSMBonds : public Fix {
 
  private:
   int nmax;
-  double dirgrid;                                      // grid spacing of the keys (distance)
-  std::map<DirKey, std::array<double, 3>> dircand;     // canonical key -> smallest vector on it
-  std::map<DirKey, int> dircode;                       // canonical key -> index of its entry pair
-  int diroverflow;                                     // more candidates than a table can hold
+  double dirgrid;                                     // grid spacing of the keys (distance)
+  std::map<DirKey, std::array<double, 3>> dircand;    // canonical key -> smallest vector on it
+  std::map<DirKey, int> dircode;                      // canonical key -> index of its entry pair
+  int diroverflow;                                    // more candidates than a table can hold
   DirKey direction_key(double *v, int &flipped) const;
   void set_strides();
   int size_of_block(int npartner) const;

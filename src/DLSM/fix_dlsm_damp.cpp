@@ -47,14 +47,14 @@ static inline int sign_of_code(unsigned char code, int k)
 static constexpr int NGLOBAL = 5;
 static constexpr int NPERATOM = 3;
 
-
 /* ---------------------------------------------------------------------- */
 
 FixDLSMDamp::FixDLSMDamp(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), chi(0.0), work(0.0), ilevel_respa(0), sgn(nullptr), nmax(0),
-    sign_step(-1), vsum_end(0), vsum_valid(0)
+    Fix(lmp, narg, arg), chi(0.0), work(0.0), ilevel_respa(0), sgn(nullptr), nmax(0), sign_step(-1),
+    vsum_end(0), vsum_valid(0)
 {
-  if (narg != 4) error->all(FLERR, "Illegal fix dlsm/damp command: expected fix ID group dlsm/damp chi");
+  if (narg != 4)
+    error->all(FLERR, "Illegal fix dlsm/damp command: expected fix ID group dlsm/damp chi");
   chi = utils::numeric(FLERR, arg[3], false, lmp);
   if (!(chi >= 0.0 && chi < 1.0))
     error->all(FLERR, "Fix dlsm/damp: chi must satisfy 0 <= chi < 1, got {}", arg[3]);
@@ -163,7 +163,8 @@ double FixDLSMDamp::damp_range(int from, int to, Directions how, bigint *nunknow
     if (!(mask[i] & groupbit)) continue;
     int s[3];
     const bool stored = how == STORED && sgn[i] != UNKNOWN;
-    for (int k = 0; k < 3; k++) s[k] = stored ? sign_of_code(sgn[i], k) : DLSM::velocity_sign(v[i][k]);
+    for (int k = 0; k < 3; k++)
+      s[k] = stored ? sign_of_code(sgn[i], k) : DLSM::velocity_sign(v[i][k]);
     if (how == RECORD)
       sgn[i] = sign_code(s[0], s[1], s[2]);
     else if (!stored)

@@ -48,8 +48,8 @@ class FixDLSMDamp : public Fix {
   int maxsize_restart() override;
 
  protected:
-  double chi;          // damping constant, 0 <= chi < 1
-  double work;         // energy removed by damping so far (this rank)
+  double chi;     // damping constant, 0 <= chi < 1
+  double work;    // energy removed by damping so far (this rank)
   int ilevel_respa;
 
   /* The directions of the last step's damping, so that a run continued at that step (run N;
@@ -59,9 +59,9 @@ class FixDLSMDamp : public Fix {
      of the velocities at the end of that step (a velocity changed since is a new start). */
   unsigned char *sgn;
   int nmax;
-  bigint sign_step;           // step of the recorded signs, -1 if none
-  std::uint64_t vsum_end;     // velocity_checksum() at the end of that step
-  int vsum_valid;             // 1 if vsum_end is known
+  bigint sign_step;                               // step of the recorded signs, -1 if none
+  std::uint64_t vsum_end;                         // velocity_checksum() at the end of that step
+  int vsum_valid;                                 // 1 if vsum_end is known
   static constexpr unsigned char UNKNOWN = 27;    // (codes of three signs are 0 .. 26)
 
   enum Directions { RECORD, STORED };

@@ -20,13 +20,13 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "domain.h"
 #include "dlsm_checksum.h"
 #include "dlsm_fit_table.h"
 #include "dlsm_geometry.h"
 #include "dlsm_params.h"
 #include "dlsm_physics.h"
 #include "dlsm_timestep.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_dlsm_bonds.h"
 #include "force.h"
@@ -45,9 +45,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <map>
-#include <cstring>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -65,10 +65,12 @@ static constexpr double DIR_MATCH = 1.0e-6;
 /* ---------------------------------------------------------------------- */
 
 PairDLSM::PairDLSM(LAMMPS *lmp) :
-    Pair(lmp), par(lmp), exclude_bit(0), alpha(0.0), nbond_lattice(0), dsize(0.0),
-    strain_needed(0), break_active(0), nsingular(0), ereleased(0.0), bonds(nullptr), list(nullptr), nmax(0),
-    nmax_own(0), strain(nullptr), fgrad(nullptr), qmat(nullptr), jlocal(nullptr), nend(nullptr), fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1), cache_version(-1), strain_step(-1),
-    first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0), dtcrit_signature(0), measuring_dt(false), normal_break_active(0), nentries(0), nnotintact(0)
+    Pair(lmp), par(lmp), exclude_bit(0), alpha(0.0), nbond_lattice(0), dsize(0.0), strain_needed(0),
+    break_active(0), nsingular(0), ereleased(0.0), bonds(nullptr), list(nullptr), nmax(0),
+    nmax_own(0), strain(nullptr), fgrad(nullptr), qmat(nullptr), jlocal(nullptr), nend(nullptr),
+    fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1),
+    cache_version(-1), strain_step(-1), first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0),
+    dtcrit_signature(0), measuring_dt(false), normal_break_active(0), nentries(0), nnotintact(0)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -148,8 +150,10 @@ void PairDLSM::init_style()
   if (!store) store = modify->add_fix(fmt::format("{} all DLSM/BONDS", FIX_ID));
   bonds = dynamic_cast<FixDLSMBonds *>(store);
   if (!bonds)
-    error->all(FLERR, "Pair style dlsm: fix ID {} is taken by a fix of style {}; the pair style "
-               "keeps its bonds in a fix of that ID: rename the other fix", FIX_ID, store->style);
+    error->all(FLERR,
+               "Pair style dlsm: fix ID {} is taken by a fix of style {}; the pair style "
+               "keeps its bonds in a fix of that ID: rename the other fix",
+               FIX_ID, store->style);
 
   // full list, built only once, when the bonds are made
 
@@ -195,8 +199,10 @@ void PairDLSM::setup()
   // byte in LAMMPS's own atom data of a restart file) stops here instead of reading beyond them
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->type[i] < 1 || atom->type[i] > atom->ntypes)
-      error->one(FLERR, "Pair style dlsm: atom {} has type {}, not in 1..{} (a corrupted restart "
-                 "file?)", atom->tag[i], atom->type[i], atom->ntypes);
+      error->one(FLERR,
+                 "Pair style dlsm: atom {} has type {}, not in 1..{} (a corrupted restart "
+                 "file?)",
+                 atom->tag[i], atom->type[i], atom->ntypes);
   if (!bonds->created) build_bonds();
   cache_ncalls = -1;
   update_cache();    // (the partners' local indices, for the surface codes)
@@ -211,15 +217,17 @@ void PairDLSM::setup()
     dtcrit_measured = measure_critical_timestep();
     dtcrit_signature = signature;
     if (comm->me == 0)
-      utils::logmesg(lmp, "pair dlsm: critical time step {:.6g} (highest lattice frequency, power "
+      utils::logmesg(lmp,
+                     "pair dlsm: critical time step {:.6g} (highest lattice frequency, power "
                      "iteration; the Gershgorin bounds above are {:.3g} of it)\n",
                      dtcrit_measured, dtcrit_bound / dtcrit_measured);
   }
   if (update->dt > dtcrit_measured)
-    error->all(FLERR,
-               "Pair style dlsm: timestep {} is above the critical time step {:.6g} of the springs; "
-               "reduce it (timestep command)",
-               update->dt, dtcrit_measured);
+    error->all(
+        FLERR,
+        "Pair style dlsm: timestep {} is above the critical time step {:.6g} of the springs; "
+        "reduce it (timestep command)",
+        update->dt, dtcrit_measured);
 }
 
 bool PairDLSM::excluded(int i) const
@@ -241,7 +249,12 @@ double PairDLSM::measure_critical_timestep()
   measuring_dt = true;
   // the single-thread pass: a threaded variant's per-thread arrays are set up only later
   // (Verlet::setup calls this via Pair::setup before fix omp's setup_pre_force)
-  const double dt = DLSMTimestep::measure(lmp, [this]() { PairDLSM::compute(0, 0); }, dsize, kmax);
+  const double dt = DLSMTimestep::measure(
+      lmp,
+      [this]() {
+        PairDLSM::compute(0, 0);
+      },
+      dsize, kmax);
   strain_step = -1;
   measuring_dt = false;
   return dt;
@@ -254,7 +267,9 @@ void PairDLSM::build_bonds()
   neighbor->build_one(list);
   std::function<double(const double *, const double *)> strength;    // (none: all 1)
   if (par.weibull_m > 0.0)
-    strength = [this](const double *xi, const double *d) { return weibull_strength(xi, d); };
+    strength = [this](const double *xi, const double *d) {
+      return weibull_strength(xi, d);
+    };
   bonds->make_bonds(list, par.rbond, strength);
   dtcrit_measured = 0.0;    // new bonds: the critical time step is measured again
   // the list is not used again: give its pages back (MyPage::init frees them and keeps one)
@@ -267,10 +282,13 @@ void PairDLSM::build_bonds()
   list->firstneigh = nullptr;
   list->maxatom = 0;
   if (comm->me == 0)
-    utils::logmesg(lmp, bonds->compact ? fmt::format("pair dlsm: reference vectors stored as a table of "
-                                                   "{} lattice directions\n", bonds->dirtab.size() / 4)
-                                     : std::string("pair dlsm: reference vectors stored per bond (more "
-                                                   "distinct ones than a lattice has)\n"));
+    utils::logmesg(lmp,
+                   bonds->compact
+                       ? fmt::format("pair dlsm: reference vectors stored as a table of "
+                                     "{} lattice directions\n",
+                                     bonds->dirtab.size() / 4)
+                       : std::string("pair dlsm: reference vectors stored per bond (more "
+                                     "distinct ones than a lattice has)\n"));
 }
 
 /* ----------------------------------------------------------------------
@@ -288,7 +306,8 @@ double PairDLSM::weibull_strength(const double *xi, const double *d) const
   std::int64_t q[3];
   for (int k = 0; k < 3; k++)
     q[k] = std::llround((mid[k] - domain->boxlo[k]) / (DLSM::MIDPOINT_GRID * par.rbond));
-  return DLSM::weibull_from_uniform(DLSM::point_uniform(q[0], q[1], q[2], par.weibull_seed), par.weibull_m);
+  return DLSM::weibull_from_uniform(DLSM::point_uniform(q[0], q[1], q[2], par.weibull_seed),
+                                    par.weibull_m);
 }
 
 /* the edge vectors of the lattice's unit cell in box coordinates (scaled and oriented) */
@@ -319,7 +338,8 @@ void PairDLSM::derive_constants()
   else if (par.vpart == 0.0) {
     Lattice *lat = domain->lattice;
     if (!lat || lat->style == Lattice::NONE)
-      error->all(FLERR, "Pair style dlsm needs the volume per particle: define a lattice or use "
+      error->all(FLERR,
+                 "Pair style dlsm needs the volume per particle: define a lattice or use "
                  "pair_style dlsm keyword volume");
     double e[3][3];
     lattice_edges(lat, e);
@@ -389,28 +409,34 @@ void PairDLSM::derive_constants()
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
       // E * length is a force per length in lj, si, cgs; nktv2p converts it elsewhere
-      const auto k = DLSM::springs_from_elastic(par.E[i][j], par.nu[i][j], alpha, (DLSM::Model) par.model);
+      const auto k =
+          DLSM::springs_from_elastic(par.E[i][j], par.nu[i][j], alpha, (DLSM::Model) par.model);
       par.kn[i][j] = par.kn[j][i] = k.kn / force->nktv2p;
       par.ks[i][j] = par.ks[j][i] = par.shearflag ? k.ks / force->nktv2p : 0.0;
       for (int c = 0; c < DLSM::NSURFACE_CODES; c++) {
         const double fc = DLSM::surface_factor(c);
-        par.knsurf[i][DLSM::NSURFACE_CODES * j + c] = par.knsurf[j][DLSM::NSURFACE_CODES * i + c] = fc * par.kn[i][j];
-        par.kssurf[i][DLSM::NSURFACE_CODES * j + c] = par.kssurf[j][DLSM::NSURFACE_CODES * i + c] = fc * par.ks[i][j];
+        par.knsurf[i][DLSM::NSURFACE_CODES * j + c] = par.knsurf[j][DLSM::NSURFACE_CODES * i + c] =
+            fc * par.kn[i][j];
+        par.kssurf[i][DLSM::NSURFACE_CODES * j + c] = par.kssurf[j][DLSM::NSURFACE_CODES * i + c] =
+            fc * par.ks[i][j];
       }
       if (par.ks[i][j] != 0.0) shear_springs = 1;
       if (par.dref[i][j] > 0.0)
         par.Un[i][j] = par.Un[j][i] = DLSM::scaled_ultimate(par.Unref[i][j], par.dref[i][j], dsize,
-                                                    (DLSM::UnScaling) par.Unscaling[i][j]);
-      if (std::isfinite(par.Un[i][j]) || (par.failure == DLSM::FAIL_NORMAL_SHEAR && std::isfinite(par.Us[i][j])))
+                                                            (DLSM::UnScaling) par.Unscaling[i][j]);
+      if (std::isfinite(par.Un[i][j]) ||
+          (par.failure == DLSM::FAIL_NORMAL_SHEAR && std::isfinite(par.Us[i][j])))
         break_active = 1;
       if (std::isfinite(par.Un[i][j])) normal_break_active = 1;
       const double m = atom->rmass_flag ? mmin : MIN(mass[i], mass[j]);
       // a = f / m * ftm2v: the time step of a mass m / ftm2v in the run's units
-      const double dt_ij = DLSM::critical_timestep(m / force->ftm2v, par.kn[i][j], par.ks[i][j], spring_sum);
+      const double dt_ij =
+          DLSM::critical_timestep(m / force->ftm2v, par.kn[i][j], par.ks[i][j], spring_sum);
       dtcrit = MIN(dtcrit, dt_ij);
       summary += fmt::format("  types {} {}: E {:.6g} nu {:.6g} kn {:.6g} ks {:.6g} Un {:.6g} "
                              "dt bound {:.6g}\n",
-                             i, j, par.E[i][j], par.nu[i][j], par.kn[i][j], par.ks[i][j], par.Un[i][j], dt_ij);
+                             i, j, par.E[i][j], par.nu[i][j], par.kn[i][j], par.ks[i][j],
+                             par.Un[i][j], dt_ij);
     }
 
   if (comm->me == 0 && first_setup) {
@@ -418,7 +444,8 @@ void PairDLSM::derive_constants()
     static constexpr double MASS_TOL = 1.0e-6;
     if (!atom->rmass_flag)
       for (int i = 1; i <= ntypes; i++)
-        if (par.density[i] > 0.0 && std::fabs(mass[i] - par.density[i] * par.vpart) > MASS_TOL * mass[i])
+        if (par.density[i] > 0.0 &&
+            std::fabs(mass[i] - par.density[i] * par.vpart) > MASS_TOL * mass[i])
           error->warning(FLERR,
                          "Pair style dlsm: mass {:.6g} of type {} differs from density * volume "
                          "per particle = {:.6g}",
@@ -427,7 +454,8 @@ void PairDLSM::derive_constants()
                    "pair dlsm: {} bonds, {:.4g} bonds per particle (max {}), particle size {:.6g}, "
                    "volume per particle {:.6g}, alpha {:.6g}{}, shear springs {}, "
                    "{}, surface {}\n{}",
-                   nbond_all / 2, (double) nbond_all / atom->natoms, nbfull, dsize, par.vpart, alpha,
+                   nbond_all / 2, (double) nbond_all / atom->natoms, nbfull, dsize, par.vpart,
+                   alpha,
                    thin ? fmt::format(" (of the lattice's {} bonds per site)", nbond_lattice) : "",
                    shear_springs ? "on" : "off", break_active ? "breakable" : "unbreakable",
                    par.surface == DLSM::SURFACE_MIRROR ? "mirror" : "none", summary);
@@ -496,13 +524,16 @@ int PairDLSM::lattice_bonds(double &suml2) const
 void PairDLSM::surface_codes()
 {
   if (!bonds->compact)
-    error->all(FLERR, "Pair style dlsm: surface mirror needs a lattice packing, whose bonds have "
+    error->all(FLERR,
+               "Pair style dlsm: surface mirror needs a lattice packing, whose bonds have "
                "at most {} directions; these bonds have more (an irregular or perturbed packing)",
                FixDLSMBonds::MAXDIR);
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int *npartner = bonds->npartner;
-  auto has = [&](int i, int code) { return (dirmask[DIRWORDS * i + code / 32] >> (code % 32)) & 1U; };
+  auto has = [&](int i, int code) {
+    return (dirmask[DIRWORDS * i + code / 32] >> (code % 32)) & 1U;
+  };
   dirmask.assign((size_t) DIRWORDS * nall, 0U);
   for (int i = 0; i < nlocal; i++)
     for (int m = 0; m < npartner[i]; m++) {
@@ -535,13 +566,16 @@ void PairDLSM::surface_codes()
   int any[2] = {asymmetric, inside}, all[2] = {0, 0};
   MPI_Allreduce(any, all, 2, MPI_INT, MPI_MAX, world);
   if (all[1])
-    error->all(FLERR, "Pair style dlsm: surface/exclude group {} holds a particle with all {} "
+    error->all(FLERR,
+               "Pair style dlsm: surface/exclude group {} holds a particle with all {} "
                "bonds, inside the body: the group is for the particles of loaded faces",
                par.surface_exclude, nbond_lattice);
   if (all[0])
-    error->all(FLERR, "Pair style dlsm: surface mirror needs a lattice whose sites are centres of "
+    error->all(FLERR,
+               "Pair style dlsm: surface mirror needs a lattice whose sites are centres of "
                "symmetry (sc, fcc, bcc, hex); a particle with all {} bonds lacks the opposite of "
-               "one", nbond_lattice);
+               "one",
+               nbond_lattice);
   dirmask.clear();
   dirmask.shrink_to_fit();
 }
@@ -557,7 +591,9 @@ void PairDLSM::loaded_face_images()
 {
   const int nlocal = atom->nlocal;
   const int *npartner = bonds->npartner;
-  auto vec = [&](int code) { return DLSM::Vec3(&bonds->dirtab[4 * code]); };
+  auto vec = [&](int code) {
+    return DLSM::Vec3(&bonds->dirtab[4 * code]);
+  };
   const int ncode = bonds->dirtab.size() / 4;
   for (int i = 0; i < nlocal; i++) {
     if (!excluded(i)) continue;
@@ -613,7 +649,8 @@ void PairDLSM::grow_work()
     memory->destroy(nend);
     memory->destroy(fitid);
     memory->create(nend, nmax_own, "pair:nend");
-    jlocal = (int *) memory->smalloc(sizeof(int) * (bigint) nmax_own * maxpartner_cache, "pair:jlocal");
+    jlocal =
+        (int *) memory->smalloc(sizeof(int) * (bigint) nmax_own * maxpartner_cache, "pair:jlocal");
     memory->create(fitid, nmax_own, "pair:fitid");
     cache_ncalls = -1;
     strain_step = -1;
@@ -909,8 +946,8 @@ void PairDLSM::strain_gradient_pass()
       for (int k = 0; k < NMAT3; k++) Q[k] = 0.0;
       continue;
     }
-    DLSM::fit_gradient_matrix(&strain[NSTRAIN * i], F, fits->inverse(fitid[i]),
-                              &gwork[NSTRAIN * i], Q);
+    DLSM::fit_gradient_matrix(&strain[NSTRAIN * i], F, fits->inverse(fitid[i]), &gwork[NSTRAIN * i],
+                              Q);
   }
   comm_what = COMM_QMAT;
   comm->forward_comm(this);
@@ -969,7 +1006,8 @@ template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
 
 const double *PairDLSM::strain_of_owned()
 {
-  if (!bonds || !bonds->created) error->all(FLERR, "Pair dlsm strain requested before the first run");
+  if (!bonds || !bonds->created)
+    error->all(FLERR, "Pair dlsm strain requested before the first run");
   update_cache();
   if (strain_step != update->ntimestep) compute_strain();
   return strain;
@@ -1039,9 +1077,15 @@ void PairDLSM::eval_flags(int from, int to, double *f, BondTally &tally,
       run(evf, On(), brkf);
   };
   if (evflag) {
-    if (brk) run_shear(On(), On()); else run_shear(On(), Off());
+    if (brk)
+      run_shear(On(), On());
+    else
+      run_shear(On(), Off());
   } else {
-    if (brk) run_shear(Off(), On()); else run_shear(Off(), Off());
+    if (brk)
+      run_shear(Off(), On());
+    else
+      run_shear(Off(), Off());
   }
 }
 
@@ -1128,7 +1172,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       const int j = jl[m];
       if (j < 0) continue;    // computed from the other end (SKIP_BIT), or a broken partner away
       const bool jowned = j < nlocal;
-      const int share = jowned ? 2 : 1;           // halves of this bond owned here
+      const int share = jowned ? 2 : 1;    // halves of this bond owned here
 
       const double dx[3] = {x[3 * j] - xi0, x[3 * j + 1] - xi1, x[3 * j + 2] - xi2};
       const double r = std::sqrt(DLSM::length2(dx));
@@ -1142,8 +1186,10 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       // mirror); its failure test scales Un and Us by its strength factor
       const int ks_at = mirror ? DLSM::NSURFACE_CODES * jtype + surfi[m] : 0;
       const DLSM::BondLaw law = {mirror ? knsi[ks_at] : kni[jtype],
-                                 !SHEAR ? 0.0 : mirror ? kssi[ks_at] : ksi[jtype], Uni[jtype],
-                                 Usi[jtype], fmode};
+                                 !SHEAR       ? 0.0
+                                     : mirror ? kssi[ks_at]
+                                              : ksi[jtype],
+                                 Uni[jtype], Usi[jtype], fmode};
       const double un = DLSM::normal_deformation(r, l0);
       double F[3];
       double energy = 0.0;

@@ -20,9 +20,9 @@ PairStyle(dlsm,PairDLSM);
 #include "pair.h"
 
 #include <climits>
+#include <cstdint>
 #include <string>
 #include <utility>
-#include <cstdint>
 #include <vector>
 
 namespace DLSM {
@@ -69,27 +69,27 @@ class PairDLSM : public Pair {
   static std::string restart_file_of(class LAMMPS *);
 
  protected:
-  DLSMParams par;    // the settings and the material table
-  int exclude_bit;   // the surface/exclude group's bitmask (init_style), 0 for none
+  DLSMParams par;     // the settings and the material table
+  int exclude_bit;    // the surface/exclude group's bitmask (init_style), 0 for none
 
   // derived at set-up
-  double alpha;            // geometry coefficient sum(l0^2) / V (1/distance)
-  int nbond_lattice;       // bonds per site of the lattice within rbond, 0 without a lattice
-  double dsize;            // particle size: the shortest reference bond (distance)
+  double alpha;         // geometry coefficient sum(l0^2) / V (1/distance)
+  int nbond_lattice;    // bonds per site of the lattice within rbond, 0 without a lattice
+  double dsize;         // particle size: the shortest reference bond (distance)
   // the strain pass runs: some shear spring (ks != 0), or the shear failure criterion
   int strain_needed;
-  int break_active;        // some pair can break
-  int normal_break_active; // some pair can break by its normal deformation (finite Un)
-  bigint nsingular;        // # of owned particles whose strain fit was singular (last pass)
-  double ereleased;        // energy released by bonds broken so far (this rank's share)
+  int break_active;           // some pair can break
+  int normal_break_active;    // some pair can break by its normal deformation (finite Un)
+  bigint nsingular;           // # of owned particles whose strain fit was singular (last pass)
+  double ereleased;           // energy released by bonds broken so far (this rank's share)
 
   class FixDLSMBonds *bonds;
   class NeighList *list;
 
   // per-atom work arrays
-  int nmax;                // rows of strain (owned and ghost atoms)
-  int nmax_own;            // rows of the arrays of owned atoms only
-  double *strain;          // 6 components per atom, owned and ghost (one block)
+  int nmax;          // rows of strain (owned and ghost atoms)
+  int nmax_own;      // rows of the arrays of owned atoms only
+  double *strain;    // 6 components per atom, owned and ghost (one block)
   // local index of each partner of an owned atom; ABSENT (broken partners only) if not on
   // this rank; with SKIP_BIT set where the bond is computed from the partner's end.
   // maxpartner_cache slots per atom in one block (no row pointers)
@@ -107,16 +107,16 @@ class PairDLSM : public Pair {
   int *fitid;
   static constexpr int FIT_STALE = -1;
   DLSM::FitTable *fits;
-  int setup_fits;          // 1 if the last strain pass was a set-up one (see next_strain_mode)
+  int setup_fits;    // 1 if the last strain pass was a set-up one (see next_strain_mode)
   int maxpartner_cache;
-  bigint cache_ncalls;     // neighbor->ncalls when jlocal was built
-  int cache_version;       // fix->version then
-  bigint strain_step;      // timestep of the last strain pass
-  int first_setup;         // 1 until the set-up summary was printed
-  double dtcrit_bound;     // Gershgorin lower bound of the critical time step (time)
-  double dtcrit_measured;  // critical time step from the highest lattice frequency (time)
+  bigint cache_ncalls;               // neighbor->ncalls when jlocal was built
+  int cache_version;                 // fix->version then
+  bigint strain_step;                // timestep of the last strain pass
+  int first_setup;                   // 1 until the set-up summary was printed
+  double dtcrit_bound;               // Gershgorin lower bound of the critical time step (time)
+  double dtcrit_measured;            // critical time step from the highest lattice frequency (time)
   std::uint64_t dtcrit_signature;    // DLSMTimestep::signature() when it was measured
-  bool measuring_dt;       // in measure_critical_timestep(): no bond breaks
+  bool measuring_dt;                 // in measure_critical_timestep(): no bond breaks
   // bond entries of the owned atoms (each bond has one at each end), and those not intact
   bigint nentries, nnotintact;
 
@@ -197,8 +197,7 @@ class PairDLSM : public Pair {
   virtual void tally_bond_thr(int i, int j, int nlocal, double energy, const double *F,
                               const double *del, ThrData *thr);
   template <int COMPACT>
-  void eval_flags(int from, int to, double *f, BondTally &, std::vector<PartnerBreak> *,
-                  ThrData *);
+  void eval_flags(int from, int to, double *f, BondTally &, std::vector<PartnerBreak> *, ThrData *);
   template <int EVFLAG, int SHEAR, int BREAK, int COMPACT>
   void eval(int from, int to, double *f, BondTally &, std::vector<PartnerBreak> *, ThrData *);
 };

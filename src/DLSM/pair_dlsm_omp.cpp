@@ -26,8 +26,8 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "domain.h"
 #include "dlsm_fit_table.h"
+#include "domain.h"
 #include "fix_omp.h"
 #include "suffix.h"
 #include "thr_data.h"
@@ -133,7 +133,8 @@ void PairDLSMOMP::compute_strain()
       int ifrom, ito, tid;
       loop_setup_thr(ifrom, ito, tid, 0, nthreads);    // (only the thread id)
       deferred[tid].clear();
-      nsing += strain_range(mode, 0, (int) revisit[tid].size(), revisit[tid].data(), &deferred[tid]);
+      nsing +=
+          strain_range(mode, 0, (int) revisit[tid].size(), revisit[tid].data(), &deferred[tid]);
     }
     // a fit made in step 2 is kept, so none is deferred again; should one be, it is made here
     for (int t = 0; t < nthreads; t++)
