@@ -39,14 +39,11 @@ using namespace LAMMPS_NS;
 
 /* ---------------------------------------------------------------------- */
 
-void DLSMCrack::command(int narg, char **arg)
+// the crack's shape (segment, rect, polygon) and its coordinates in box units, from the
+// command's arguments
+void DLSMCrack::parse(int narg, char **arg)
 {
-  if (narg < 1) utils::missing_cmd_args(FLERR, "dlsm_crack", error);
-  auto fix = dynamic_cast<FixDLSMBonds *>(modify->get_fix_by_id(FixDLSMBonds::ID));
-  if (!fix || !fix->created)
-    error->all(FLERR, "dlsm_crack needs the bonds of pair_style dlsm: issue run 0 before it");
-
-  const std::string shape = arg[0];
+  shape = arg[0];
   int nvalues, first = 1;    // coordinates and the index of the first
   if (shape == "segment")
     nvalues = 4;
@@ -71,7 +68,7 @@ void DLSMCrack::command(int narg, char **arg)
   if (narg < first + nvalues)
     error->all(FLERR, "dlsm_crack {} needs {} coordinates, got {}", shape, nvalues, narg - first);
 
-  std::vector<double> v(nvalues);
+  v.assign(nvalues, 0.0);
   for (int k = 0; k < nvalues; k++) v[k] = utils::numeric(FLERR, arg[first + k], false, lmp);
   int iarg = first + nvalues;
   bool lattice_units = false;
@@ -95,15 +92,21 @@ void DLSMCrack::command(int narg, char **arg)
     const int period = (shape == "segment") ? 2 : 3;
     for (int k = 0; k < nvalues; k++) v[k] *= scale[k % period];
   }
-  DLSM::Vec3 nrm = DLSM::Vec3::Zero();    // polygon normal
+}
+
+// the polygon's normal; a polygon off its plane and a crack of no extent are refused
+void DLSMCrack::check_shape()
+{
+  const int nvalues = v.size();
+  DLSM::Vec3 normal = DLSM::Vec3::Zero();
   if (shape == "polygon") {
     // the vertices must lie in one plane (to 1e-9 of the polygon's size)
     const int nv = nvalues / 3;
     double span = 0.0;
     for (int k = 1; k < nv; k++)
       for (int d = 0; d < 3; d++) span = MAX(span, std::fabs(v[3 * k + d] - v[d]));
-    nrm = DLSM::polygon_normal(v.data(), nv);
-    const double len = nrm.norm();
+    normal = DLSM::polygon_normal(v.data(), nv);
+    const double len = normal.norm();
     static constexpr double PLANAR_TOL = 1.0e-9;
     if (!(len > 0.0)) error->all(FLERR, "dlsm_crack polygon: the vertices enclose no area");
     double centre[3] = {0.0, 0.0, 0.0};
@@ -113,7 +116,7 @@ void DLSMCrack::command(int narg, char **arg)
     double dmax = 0.0;
     for (int k = 0; k < nv; k++) {
       double dist = 0.0;
-      for (int d = 0; d < 3; d++) dist += (v[3 * k + d] - centre[d]) * nrm[d] / len;
+      for (int d = 0; d < 3; d++) dist += (v[3 * k + d] - centre[d]) * normal[d] / len;
       if (std::fabs(dist) > std::fabs(dmax)) dmax = dist, worst = k;
     }
     if (std::fabs(dmax) > PLANAR_TOL * span)
@@ -122,7 +125,8 @@ void DLSMCrack::command(int narg, char **arg)
                  "their mean plane)",
                  worst + 1, dmax);
   }
-  double a[3] = {v[0], v[1], 0.0}, b[3] = {v[2], v[3], 0.0};
+  for (int d = 0; d < 3; d++) nrm[d] = normal[d];
+  const double a[3] = {v[0], v[1], 0.0}, b[3] = {v[2], v[3], 0.0};
   // a crack of no extent would cut nothing
   if (shape == "segment" && a[0] == b[0] && a[1] == b[1])
     error->all(FLERR, "dlsm_crack segment: the two end points are the same point");
@@ -131,9 +135,15 @@ void DLSMCrack::command(int narg, char **arg)
     if (!(u.cross(w).norm() > 0.0))
       error->all(FLERR, "dlsm_crack rect: the edge vectors span no area (zero or parallel)");
   }
+}
 
-  // local decisions, as (lower tag, higher tag) pairs
-
+// the intact bonds the crack crosses, as (lower tag, higher tag) pairs, sorted, each once,
+// on every rank (collective)
+std::vector<std::pair<tagint, tagint>> DLSMCrack::crossing_pairs(const FixDLSMBonds *fix) const
+{
+  const int nvalues = v.size();
+  const double a[3] = {v[0], v[1], 0.0}, b[3] = {v[2], v[3], 0.0};
+  const DLSM::Vec3 normal(nrm[0], nrm[1], nrm[2]);
   double **x = atom->x;
   const tagint *tag = atom->tag;
   std::vector<tagint> cut;
@@ -148,7 +158,7 @@ void DLSMCrack::command(int narg, char **arg)
       else if (shape == "rect")
         crosses = DLSM::crosses_parallelogram(x[i], q, &v[0], &v[3], &v[6]);
       else
-        crosses = DLSM::crosses_polygon(x[i], q, v.data(), nvalues / 3, nrm);
+        crosses = DLSM::crosses_polygon(x[i], q, v.data(), nvalues / 3, normal);
       if (crosses) {
         cut.push_back(MIN(tag[i], fix->partner[i][m]));
         cut.push_back(MAX(tag[i], fix->partner[i][m]));
@@ -162,8 +172,20 @@ void DLSMCrack::command(int narg, char **arg)
   for (size_t k = 0; k < all.size(); k += 2) pairs.emplace_back(all[k], all[k + 1]);
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
 
+/* ---------------------------------------------------------------------- */
+
+void DLSMCrack::command(int narg, char **arg)
+{
+  if (narg < 1) utils::missing_cmd_args(FLERR, "dlsm_crack", error);
+  auto fix = dynamic_cast<FixDLSMBonds *>(modify->get_fix_by_id(FixDLSMBonds::ID));
+  if (!fix || !fix->created)
+    error->all(FLERR, "dlsm_crack needs the bonds of pair_style dlsm: issue run 0 before it");
+  parse(narg, arg);
+  check_shape();
+  const auto pairs = crossing_pairs(fix);
   fix->cut_pairs(pairs);    // (the pair style's kept strain fits are then stale)
-
   if (comm->me == 0) utils::logmesg(lmp, "dlsm_crack {}: {} bonds cut\n", shape, pairs.size());
 }

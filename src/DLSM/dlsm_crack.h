@@ -18,12 +18,24 @@ CommandStyle(dlsm_crack,DLSMCrack);
 
 #include "command.h"
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class DLSMCrack : public Command {
  public:
   DLSMCrack(class LAMMPS *lmp) : Command(lmp) {}
   void command(int, char **) override;
+
+ private:
+  std::string shape;        // segment, rect or polygon
+  std::vector<double> v;    // its coordinates (box units)
+  double nrm[3];            // a polygon's normal (DLSM::polygon_normal)
+  void parse(int narg, char **arg);
+  void check_shape();
+  std::vector<std::pair<tagint, tagint>> crossing_pairs(const class FixDLSMBonds *) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -224,6 +224,11 @@ static void type_range(const char *file, int line, const char *str, int ntypes, 
 ------------------------------------------------------------------------- */
 
 static constexpr int MATERIAL_VALUES = 6;    // E nu density Un d0 scaling
+// a material of a potential file, as a type uses it
+struct Material {
+  double E, nu, rho, Un, d0;
+  DLSM::UnScaling law;
+};
 using MaterialValues = std::array<double, MATERIAL_VALUES>;
 
 static std::map<std::string, MaterialValues> read_material_file(const std::string &file,
@@ -301,36 +306,10 @@ void DLSMParams::coeff(int narg, char **arg, int **setflag)
   type_range(FLERR, arg[0], atom->ntypes, ilo, ihi, error);
   type_range(FLERR, arg[1], atom->ntypes, jlo, jhi, error);
 
-  const bool numeric = utils::is_double(arg[2]);
-  int count = 0;
-
-  if (numeric) {
-    if (narg < 5 || narg > 6)
-      error->all(FLERR, "Pair coeff dlsm: expected I J E nu Un [Us], got {} arguments", narg);
-    const double E_one = utils::numeric(FLERR, arg[2], false, lmp);
-    const double nu_one = utils::numeric(FLERR, arg[3], false, lmp);
-    const double Un_one = parse_ultimate(FLERR, arg[4], "Un", lmp);
-    double Us_one = DLSM::UNBREAKABLE;
-    if (narg == 6) {
-      if (failure != DLSM::FAIL_NORMAL_SHEAR)
-        error->all(FLERR,
-                   "Pair coeff dlsm: Us requires pair_style dlsm keyword failure normal/shear");
-      Us_one = parse_ultimate(FLERR, arg[5], "Us", lmp);
-    } else if (failure == DLSM::FAIL_NORMAL_SHEAR)
-      error->all(FLERR, "Pair coeff dlsm: failure normal/shear requires Us (I J E nu Un Us)");
-    check_elastic(E_one, nu_one, fmt::format("types {} {}", arg[0], arg[1]), error);
-    for (int i = ilo; i <= ihi; i++)
-      for (int j = MAX(jlo, i); j <= jhi; j++) {
-        E[i][j] = E_one;
-        nu[i][j] = nu_one;
-        Un[i][j] = Un_one;
-        Us[i][j] = Us_one;
-        Unref[i][j] = dref[i][j] = 0.0;
-        Unscaling[i][j] = DLSM::SCALE_STRAIN;
-        setflag[i][j] = 1;
-        count++;
-      }
-  } else {
+  int count;
+  if (utils::is_double(arg[2]))
+    count = coeff_numbers(narg, arg, ilo, ihi, jlo, jhi, setflag);
+  else {
     // potential file: pair_coeff * * file name1 ... nameN
     if (ilo != 1 || ihi != atom->ntypes || jlo != 1 || jhi != atom->ntypes)
       error->all(FLERR, "Pair coeff dlsm: a potential file requires pair_coeff * *");
@@ -340,102 +319,148 @@ void DLSMParams::coeff(int narg, char **arg, int **setflag)
     if (failure == DLSM::FAIL_NORMAL_SHEAR)
       error->all(FLERR, "Pair coeff dlsm: failure normal/shear needs Us: use numeric pair_coeff");
 
-    // rank 0 reads the file; each type gets the material named for it:
-    // E, nu, density, Un, d0 (d0 > 0: Un is for particles of size d0 and scales with size),
-    // scaling (the law it scales by)
-    static constexpr int NVAL = MATERIAL_VALUES;
-    const int ntypes = atom->ntypes;
-    std::vector<double> mat((ntypes + 1) * NVAL, 0.0);
-    std::string missing;
-    if (comm->me == 0) {
-      const auto materials = read_material_file(arg[2], lmp);
-      for (int i = 1; i <= ntypes; i++) {
-        const auto it = materials.find(arg[2 + i]);
-        if (it == materials.end())
-          missing += std::string(" ") + arg[2 + i];
-        else
-          for (int k = 0; k < NVAL; k++) mat[i * NVAL + k] = it->second[k];
-      }
-    }
-    int nmissing = missing.size();
-    MPI_Bcast(&nmissing, 1, MPI_INT, 0, world);
-    if (nmissing)
-      error->all(FLERR, "Pair coeff dlsm: material(s){} not found in potential file {}", missing,
-                 arg[2]);
-    MPI_Bcast(mat.data(), mat.size(), MPI_DOUBLE, 0, world);
-
-    struct Material {
-      double E, nu, rho, Un, d0;
-      DLSM::UnScaling law;
-    };
-    std::vector<Material> per_type(ntypes + 1);
-    for (int i = 1; i <= ntypes; i++) {
-      const double *v = &mat[i * NVAL];
-      per_type[i] = {v[0], v[1],
-                     v[2], v[3],
-                     v[4], v[5] == DLSM::SCALE_ENERGY ? DLSM::SCALE_ENERGY : DLSM::SCALE_STRAIN};
-      density[i] = v[2];
-      check_elastic(v[0], v[1], fmt::format("material {} in {}", arg[2 + i], arg[2]), error);
-    }
-    // a material without a strength (Un = 0, e.g. one not yet calibrated) never breaks: said
-    // once per material, since a fracture run with it shows no crack
-    std::vector<std::string> unbreakable;
-    for (int i = 1; i <= ntypes; i++)
-      if (per_type[i].Un == 0.0 &&
-          std::find(unbreakable.begin(), unbreakable.end(), arg[2 + i]) == unbreakable.end()) {
-        unbreakable.emplace_back(arg[2 + i]);
-        if (comm->me == 0)
-          error->warning(FLERR,
-                         "Pair coeff dlsm: material {} in {} has Un = 0: its bonds never "
-                         "break (give it a strength to model fracture)",
-                         arg[2 + i], arg[2]);
-      }
-    // cross pairs: mean E and nu, the weaker strength
-    for (int i = 1; i <= atom->ntypes; i++)
-      for (int j = i; j <= atom->ntypes; j++) {
-        const Material &a = per_type[i], &b = per_type[j];
-        E[i][j] = 0.5 * (a.E + b.E);
-        nu[i][j] = 0.5 * (a.nu + b.nu);
-        Us[i][j] = DLSM::UNBREAKABLE;
-        // size-scaled: Un > 0 and d0 > 0 (Un = 0: never breaks, at any size)
-        const bool scaled_a = a.Un > 0.0 && a.d0 > 0.0, scaled_b = b.Un > 0.0 && b.d0 > 0.0;
-        if (a.Un > 0.0 && b.Un > 0.0 && scaled_a != scaled_b)
-          error->all(FLERR,
-                     "Pair coeff dlsm: materials of types {} and {} mix absolute and "
-                     "size-scaled ultimate deformations",
-                     i, j);
-        if (scaled_a && scaled_b && a.law != b.law)
-          error->all(FLERR,
-                     "Pair coeff dlsm: materials of types {} and {} scale their ultimate "
-                     "deformations by different laws (strain and energy)",
-                     i, j);
-        Unref[i][j] = dref[i][j] = 0.0;
-        Unscaling[i][j] = DLSM::SCALE_STRAIN;
-        if (scaled_a || scaled_b) {
-          // the weaker at every size: both scale by one law (compared at a size of 1)
-          const auto at_unit = [](const Material &m) {
-            return m.Un > 0.0 ? DLSM::scaled_ultimate(m.Un, m.d0, 1.0, m.law) : DLSM::UNBREAKABLE;
-          };
-          const Material &w = at_unit(a) <= at_unit(b) ? a : b;
-          Unref[i][j] = w.Un;
-          dref[i][j] = w.d0;
-          Unscaling[i][j] = w.law;
-          Un[i][j] = DLSM::UNBREAKABLE;    // (set from the particle size in init)
-        } else {
-          // absolute, or Un = 0 in a file: never breaks
-          const double ua = a.Un > 0.0 ? a.Un : DLSM::UNBREAKABLE;
-          const double ub = b.Un > 0.0 ? b.Un : DLSM::UNBREAKABLE;
-          Un[i][j] = MIN(ua, ub);
-        }
-        setflag[i][j] = 1;
-        count++;
-      }
+    count = coeff_file(arg, setflag);
   }
-
   if (count == 0)
     error->all(FLERR,
                "Pair coeff dlsm: types {} {} name no pair I <= J (give the lower type first)",
                arg[0], arg[1]);
+}
+
+// pair_coeff I J E nu Un [Us]: the pairs I <= J of the ranges; returns their number
+int DLSMParams::coeff_numbers(int narg, char **arg, int ilo, int ihi, int jlo, int jhi,
+                              int **setflag)
+{
+  int count = 0;
+  if (narg < 5 || narg > 6)
+    error->all(FLERR, "Pair coeff dlsm: expected I J E nu Un [Us], got {} arguments", narg);
+  const double E_one = utils::numeric(FLERR, arg[2], false, lmp);
+  const double nu_one = utils::numeric(FLERR, arg[3], false, lmp);
+  const double Un_one = parse_ultimate(FLERR, arg[4], "Un", lmp);
+  double Us_one = DLSM::UNBREAKABLE;
+  if (narg == 6) {
+    if (failure != DLSM::FAIL_NORMAL_SHEAR)
+      error->all(FLERR,
+                 "Pair coeff dlsm: Us requires pair_style dlsm keyword failure normal/shear");
+    Us_one = parse_ultimate(FLERR, arg[5], "Us", lmp);
+  } else if (failure == DLSM::FAIL_NORMAL_SHEAR)
+    error->all(FLERR, "Pair coeff dlsm: failure normal/shear requires Us (I J E nu Un Us)");
+  check_elastic(E_one, nu_one, fmt::format("types {} {}", arg[0], arg[1]), error);
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      E[i][j] = E_one;
+      nu[i][j] = nu_one;
+      Un[i][j] = Un_one;
+      Us[i][j] = Us_one;
+      Unref[i][j] = dref[i][j] = 0.0;
+      Unscaling[i][j] = DLSM::SCALE_STRAIN;
+      setflag[i][j] = 1;
+      count++;
+    }
+  return count;
+}
+
+/* the material of each type of pair_coeff * * file name1 ... nameN (1..ntypes), read by rank
+   0: E, nu, density, Un, d0 (d0 > 0: Un is for particles of size d0 and scales with size),
+   scaling (the law it scales by); collective                                               */
+
+static std::vector<Material> type_materials(char **arg, LAMMPS *lmp)
+{
+  static constexpr int NVAL = MATERIAL_VALUES;
+  const int ntypes = lmp->atom->ntypes;
+  Error *error = lmp->error;
+  MPI_Comm world = lmp->world;
+  std::vector<double> mat((ntypes + 1) * NVAL, 0.0);
+  std::string missing;
+  if (lmp->comm->me == 0) {
+    const auto materials = read_material_file(arg[2], lmp);
+    for (int i = 1; i <= ntypes; i++) {
+      const auto it = materials.find(arg[2 + i]);
+      if (it == materials.end())
+        missing += std::string(" ") + arg[2 + i];
+      else
+        for (int k = 0; k < NVAL; k++) mat[i * NVAL + k] = it->second[k];
+    }
+  }
+  int nmissing = missing.size();
+  MPI_Bcast(&nmissing, 1, MPI_INT, 0, world);
+  if (nmissing)
+    error->all(FLERR, "Pair coeff dlsm: material(s){} not found in potential file {}", missing,
+               arg[2]);
+  MPI_Bcast(mat.data(), mat.size(), MPI_DOUBLE, 0, world);
+
+  std::vector<Material> per_type(ntypes + 1);
+  for (int i = 1; i <= ntypes; i++) {
+    const double *v = &mat[i * NVAL];
+    per_type[i] = {v[0], v[1],
+                   v[2], v[3],
+                   v[4], v[5] == DLSM::SCALE_ENERGY ? DLSM::SCALE_ENERGY : DLSM::SCALE_STRAIN};
+    check_elastic(v[0], v[1], fmt::format("material {} in {}", arg[2 + i], arg[2]), error);
+  }
+  return per_type;
+}
+
+// pair_coeff * * file name1 ... nameN: every type pair, mixed from the types' materials
+int DLSMParams::coeff_file(char **arg, int **setflag)
+{
+  const int ntypes = atom->ntypes;
+  const std::vector<Material> per_type = type_materials(arg, lmp);
+  for (int i = 1; i <= ntypes; i++) density[i] = per_type[i].rho;
+  // a material without a strength (Un = 0, e.g. one not yet calibrated) never breaks: said
+  // once per material, since a fracture run with it shows no crack
+  std::vector<std::string> unbreakable;
+  for (int i = 1; i <= ntypes; i++)
+    if (per_type[i].Un == 0.0 &&
+        std::find(unbreakable.begin(), unbreakable.end(), arg[2 + i]) == unbreakable.end()) {
+      unbreakable.emplace_back(arg[2 + i]);
+      if (comm->me == 0)
+        error->warning(FLERR,
+                       "Pair coeff dlsm: material {} in {} has Un = 0: its bonds never "
+                       "break (give it a strength to model fracture)",
+                       arg[2 + i], arg[2]);
+    }
+  // cross pairs: mean E and nu, the weaker strength
+  int count = 0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      const Material &a = per_type[i], &b = per_type[j];
+      E[i][j] = 0.5 * (a.E + b.E);
+      nu[i][j] = 0.5 * (a.nu + b.nu);
+      Us[i][j] = DLSM::UNBREAKABLE;
+      // size-scaled: Un > 0 and d0 > 0 (Un = 0: never breaks, at any size)
+      const bool scaled_a = a.Un > 0.0 && a.d0 > 0.0, scaled_b = b.Un > 0.0 && b.d0 > 0.0;
+      if (a.Un > 0.0 && b.Un > 0.0 && scaled_a != scaled_b)
+        error->all(FLERR,
+                   "Pair coeff dlsm: materials of types {} and {} mix absolute and "
+                   "size-scaled ultimate deformations",
+                   i, j);
+      if (scaled_a && scaled_b && a.law != b.law)
+        error->all(FLERR,
+                   "Pair coeff dlsm: materials of types {} and {} scale their ultimate "
+                   "deformations by different laws (strain and energy)",
+                   i, j);
+      Unref[i][j] = dref[i][j] = 0.0;
+      Unscaling[i][j] = DLSM::SCALE_STRAIN;
+      if (scaled_a || scaled_b) {
+        // the weaker at every size: both scale by one law (compared at a size of 1)
+        const auto at_unit = [](const Material &m) {
+          return m.Un > 0.0 ? DLSM::scaled_ultimate(m.Un, m.d0, 1.0, m.law) : DLSM::UNBREAKABLE;
+        };
+        const Material &w = at_unit(a) <= at_unit(b) ? a : b;
+        Unref[i][j] = w.Un;
+        dref[i][j] = w.d0;
+        Unscaling[i][j] = w.law;
+        Un[i][j] = DLSM::UNBREAKABLE;    // (set from the particle size in init)
+      } else {
+        // absolute, or Un = 0 in a file: never breaks
+        const double ua = a.Un > 0.0 ? a.Un : DLSM::UNBREAKABLE;
+        const double ub = b.Un > 0.0 ? b.Un : DLSM::UNBREAKABLE;
+        Un[i][j] = MIN(ua, ub);
+      }
+      setflag[i][j] = 1;
+      count++;
+    }
+  return count;
 }
 
 /* ----------------------------------------------------------------------

@@ -86,6 +86,8 @@ class DLSMParams : protected Pointers {
  private:
   bool allocated = false;
   void destroy();
+  int coeff_numbers(int narg, char **arg, int ilo, int ihi, int jlo, int jhi, int **setflag);
+  int coeff_file(char **arg, int **setflag);
   // the settings in their restart order: their addresses and sizes (one list for write and read)
   std::vector<std::pair<void *, size_t>> restart_settings();
   void check_restart_values(int **setflag) const;

@@ -326,12 +326,22 @@ static void lattice_edges(Lattice *lat, double e[3][3])
 
 void PairDLSM::derive_constants()
 {
-  const int nlocal = atom->nlocal;
-  const int *npartner = bonds->npartner;
+  volume_per_particle();
+  const Coordination c = coordination();
+  if (par.surface == DLSM::SURFACE_MIRROR) surface_codes();
+  int shear_springs;    // some ks != 0
+  const std::string summary = spring_constants(shear_springs);
+  if (comm->me == 0 && first_setup) print_summary(c, shear_springs, summary);
+  // the shear failure criterion needs the strain pass even where ks = 0 (nu = 1/4)
+  strain_needed = shear_springs || par.failure == DLSM::FAIL_NORMAL_SHEAR;
+  first_setup = 0;
+}
 
-  // volume per particle: keyword volume, else the lattice when the bonds are made; kept
-  // (and written to restart files) afterwards, like the bonds
+/* volume per particle: keyword volume, else the lattice when the bonds are made; kept (and
+   written to restart files) afterwards, like the bonds                                      */
 
+void PairDLSM::volume_per_particle()
+{
   const int dim = domain->dimension;
   if (par.vuser > 0.0)
     par.vpart = par.vuser * (dim == 2 ? par.thick : 1.0);
@@ -345,12 +355,20 @@ void PairDLSM::derive_constants()
     lattice_edges(lat, e);
     par.vpart = DLSM::cell_measure(e, dim) / lat->nbasis * (dim == 2 ? par.thick : 1.0);
   }
+}
 
+/* the particle size dsize (the shortest reference bond), the lattice's bonds per site, and
+   alpha; the bonds of the model and the most any particle has                               */
+
+PairDLSM::Coordination PairDLSM::coordination()
+{
   // alpha over the fully coordinated particles (the interior of a lattice): sum over bonds,
   // each counted once, of l0^2 / V. A model with no such particle (a plate of a few layers)
   // takes the lattice's own: the most coordinated particles of a two-layer sc plate have 13
   // of the 18 bonds, and their alpha would make the springs 1.43 times too stiff
 
+  const int nlocal = atom->nlocal;
+  const int *npartner = bonds->npartner;
   int nb_local = 0;
   double dmin_local = BIG;
   bigint nbond_local = 0;
@@ -359,8 +377,9 @@ void PairDLSM::derive_constants()
     nbond_local += npartner[i];
     for (int m = 0; m < npartner[i]; m++) dmin_local = MIN(dmin_local, bonds->reflen(i, m));
   }
-  int nbfull = 0;
-  MPI_Allreduce(&nb_local, &nbfull, 1, MPI_INT, MPI_MAX, world);
+  Coordination c;
+  MPI_Allreduce(&nb_local, &c.nbfull, 1, MPI_INT, MPI_MAX, world);
+  const int nbfull = c.nbfull;
   MPI_Allreduce(&dmin_local, &dsize, 1, MPI_DOUBLE, MPI_MIN, world);
   double suml2_lattice = 0.0;
   nbond_lattice = (par.vuser > 0.0) ? 0 : lattice_bonds(suml2_lattice);
@@ -376,10 +395,10 @@ void PairDLSM::derive_constants()
     s[1] += 1.0;
   }
   MPI_Allreduce(s, sall, 2, MPI_DOUBLE, MPI_SUM, world);
-  bigint nbond_all = 0;
-  MPI_Allreduce(&nbond_local, &nbond_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (nbond_all == 0) error->all(FLERR, "Pair style dlsm: the model has no bonds");
-  const bool thin = nbond_lattice > nbfull;    // no particle has all the lattice's bonds
+  MPI_Allreduce(&nbond_local, &c.nbond_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (c.nbond_all == 0) error->all(FLERR, "Pair style dlsm: the model has no bonds");
+  c.thin = nbond_lattice > nbfull;    // no particle has all the lattice's bonds
+  const bool thin = c.thin;
   alpha = thin ? 0.5 * suml2_lattice / par.vpart : sall[0] / sall[1] / par.vpart;
   if (thin && par.surface == DLSM::SURFACE_NONE && comm->me == 0 && first_setup)
     error->warning(FLERR,
@@ -387,11 +406,15 @@ void PairDLSM::derive_constants()
                    "plate of few layers?); its in-plane stiffness lacks the bonds beyond its faces "
                    "(use pair_style dlsm ... surface mirror)",
                    nbond_lattice, nbfull);
+  return c;
+}
 
-  if (par.surface == DLSM::SURFACE_MIRROR) surface_codes();
+/* the spring constants and ultimate deformations of each type pair, whether some pair can
+   break, and the Gershgorin bound of the time step; returns the summary's lines of the pairs */
 
-  // spring constants, failure thresholds, and the stable time step
-
+std::string PairDLSM::spring_constants(int &shear_springs)
+{
+  const int nlocal = atom->nlocal;
   const int ntypes = atom->ntypes;
   double *mass = atom->mass;
   double mmin_local = BIG;
@@ -402,7 +425,7 @@ void PairDLSM::derive_constants()
   double dtcrit = BIG;
   const double spring_sum =
       DLSMTimestep::max_spring_sum(lmp, bonds, par.surface == DLSM::SURFACE_MIRROR);
-  int shear_springs = 0;    // some ks != 0
+  shear_springs = 0;
   break_active = 0;
   normal_break_active = 0;
   std::string summary;
@@ -438,32 +461,33 @@ void PairDLSM::derive_constants()
                              i, j, par.E[i][j], par.nu[i][j], par.kn[i][j], par.ks[i][j],
                              par.Un[i][j], dt_ij);
     }
-
-  if (comm->me == 0 && first_setup) {
-    // masses should be density * volume per particle (a deliberate mass scaling is allowed)
-    static constexpr double MASS_TOL = 1.0e-6;
-    if (!atom->rmass_flag)
-      for (int i = 1; i <= ntypes; i++)
-        if (par.density[i] > 0.0 &&
-            std::fabs(mass[i] - par.density[i] * par.vpart) > MASS_TOL * mass[i])
-          error->warning(FLERR,
-                         "Pair style dlsm: mass {:.6g} of type {} differs from density * volume "
-                         "per particle = {:.6g}",
-                         mass[i], i, par.density[i] * par.vpart);
-    utils::logmesg(lmp,
-                   "pair dlsm: {} bonds, {:.4g} bonds per particle (max {}), particle size {:.6g}, "
-                   "volume per particle {:.6g}, alpha {:.6g}{}, shear springs {}, "
-                   "{}, surface {}\n{}",
-                   nbond_all / 2, (double) nbond_all / atom->natoms, nbfull, dsize, par.vpart,
-                   alpha,
-                   thin ? fmt::format(" (of the lattice's {} bonds per site)", nbond_lattice) : "",
-                   shear_springs ? "on" : "off", break_active ? "breakable" : "unbreakable",
-                   par.surface == DLSM::SURFACE_MIRROR ? "mirror" : "none", summary);
-  }
-  // the shear failure criterion needs the strain pass even where ks = 0 (nu = 1/4)
-  strain_needed = shear_springs || par.failure == DLSM::FAIL_NORMAL_SHEAR;
-  first_setup = 0;
   dtcrit_bound = dtcrit;
+  return summary;
+}
+
+// the set-up summary (rank 0, at the first set-up), and a mass that is not density * volume
+void PairDLSM::print_summary(const Coordination &c, int shear_springs, const std::string &pairs)
+{
+  // masses should be density * volume per particle (a deliberate mass scaling is allowed)
+  static constexpr double MASS_TOL = 1.0e-6;
+  double *mass = atom->mass;
+  if (!atom->rmass_flag)
+    for (int i = 1; i <= atom->ntypes; i++)
+      if (par.density[i] > 0.0 &&
+          std::fabs(mass[i] - par.density[i] * par.vpart) > MASS_TOL * mass[i])
+        error->warning(FLERR,
+                       "Pair style dlsm: mass {:.6g} of type {} differs from density * volume "
+                       "per particle = {:.6g}",
+                       mass[i], i, par.density[i] * par.vpart);
+  utils::logmesg(lmp,
+                 "pair dlsm: {} bonds, {:.4g} bonds per particle (max {}), particle size {:.6g}, "
+                 "volume per particle {:.6g}, alpha {:.6g}{}, shear springs {}, "
+                 "{}, surface {}\n{}",
+                 c.nbond_all / 2, (double) c.nbond_all / atom->natoms, c.nbfull, dsize, par.vpart,
+                 alpha,
+                 c.thin ? fmt::format(" (of the lattice's {} bonds per site)", nbond_lattice) : "",
+                 shear_springs ? "on" : "off", break_active ? "breakable" : "unbreakable",
+                 par.surface == DLSM::SURFACE_MIRROR ? "mirror" : "none", pairs);
 }
 
 /* ----------------------------------------------------------------------

@@ -124,6 +124,17 @@ class PairDLSM : public Pair {
   void grow_work();
   void build_bonds();
   void derive_constants();
+  void volume_per_particle();
+  // what coordination() finds: the most bonds of a particle, the model's bond entries, and
+  // whether no particle has all the lattice's bonds (a plate of few layers)
+  struct Coordination {
+    int nbfull = 0;
+    bigint nbond_all = 0;
+    bool thin = false;
+  };
+  Coordination coordination();
+  std::string spring_constants(int &shear_springs);
+  void print_summary(const Coordination &, int shear_springs, const std::string &pairs);
   int lattice_bonds(double &suml2) const;
   void surface_codes();
   void loaded_face_images();
