@@ -62,6 +62,7 @@ class PairDLSM : public Pair {
   // per-atom strain (xx yy zz xy xz yz) of the owned atoms at the current step,
   // computed on demand when the force pass did not need it
   // (NSTRAIN = 6 values per atom, in local atom order)
+  static constexpr int NSTRAIN = 6;
   const double *strain_of_owned();
   // the restart file the model was read from, if any (for messages)
   const std::string &restart_file() const { return par.restart_file; }

@@ -1,0 +1,288 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+   DLSM package: see the package README for authors.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   pair_style dlsm, pass 1: the least-squares strain of each owned atom
+   from its bonds (DLSM::strain_from_fit, with the reference part A^-1 kept
+   in the shared DLSM::FitTable), and for shear conservative the strain
+   work and fit gradients the force pass needs. The force pass, the
+   partner cache and the set-up are in pair_dlsm.cpp.
+------------------------------------------------------------------------- */
+
+#include "pair_dlsm.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "dlsm_bond_law.h"
+#include "dlsm_fit_table.h"
+#include "dlsm_physics.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_dlsm_bonds.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+static_assert(PairDLSM::NSTRAIN == DLSM::NVOIGT, "a strain is stored in Voigt order");
+
+/* ----------------------------------------------------------------------
+   pass 1: least-squares strain of each owned atom from its intact bonds
+------------------------------------------------------------------------- */
+
+void PairDLSM::compute_strain()
+{
+  nsingular = strain_range(next_strain_mode(), 0, atom->nlocal, nullptr, nullptr);
+  strain_step = update->ntimestep;
+}
+
+// the settings of one strain pass: called once per pass
+PairDLSM::StrainMode PairDLSM::next_strain_mode()
+{
+  StrainMode mode;
+  // bonds that broke in the last force computation still count in a set-up fit (at the step
+  // they broke: see FixDLSMBonds::JUST_BROKEN); any other fit drops them for good
+  mode.keep_just_broken = update->setupflag;
+  // an atom whose kept fit counts all its bonds has none broken (a bond that breaks makes its
+  // atoms' fits stale), so it needs no state checks; except after a set-up pass, whose fits
+  // may count JUST_BROKEN bonds that must now become BROKEN
+  mode.trust_kept = !mode.keep_just_broken && !setup_fits;
+  setup_fits = mode.keep_just_broken;
+  return mode;
+}
+
+bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const int *ids,
+                              std::vector<DeferredFit> *defer)
+{
+  // (set-up passes only: see BREAK_FIRST below)
+  const bool check = normal_break_active && !measuring_dt && update->setupflag;
+  if (bonds->compact)
+    return check ? strain_range<1, 1>(mode, from, to, ids, defer)
+                 : strain_range<1, 0>(mode, from, to, ids, defer);
+  return check ? strain_range<0, 1>(mode, from, to, ids, defer)
+               : strain_range<0, 0>(mode, from, to, ids, defer);
+}
+
+// COMPACT: reference vectors are entries of the shared direction table, else full per bond.
+// BREAK_FIRST (set-up computations): an intact bond whose normal deformation is beyond its
+// ultimate value counts in no fit; the force pass of the same computation breaks it by the
+// same test (DLSM::normal_fails), so the surviving springs' shear forces do not carry its
+// deformation. Such a bond comes from a change between runs (displace_atoms, set, change_box),
+// by any amount. Within a run a bond passes its limit by at most one step's increment and,
+// as in the paper's steps, counts in the fit of the step in which it breaks; that is also
+// what a continued run's set-up recomputes (the step's JUST_BROKEN bonds are not tested again,
+// its intact ones passed the test at the same positions)
+template <int COMPACT, int BREAK_FIRST>
+bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const int *ids,
+                              std::vector<DeferredFit> *defer)
+{
+  // per-atom rows of LAMMPS's arrays are contiguous: flat views, one load less per partner
+  const double *_noalias const x = atom->x[0];
+  const int dim = domain->dimension;
+  const int *npartner = bonds->npartner;
+  const auto &state = bonds->state;
+  const auto &ref = bonds->ref;
+  const auto &dir = bonds->dir;
+  const double *tab = bonds->dirtab.data();
+  const int *type = atom->type;
+  const bool keep_just_broken = mode.keep_just_broken;
+  const bool trust_kept = mode.trust_kept;
+  bigint nsing = 0;
+
+  for (int k = from; k < to; k++) {
+    const int i = ids ? ids[k] : k;
+    const int np = npartner[i];
+    double *eps = &strain[NSTRAIN * i];
+    double *Fi = fgrad ? &fgrad[NMAT3 * i] : nullptr;    // (shear conservative)
+    if (Fi)
+      for (int c = 0; c < NMAT3; c++) Fi[c] = 0.0;
+    if (trust_kept && fitid[i] == DLSM::FitTable::SINGULAR) {    // a kept singular fit: no strain
+      for (int c = 0; c < NSTRAIN; c++) eps[c] = 0.0;
+      if (np > 0) nsing++;
+      continue;
+    }
+    const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
+    const double *refi = COMPACT ? nullptr : ref[i];
+    const unsigned char *diri = COMPACT ? dir[i] : nullptr;
+    const int *jl = jlocal_of(i);
+    const signed char *st = state[i];
+    // D = sum dx (x) dX, row-major
+    double D[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    // adds bond m to D and returns its reference vector; none if it fails the test (test:
+    // BREAK_FIRST and the bond intact)
+    auto add_bond = [&](int m, bool test) -> const double * {
+      const int j = jl[m] & ~SKIP_BIT;
+      const double *xj = &x[3 * j];
+      const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
+      const double dx[3] = {xj[0] - xi0, xj[1] - xi1, xj[2] - xi2};
+      if (BREAK_FIRST && test) {
+        const double l0 = COMPACT ? dX[3] : std::sqrt(DLSM::length2(dX));
+        const double u = bonds->strength_of(i, m) * par.Un[type[i]][type[j]];
+        if (DLSM::normal_fails(std::sqrt(DLSM::length2(dx)), l0, u)) return nullptr;
+      }
+      DLSM::add_current(D, dx, dX);
+      return dX;
+    };
+
+    // (never in a set-up pass, so never with BREAK_FIRST)
+    if (trust_kept && fitid[i] >= 0 && fits->nbond(fitid[i]) == np) {
+      for (int m = 0; m < np; m++) add_bond(m, false);    // all bonds intact, A^-1 kept
+    } else {
+      // A = sum dX (x) dX changes only when a bond breaks: accumulated only when stale
+      bool stale = fitid[i] == FIT_STALE;
+      double A[NSTRAIN] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+      int nbond = 0;
+      // the kept A holds a bond that no longer counts: start the atom again, with a new A
+      auto restart_stale = [&](int &m) {
+        stale = true;
+        for (double &v : A) v = 0.0;
+        for (double &v : D) v = 0.0;
+        nbond = 0;
+        m = -1;
+      };
+      for (int m = 0; m < np; m++) {
+        const int s = st[m];
+        if (s != FixDLSMBonds::INTACT) {
+          if (s == FixDLSMBonds::BROKEN) continue;
+          if (!keep_just_broken) {    // JUST_BROKEN, a step ago: now BROKEN
+            bonds->settle(i, m);
+            if (!stale) restart_stale(m);
+            continue;
+          }
+          if (jl[m] == ABSENT) continue;    // a just-broken partner already out of reach
+        }
+        const double *dX = add_bond(m, s == FixDLSMBonds::INTACT);
+        if (!dX) {    // (BREAK_FIRST) fails in this computation
+          if (!stale) restart_stale(m);
+          continue;
+        }
+        if (stale) {
+          DLSM::add_reference(A, dX);
+          nbond++;
+        }
+      }
+      if (stale) {
+        // the table is shared: where others read it at the same time, the entry is made later
+        // (the states above are final for this pass: a second visit finds the same bonds)
+        if (defer) {
+          fitid[i] = FIT_STALE;
+          DeferredFit d;
+          d.i = i;
+          d.nbond = nbond;
+          std::memcpy(d.A, A, sizeof(A));
+          defer->push_back(d);
+          continue;
+        }
+        fitid[i] = fits->find_or_add(A, nbond, dim);
+      }
+    }
+    bool ok = false;
+    if (fitid[i] >= 0) {
+      ok = DLSM::strain_from_fit(fits->inverse(fitid[i]), D, dim, eps, Fi);
+      if (!ok && Fi)
+        for (int c = 0; c < NMAT3; c++) Fi[c] = 0.0;
+    } else
+      for (int c = 0; c < NSTRAIN; c++) eps[c] = 0.0;
+    if (!ok && np > 0) nsing++;
+  }
+  return nsing;
+}
+
+/* ----------------------------------------------------------------------
+   shear conservative, between the strain pass and the force pass: each owned atom's strain
+   work G = dU_shear / d(eps) from the shear springs that stay intact in this computation
+   (the force pass's failure test, made here without changing states), then its fit's Q
+   (DLSM::fit_gradient_matrix), which the ghosts receive
+------------------------------------------------------------------------- */
+
+void PairDLSM::strain_gradient_pass()
+{
+  const int nlocal = atom->nlocal;
+  gwork.assign((size_t) NSTRAIN * nlocal, 0.0);
+  if (bonds->compact)
+    strain_work_range<1>(0, nlocal);
+  else
+    strain_work_range<0>(0, nlocal);
+  for (int i = 0; i < nlocal; i++) {
+    double *Q = &qmat[NMAT3 * i];
+    const double *F = &fgrad[NMAT3 * i];
+    // no strain (a singular or inverted fit): the energy does not depend on this fit
+    if (fitid[i] < 0 || (F[0] == 0.0 && F[4] == 0.0 && F[8] == 0.0)) {
+      for (int k = 0; k < NMAT3; k++) Q[k] = 0.0;
+      continue;
+    }
+    DLSM::fit_gradient_matrix(&strain[NSTRAIN * i], F, fits->inverse(fitid[i]), &gwork[NSTRAIN * i],
+                              Q);
+  }
+  comm_what = COMM_QMAT;
+  comm->forward_comm(this);
+  comm_what = COMM_STRAIN;
+}
+
+template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
+{
+  const double *_noalias const x = atom->x[0];
+  const double *_noalias const eps = strain;
+  double *_noalias const G = gwork.data();
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const double *tab = bonds->dirtab.data();
+  const bool mirror = COMPACT && par.surface == DLSM::SURFACE_MIRROR;
+  const bool brk = break_active && !measuring_dt;
+  for (int i = from; i < to; i++) {
+    const int itype = type[i];
+    const int *jl = jlocal_of(i);
+    const signed char *st = bonds->state[i];
+    const unsigned char *diri = COMPACT ? bonds->dir[i] : nullptr;
+    const double *refi = COMPACT ? nullptr : bonds->ref[i];
+    const double *ksi = par.ks[itype];
+    const double *kssi = mirror ? par.kssurf[itype] : nullptr;
+    const unsigned char *surfi = mirror ? bonds->surf[i] : nullptr;
+    const double *epsi = &eps[NSTRAIN * i];
+    const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
+    double gi[NSTRAIN] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    const int mend = nend[i] == NEND_ALL ? bonds->npartner[i] : nend[i];
+    for (int m = 0; m < mend; m++) {
+      const int j = jl[m];
+      if (j < 0 || st[m] != FixDLSMBonds::INTACT) continue;
+      const double dx[3] = {x[3 * j] - xi0, x[3 * j + 1] - xi1, x[3 * j + 2] - xi2};
+      const double r = std::sqrt(DLSM::length2(dx));
+      const double rinv = 1.0 / r;
+      const double n[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
+      const double l0 = COMPACT ? tab[4 * diri[m] + 3] : std::sqrt(DLSM::length2(&refi[3 * m]));
+      const int jtype = type[j];
+      const double ks_ij = mirror ? kssi[DLSM::NSURFACE_CODES * jtype + surfi[m]] : ksi[jtype];
+      double us[3];
+      DLSM::shear_deformation(epsi, &eps[NSTRAIN * j], n, l0, us);
+      if (brk) {
+        const DLSM::BondLaw law = {0.0, ks_ij, par.Un[itype][jtype], par.Us[itype][jtype],
+                                   (DLSM::Failure) par.failure};
+        if (law.fails(DLSM::normal_deformation(r, l0), DLSM::length2(us), bonds->strength_of(i, m)))
+          continue;    // breaks in this computation: no shear energy
+      }
+      DLSM::bond_strain_work(us, n, l0, ks_ij, gi);
+      if (j < nlocal) DLSM::bond_strain_work(us, n, l0, ks_ij, &G[NSTRAIN * j]);
+    }
+    for (int k = 0; k < NSTRAIN; k++) G[NSTRAIN * i + k] += gi[k];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+const double *PairDLSM::strain_of_owned()
+{
+  if (!bonds || !bonds->created)
+    error->all(FLERR, "Pair dlsm strain requested before the first run");
+  update_cache();
+  if (strain_step != update->ntimestep) compute_strain();
+  return strain;
+}
