@@ -72,7 +72,7 @@ MUTANTS = {
     "conservative-partner-fit-ignored": (PAIR, "(qi[3 * k] + qj[3 * k]) * dX[0]", "(qi[3 * k] + qi[3 * k]) * dX[0]"),
     "no-break-in-setup": (PAIR, "const int brk = break_active && !measuring_dt;",
                           "const int brk = break_active && !update->setupflag;"),
-    "no-break-first-in-setup": (PAIR, "const bool check = normal_break_active && !measuring_dt && update->setupflag;",
+    "no-break-first-in-setup": ("src/DLSM/pair_dlsm_strain.cpp", "const bool check = normal_break_active && !measuring_dt && update->setupflag;",
                                 "const bool check = false;"),
     "atom-checksum-ignored": ("src/DLSM/fix_dlsm_bonds.cpp",
                               "if (!DLSM::sealed(buf, size))", "if (false)"),

@@ -860,6 +860,29 @@ void PairDLSM::eval_flags(int from, int to, double *f, BondTally &tally,
   }
 }
 
+/* bond m of owned atom i (partner j, owned here: jowned) breaks into state, releasing the energy
+   e: half of it is booked on each end (the other half of a bond to a ghost on the other rank),
+   and the fits of both ends are stale. The changes at an owned partner are made now, or
+   appended to log (a thread's partner may be in another thread's range). Returns the energy
+   released on this rank.                                                                   */
+
+double PairDLSM::break_bond(int i, int m, int j, bool jowned, int state, double e,
+                            std::vector<PartnerBreak> *log)
+{
+  bonds->break_entry(i, m, state);
+  fitid[i] = FIT_STALE;
+  bonds->erel[i] += 0.5 * e;
+  if (jowned) {
+    const PartnerBreak b = {j, atom->tag[i], static_cast<signed char>(state), 0.5 * e};
+    if (log)
+      log->push_back(b);
+    else
+      apply_partner_break(b);
+  }
+  const int share = jowned ? 2 : 1;    // halves of this bond owned here
+  return 0.5 * share * e;
+}
+
 // the other end of a bond that broke: its entry, its fit and its share of the released energy
 void PairDLSM::apply_partner_break(const PartnerBreak &b)
 {
@@ -943,7 +966,6 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       const int j = jl[m];
       if (j < 0) continue;    // computed from the other end (SKIP_BIT), or a broken partner away
       const bool jowned = j < nlocal;
-      const int share = jowned ? 2 : 1;    // halves of this bond owned here
 
       const double dx[3] = {x[3 * j] - xi0, x[3 * j + 1] - xi1, x[3 * j + 2] - xi2};
       const double r = std::sqrt(DLSM::length2(dx));
@@ -984,22 +1006,10 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
           intact = false;
           // with shear springs the strain fit of this step counted the bond (JUST_BROKEN);
           // without, no force depends on a fit
-          const int broken = SHEAR ? FixDLSMBonds::JUST_BROKEN : FixDLSMBonds::BROKEN;
-          bonds->break_entry(i, m, broken);
+          erel +=
+              break_bond(i, m, j, jowned, SHEAR ? FixDLSMBonds::JUST_BROKEN : FixDLSMBonds::BROKEN,
+                         law.released_energy(un, us2), log);
           nbreak++;
-          fitid[i] = FIT_STALE;
-          // half of the released energy is booked on each atom (the other half of a bond to a
-          // ghost on the other rank)
-          const double e = law.released_energy(un, us2);
-          bonds->erel[i] += 0.5 * e;
-          if (jowned) {
-            const PartnerBreak b = {j, tag[i], static_cast<signed char>(broken), 0.5 * e};
-            if (log)
-              log->push_back(b);
-            else
-              apply_partner_break(b);
-          }
-          erel += 0.5 * share * e;
         }
       }
       if (intact) {

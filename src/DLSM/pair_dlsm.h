@@ -204,6 +204,8 @@ class PairDLSM : public Pair {
   };
   void force_range(int from, int to, double *f, BondTally &, std::vector<PartnerBreak> *log,
                    ThrData *thr);
+  double break_bond(int i, int m, int j, bool jowned, int state, double e,
+                    std::vector<PartnerBreak> *log);
   void apply_partner_break(const PartnerBreak &);
   void finish_force_pass(const BondTally &);
   virtual void tally_bond_thr(int i, int j, int nlocal, double energy, const double *F,
