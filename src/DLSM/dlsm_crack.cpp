@@ -139,7 +139,7 @@ void DLSMCrack::check_shape()
 
 // the intact bonds the crack crosses, as (lower tag, higher tag) pairs, sorted, each once,
 // on every rank (collective)
-std::vector<std::pair<tagint, tagint>> DLSMCrack::crossing_pairs(const FixDLSMBonds *fix) const
+std::vector<std::pair<tagint, tagint>> DLSMCrack::crossing_pairs(const FixDLSMBonds *bonds) const
 {
   const int nvalues = v.size();
   const double a[3] = {v[0], v[1], 0.0}, b[3] = {v[2], v[3], 0.0};
@@ -148,9 +148,9 @@ std::vector<std::pair<tagint, tagint>> DLSMCrack::crossing_pairs(const FixDLSMBo
   const tagint *tag = atom->tag;
   std::vector<tagint> cut;
   for (int i = 0; i < atom->nlocal; i++)
-    for (int m = 0; m < fix->npartner[i]; m++) {
-      if (fix->state[i][m] != FixDLSMBonds::INTACT) continue;
-      const double *r = fix->refvec(i, m);
+    for (int m = 0; m < bonds->npartner[i]; m++) {
+      if (bonds->state[i][m] != FixDLSMBonds::INTACT) continue;
+      const double *r = bonds->refvec(i, m);
       const double q[3] = {x[i][0] + r[0], x[i][1] + r[1], x[i][2] + r[2]};
       bool crosses;
       if (shape == "segment")
@@ -160,8 +160,8 @@ std::vector<std::pair<tagint, tagint>> DLSMCrack::crossing_pairs(const FixDLSMBo
       else
         crosses = DLSM::crosses_polygon(x[i], q, v.data(), nvalues / 3, normal);
       if (crosses) {
-        cut.push_back(MIN(tag[i], fix->partner[i][m]));
-        cut.push_back(MAX(tag[i], fix->partner[i][m]));
+        cut.push_back(MIN(tag[i], bonds->partner[i][m]));
+        cut.push_back(MAX(tag[i], bonds->partner[i][m]));
       }
     }
 
@@ -180,12 +180,12 @@ std::vector<std::pair<tagint, tagint>> DLSMCrack::crossing_pairs(const FixDLSMBo
 void DLSMCrack::command(int narg, char **arg)
 {
   if (narg < 1) utils::missing_cmd_args(FLERR, "dlsm_crack", error);
-  auto fix = dynamic_cast<FixDLSMBonds *>(modify->get_fix_by_id(FixDLSMBonds::ID));
-  if (!fix || !fix->created)
+  auto bonds = dynamic_cast<FixDLSMBonds *>(modify->get_fix_by_id(FixDLSMBonds::ID));
+  if (!bonds || !bonds->created)
     error->all(FLERR, "dlsm_crack needs the bonds of pair_style dlsm: issue run 0 before it");
   parse(narg, arg);
   check_shape();
-  const auto pairs = crossing_pairs(fix);
-  fix->cut_pairs(pairs);    // (the pair style's kept strain fits are then stale)
+  const auto pairs = crossing_pairs(bonds);
+  bonds->cut_pairs(pairs);    // (the pair style's kept strain fits are then stale)
   if (comm->me == 0) utils::logmesg(lmp, "dlsm_crack {}: {} bonds cut\n", shape, pairs.size());
 }

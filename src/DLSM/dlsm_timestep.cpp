@@ -169,14 +169,15 @@ double DLSMTimestep::measure(LAMMPS *lmp, const std::function<void()> &compute_f
 /* the largest sum over one particle's bonds of their spring factors (the number of bonds
    without a surface correction): the Gershgorin bound of the stable time step            */
 
-double DLSMTimestep::max_spring_sum(LAMMPS *lmp, const FixDLSMBonds *fix, bool mirror)
+double DLSMTimestep::max_spring_sum(LAMMPS *lmp, const FixDLSMBonds *bonds, bool mirror)
 {
   Atom *atom = lmp->atom;
   double smax = 0.0, sall = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
-    double sum = fix->npartner[i];
+    double sum = bonds->npartner[i];
     if (mirror)
-      for (int m = 0; m < fix->npartner[i]; m++) sum += DLSM::surface_factor(fix->surf[i][m]) - 1.0;
+      for (int m = 0; m < bonds->npartner[i]; m++)
+        sum += DLSM::surface_factor(bonds->surf[i][m]) - 1.0;
     smax = MAX(smax, sum);
   }
   MPI_Allreduce(&smax, &sall, 1, MPI_DOUBLE, MPI_MAX, lmp->world);

@@ -63,12 +63,7 @@ FixDLSMBonds::~FixDLSMBonds()
   memory->destroy(npartner);
   memory->destroy(selftag);
   memory->destroy(erel);
-  destroy_rows(partner);
-  destroy_rows(ref);
-  destroy_rows(dir);
-  destroy_rows(state);
-  destroy_rows(strength);
-  destroy_rows(surf);
+  destroy_all_rows();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -91,6 +86,17 @@ template <typename T> void FixDLSMBonds::destroy_rows(Rows<T> &rows)
   rows.data = nullptr;
 }
 
+// every per-bond array
+void FixDLSMBonds::destroy_all_rows()
+{
+  destroy_rows(partner);
+  destroy_rows(ref);
+  destroy_rows(dir);
+  destroy_rows(state);
+  destroy_rows(strength);
+  destroy_rows(surf);
+}
+
 /* ---------------------------------------------------------------------- */
 
 int FixDLSMBonds::setmask()
@@ -108,12 +114,7 @@ void FixDLSMBonds::set_maxpartner(int n, int heterogeneous_flag, int compact_fla
   compact = compact_flag;
   if (!compact) dirtab.clear();
   maxexchange = PER_ATOM + VALUES_PER_BOND * maxpartner;
-  destroy_rows(partner);
-  destroy_rows(ref);
-  destroy_rows(dir);
-  destroy_rows(state);
-  destroy_rows(strength);
-  destroy_rows(surf);
+  destroy_all_rows();
   set_strides();
   int nmax_keep = nmax;
   nmax = 0;

@@ -172,6 +172,7 @@ class FixDLSMBonds : public Fix {
   bool block_valid(const double *) const;
   template <typename T> void grow_rows(Rows<T> &, int, const char *);
   template <typename T> void destroy_rows(Rows<T> &);
+  void destroy_all_rows();
 };
 
 }    // namespace LAMMPS_NS

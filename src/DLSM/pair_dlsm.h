@@ -111,7 +111,7 @@ class PairDLSM : public Pair {
   int setup_fits;    // 1 if the last strain pass was a set-up one (see next_strain_mode)
   int maxpartner_cache;
   bigint cache_ncalls;               // neighbor->ncalls when jlocal was built
-  int cache_version;                 // fix->version then
+  int cache_version;                 // bonds->version then
   bigint strain_step;                // timestep of the last strain pass
   int first_setup;                   // 1 until the set-up summary was printed
   double dtcrit_bound;               // Gershgorin lower bound of the critical time step (time)
