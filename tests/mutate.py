@@ -29,7 +29,7 @@ MUTANTS = {
     # once missed by the suite (issue 12), now caught by tests/test_sensitivity.py
     "shear-failure-off": (LAW, "return failure == FAIL_NORMAL_SHEAR && std::sqrt(us2) > lambda * Us;",
                           "return false;"),
-    "shear-criterion-not-passed": (PAIR, "const DLSM::Failure fmode = (DLSM::Failure) par.failure;",
+    "shear-criterion-not-passed": (PAIR, "const DLSM::Failure fmode = par.failure;",
                                    "const DLSM::Failure fmode = DLSM::FAIL_NORMAL;"),
     "damage-over-capacity": ("src/DLSM/compute_dlsm_damage.cpp", "damage[i] = (double) nbroken / n;",
                              "damage[i] = (double) nbroken / fix->maxpartner;"),
@@ -104,8 +104,11 @@ def run_mutant(name, tests, keep):
         unit = subprocess.run([str(repo / "build" / "test_dlsm_physics")], capture_output=True, text=True)
         if unit.returncode != 0:
             return "caught", "by the unit tests"
+        # (test_mutate_list fails for every mutant, whose text is gone from the mutated source:
+        # it would "catch" a mutant before the test meant to)
         p = subprocess.run(["/usr/bin/python3", "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider",
-                            *tests], cwd=repo / "tests", capture_output=True, text=True)
+                            "--ignore=test_mutate_list.py", *tests], cwd=repo / "tests",
+                           capture_output=True, text=True)
         if p.returncode == 0:
             return "SURVIVED", p.stdout.strip().splitlines()[-1]
         failed = [line for line in p.stdout.splitlines() if line.startswith("FAILED")]

@@ -16,6 +16,8 @@
 #ifndef LMP_DLSM_BOND_LAW_H
 #define LMP_DLSM_BOND_LAW_H
 
+#include "dlsm_options.h"
+
 #include <cmath>
 #include <limits>
 
@@ -83,7 +85,6 @@ inline double shear2_from_traction(const double *T, double Tn, const double *n, 
    (the paper's default) or, with the shear criterion on, when the
    magnitude of its shear deformation exceeds Us                          */
 
-enum Failure { FAIL_NORMAL = 0, FAIL_NORMAL_SHEAR = 1 };
 
 // the normal criterion alone, from the bond's length r and reference length l0
 inline bool normal_fails(double r, double l0, double Un)

@@ -484,6 +484,10 @@ static constexpr int RESTART_FORMAT =
 
 // per type pair: E, nu, Un, Us, Unref, dref, Unscaling
 static constexpr int NRESTART_COEFFS = 7;
+// (the restart record holds each choice as an int)
+static_assert(sizeof(DLSM::Failure) == sizeof(int) && sizeof(DLSM::Model) == sizeof(int) &&
+                  sizeof(DLSM::Surface) == sizeof(int),
+              "DLSM's options are ints");
 
 // the settings in their restart order: their addresses and sizes (one list for write and read)
 std::vector<std::pair<void *, size_t>> DLSMParams::restart_settings()

@@ -10,6 +10,7 @@
 #ifndef LMP_DLSM_PARAMS_H
 #define LMP_DLSM_PARAMS_H
 
+#include "dlsm_options.h"
 #include "pointers.h"
 
 #include <cstdint>
@@ -55,13 +56,13 @@ class DLSMParams : protected Pointers {
   // settings
   double rbond = 0.0;             // bond distance at set-up (distance)
   int shearflag = SHEAR_PAPER;    // Shear: off, the paper's force, or conservative
-  int failure = 0;                // DLSM::Failure
-  int model = 0;                  // DLSM::Model
+  DLSM::Failure failure = DLSM::FAIL_NORMAL;
+  DLSM::Model model = DLSM::SOLID3D;
   double thick = 1.0;             // thickness of a 2D model (distance)
   double vuser = 0.0;        // volume (3D) or area (2D) per particle given by the user, 0 if none
   double weibull_m = 0.0;    // Weibull shape of the bond strengths, 0 = homogeneous
   int weibull_seed = 0;      // seed of the bond strengths
-  int surface = 0;           // DLSM::Surface: the correction of free surfaces
+  DLSM::Surface surface = DLSM::SURFACE_NONE;    // the correction of free surfaces
   std::string surface_exclude;    // the group ID of the particles it leaves out ("": none)
   // the longest such ID (a bound for reading restart files, whose length field may be corrupt)
   static constexpr std::size_t MAX_GROUP_ID = 4096;

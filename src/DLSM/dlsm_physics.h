@@ -18,6 +18,7 @@
 #define LMP_DLSM_PHYSICS_H
 
 #include "dlsm_bond_law.h"
+#include "dlsm_options.h"
 
 #include <Eigen/Dense>
 
@@ -30,8 +31,6 @@ namespace DLSM {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-// the continuum a lattice represents
-enum Model { SOLID3D = 0, PLANE_STRESS = 1, PLANE_STRAIN = 2 };
 
 struct Springs {
   double kn;    // normal spring stiffness (force/distance)
@@ -107,7 +106,6 @@ inline Lame lame_from_elastic(double E, double nu, Model model)
    Weights are counted in halves: 1, 2 or 4 (half, single, double).
    code = the sum of the ends' weights in halves, less 2 (0 to 6).                          */
 
-enum Surface { SURFACE_NONE = 0, SURFACE_MIRROR = 1 };
 
 // the weight of a particle's half of a bond: 2 where the particle has no bond opposite to it
 constexpr int mirror_weight(bool opposite_present)
@@ -366,7 +364,6 @@ inline void fit_gradient_matrix(const double *eps, const double *F, const double
    - ENERGY: Un = Un0 sqrt(d / d0), which keeps that energy per area (the
      material's fracture energy) at every particle size.                  */
 
-enum UnScaling { SCALE_STRAIN = 0, SCALE_ENERGY = 1 };
 
 inline double scaled_ultimate(double Un0, double d0, double d, UnScaling law)
 {

@@ -432,7 +432,7 @@ std::string PairDLSM::spring_constants(int &shear_springs)
     for (int j = i; j <= ntypes; j++) {
       // E * length is a force per length in lj, si, cgs; nktv2p converts it elsewhere
       const auto k =
-          DLSM::springs_from_elastic(par.E[i][j], par.nu[i][j], alpha, (DLSM::Model) par.model);
+          DLSM::springs_from_elastic(par.E[i][j], par.nu[i][j], alpha, par.model);
       par.kn[i][j] = par.kn[j][i] = k.kn / force->nktv2p;
       par.ks[i][j] = par.ks[j][i] = par.shearflag ? k.ks / force->nktv2p : 0.0;
       for (int c = 0; c < DLSM::NSURFACE_CODES; c++) {
@@ -947,7 +947,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
     const double *ksi = par.ks[itype];
     const double *Uni = par.Un[itype];
     const double *Usi = par.Us[itype];
-    const DLSM::Failure fmode = (DLSM::Failure) par.failure;
+    const DLSM::Failure fmode = par.failure;
     // with the correction, the stiffnesses of each partner type and surface code
     const double *knsi = mirror ? par.knsurf[itype] : nullptr;
     const double *kssi = mirror ? par.kssurf[itype] : nullptr;

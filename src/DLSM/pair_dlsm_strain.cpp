@@ -265,7 +265,7 @@ template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
       DLSM::shear_deformation(epsi, &eps[NSTRAIN * j], n, l0, us);
       if (brk) {
         const DLSM::BondLaw law = {0.0, ks_ij, par.Un[itype][jtype], par.Us[itype][jtype],
-                                   (DLSM::Failure) par.failure};
+                                   par.failure};
         if (law.fails(DLSM::normal_deformation(r, l0), DLSM::length2(us), bonds->strength_of(i, m)))
           continue;    // breaks in this computation: no shear energy
       }

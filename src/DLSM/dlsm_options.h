@@ -1,0 +1,30 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DLSM package for LAMMPS: the distinct lattice spring model.
+   This software is distributed under the GNU General Public License.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   The choices of pair_style dlsm and of a potential file, as types. Each
+   is an int underneath (its restart record holds it as one).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_DLSM_OPTIONS_H
+#define LMP_DLSM_OPTIONS_H
+
+namespace DLSM {
+
+// the continuum a lattice represents (pair_style dlsm ... plane stress|strain; 3D)
+enum Model : int { SOLID3D = 0, PLANE_STRESS = 1, PLANE_STRAIN = 2 };
+
+// the failure law (failure normal|normal/shear): DLSM::BondLaw::fails()
+enum Failure : int { FAIL_NORMAL = 0, FAIL_NORMAL_SHEAR = 1 };
+
+// the correction of free surfaces (surface none|mirror): DLSM::surface_factor()
+enum Surface : int { SURFACE_NONE = 0, SURFACE_MIRROR = 1 };
+
+// the size scaling of a potential file's Un (scaling strain|energy): DLSM::scaled_ultimate()
+enum UnScaling : int { SCALE_STRAIN = 0, SCALE_ENERGY = 1 };
+
+}    // namespace DLSM
+
+#endif
