@@ -31,7 +31,6 @@
 #include "fix_dlsm_bonds.h"
 #include "force.h"
 #include "group.h"
-#include "input.h"
 #include "lattice.h"
 #include "memory.h"
 #include "modify.h"
@@ -41,16 +40,11 @@
 #include "update.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <functional>
-#include <map>
-#include <stdexcept>
 #include <type_traits>
-#include <utility>
 #include <vector>
 
 using namespace LAMMPS_NS;
