@@ -50,8 +50,9 @@
 using namespace LAMMPS_NS;
 
 static const char *const FIX_ID = FixDLSMBonds::ID;
+static constexpr int ABSENT = DLSMPartnerIndex::ABSENT;
+static constexpr int SKIP_BIT = DLSMPartnerIndex::SKIP_BIT;
 static constexpr double BIG = 1.0e300;
-static constexpr double OWNED_HEADROOM = 0.02;    // spare rows of the owned-atom arrays
 // relative distance at which a vector is an entry of the direction table
 static constexpr double DIR_MATCH = 1.0e-6;
 
@@ -60,9 +61,8 @@ static constexpr double DIR_MATCH = 1.0e-6;
 PairDLSM::PairDLSM(LAMMPS *lmp) :
     Pair(lmp), par(lmp), exclude_bit(0), alpha(0.0), nbond_lattice(0), dsize(0.0), strain_needed(0),
     break_active(0), nsingular(0), ereleased(0.0), bonds(nullptr), list(nullptr), nmax(0),
-    nmax_own(0), strain(nullptr), fgrad(nullptr), qmat(nullptr), jlocal(nullptr), nend(nullptr),
-    fitid(nullptr), fits(new DLSM::FitTable), setup_fits(1), maxpartner_cache(0), cache_ncalls(-1),
-    cache_version(-1), strain_step(-1), first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0),
+    strain(nullptr), fgrad(nullptr), qmat(nullptr), partners(lmp), fitid(nullptr),
+    fits(new DLSM::FitTable), setup_fits(1), nfit_rows(0), strain_step(-1), first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0),
     dtcrit_signature(0), measuring_dt(false), normal_break_active(0), nentries(0), nnotintact(0)
 {
   single_enable = 0;
@@ -87,8 +87,6 @@ PairDLSM::~PairDLSM()
   memory->destroy(strain);
   memory->destroy(fgrad);
   memory->destroy(qmat);
-  memory->destroy(jlocal);
-  memory->destroy(nend);
   memory->destroy(fitid);
   delete fits;
   if (allocated) {
@@ -151,7 +149,7 @@ void PairDLSM::init_style()
   // full list, built only once, when the bonds are made
 
   neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
-  cache_ncalls = -1;
+  partners.invalidate();
 
   // the particles of loaded faces, which surface mirror weighs as the body's boundary
   exclude_bit = 0;
@@ -197,7 +195,7 @@ void PairDLSM::setup()
                  "file?)",
                  atom->tag[i], atom->type[i], atom->ntypes);
   if (!bonds->created) build_bonds();
-  cache_ncalls = -1;
+  partners.invalidate();
   update_cache();    // (the partners' local indices, for the surface codes)
   derive_constants();
   // a model without the strain pass (shear off now) never turns JUST_BROKEN into BROKEN
@@ -566,7 +564,7 @@ void PairDLSM::surface_codes()
   // negative of 2c): else the packing is not a lattice whose sites are centres of symmetry
   int asymmetric = 0, inside = 0;
   for (int i = 0; i < nlocal; i++) {
-    const int *jl = jlocal_of(i);
+    const int *jl = partners.row(i);
     if (excluded(i) && npartner[i] == nbond_lattice) inside = 1;
     for (int m = 0; m < npartner[i]; m++) {
       const int code = bonds->dir[i][m];
@@ -614,7 +612,7 @@ void PairDLSM::loaded_face_images()
   const int ncode = bonds->dirtab.size() / 4;
   for (int i = 0; i < nlocal; i++) {
     if (!excluded(i)) continue;
-    const int *jl = jlocal_of(i);
+    const int *jl = partners.row(i);
     DLSM::Mat3 snn = DLSM::Mat3::Zero();
     for (int m = 0; m < npartner[i]; m++) {
       const int j = jl[m];
@@ -659,17 +657,10 @@ void PairDLSM::grow_work()
   }
   // the partner indices and fit entries are only needed for owned atoms, and are rebuilt
   // whenever the owned atoms change (update_cache)
-  if (atom->nlocal > nmax_own || bonds->maxpartner != maxpartner_cache) {
-    nmax_own = atom->nlocal + static_cast<int>(OWNED_HEADROOM * atom->nlocal);
-    maxpartner_cache = bonds->maxpartner;
-    memory->destroy(jlocal);
-    memory->destroy(nend);
+  if (partners.grow(bonds)) {
+    nfit_rows = partners.capacity();
     memory->destroy(fitid);
-    memory->create(nend, nmax_own, "pair:nend");
-    jlocal =
-        (int *) memory->smalloc(sizeof(int) * (bigint) nmax_own * maxpartner_cache, "pair:jlocal");
-    memory->create(fitid, nmax_own, "pair:fitid");
-    cache_ncalls = -1;
+    memory->create(fitid, nfit_rows, "pair:fitid");
     strain_step = -1;
   }
 }
@@ -677,13 +668,12 @@ void PairDLSM::grow_work()
 void PairDLSM::update_cache()
 {
   grow_work();
-  if (cache_ncalls == neighbor->ncalls && cache_version == bonds->version) return;
+  if (partners.current(bonds)) return;
   const bigint nmissing = cache_atoms();
   bigint nmissing_all = 0;
   MPI_Allreduce(&nmissing, &nmissing_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (nmissing_all) missing_partner_error();
-  cache_ncalls = neighbor->ncalls;
-  cache_version = bonds->version;
+  if (nmissing_all) partners.missing_partner_error(bonds);
+  partners.built(bonds);
   strain_step = -1;
   // atoms were reordered, or bonds cut by a command: the kept fits are stale
   const int nlocal = atom->nlocal;
@@ -705,79 +695,8 @@ void PairDLSM::update_cache()
 
 bigint PairDLSM::cache_atoms()
 {
-  return cache_range(0, atom->nlocal);
+  return partners.build_range(bonds, 0, atom->nlocal);
 }
-
-// an intact bond whose partner is on no rank within reach: the first such bond (of the lowest
-// atom ID) on all ranks, and why (collective)
-void PairDLSM::missing_partner_error()
-{
-  tagint mine[2] = {MAXTAGINT, MAXTAGINT}, first[2];
-  for (int i = 0; i < atom->nlocal; i++)
-    for (int m = 0; m < bonds->npartner[i]; m++)
-      if (jlocal_of(i)[m] == ABSENT && bonds->state[i][m] == FixDLSMBonds::INTACT &&
-          atom->tag[i] < mine[0]) {
-        mine[0] = atom->tag[i];
-        mine[1] = bonds->partner[i][m];
-      }
-  MPI_Allreduce(&mine[0], &first[0], 1, MPI_LMP_TAGINT, MPI_MIN, world);
-  if (mine[0] != first[0]) mine[1] = MAXTAGINT;
-  MPI_Allreduce(&mine[1], &first[1], 1, MPI_LMP_TAGINT, MPI_MIN, world);
-  bigint nlocal = atom->nlocal, nall = 0;
-  MPI_Allreduce(&nlocal, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (nall < atom->natoms)
-    error->all(FLERR,
-               "Pair style dlsm: intact bond partner {} of atom {} is lost: {} of {} atoms are "
-               "gone (through a non-periodic 'f' boundary?); use boundary s or m, or a larger box",
-               first[1], first[0], atom->natoms - nall, atom->natoms);
-  error->all(FLERR,
-             "Pair style dlsm: intact bond partner {} of atom {} is not on this rank (fix {}); "
-             "increase the ghost cutoff with comm_modify cutoff",
-             first[1], first[0], FIX_ID);
-}
-
-// returns the number of intact bonds whose partner is not within reach (marked ABSENT)
-bigint PairDLSM::cache_range(int from, int to)
-{
-  const int nlocal = atom->nlocal;
-  const tagint *tag = atom->tag;
-  const double *x = atom->x[0];
-  const double cutsq_neigh = neighbor->cutneighmax * neighbor->cutneighmax;
-  bigint nmissing = 0;
-  for (int i = from; i < to; i++) {
-    if (bonds->npartner[i] > 0 && bonds->selftag[i] != tag[i])
-      error->one(FLERR,
-                 "Pair style dlsm: atom IDs changed after the bonds were made (atom {} is now {}): "
-                 "use delete_atoms ... compress no, and no reset_atoms id, once fix {} has bonds",
-                 bonds->selftag[i], tag[i], FIX_ID);
-    nend[i] = 0;
-    for (int m = 0; m < bonds->npartner[i]; m++) {
-      int j = atom->map(bonds->partner[i][m]);
-      if (j >= 0) j = domain->closest_image(i, j);
-      if (j < 0) j = ABSENT;
-      const bool intact = bonds->state[i][m] == FixDLSMBonds::INTACT;
-      if (j == ABSENT && intact) nmissing++;
-      // two owned ends must see each other (one computes the bond for both): they may not
-      // where the nearest image is beyond the ghost cutoff and so only one end has it
-      if (intact && j >= 0 && j < nlocal) {
-        const double dx = x[3 * j] - x[3 * i], dy = x[3 * j + 1] - x[3 * i + 1],
-                     dz = x[3 * j + 2] - x[3 * i + 2];
-        if (dx * dx + dy * dy + dz * dz >= cutsq_neigh && domain->closest_image(j, i) != i)
-          error->one(FLERR,
-                     "Pair style dlsm: intact bond of atoms {} and {} is longer than the ghost "
-                     "cutoff across a periodic boundary (its ends see different images)",
-                     tag[i], tag[j]);
-      }
-      // a bond of two owned atoms is computed once, from the lower tag: the other end's
-      // entry is marked, so the force pass skips it without looking at tags
-      if (j >= 0 && j < nlocal && tag[j] < tag[i]) j |= SKIP_BIT;
-      jlocal_of(i)[m] = j;
-      if (j >= 0 || j == ABSENT) nend[i] = MIN(m + 1, NEND_ALL);
-    }
-  }
-  return nmissing;
-}
-
 /* ---------------------------------------------------------------------- */
 
 void PairDLSM::compute(int eflag, int vflag)
@@ -950,10 +869,10 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
     const double *refi = COMPACT ? nullptr : ref[i];
     const unsigned char *diri = COMPACT ? dir[i] : nullptr;
     const unsigned char *surfi = mirror ? bonds->surf[i] : nullptr;
-    const int *jl = jlocal_of(i);
+    const int *jl = partners.row(i);
     const signed char *st = state[i];
     // the entries after mend are all computed from the other end
-    const int mend = nend[i] == NEND_ALL ? npartner[i] : nend[i];
+    const int mend = partners.end(i, npartner[i]);
     double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
 
     for (int m = 0; m < mend; m++) {
@@ -1161,7 +1080,7 @@ void *PairDLSM::extract(const char *name, int &dim)
 double PairDLSM::memory_usage()
 {
   double bytes = (double) nmax * NSTRAIN * sizeof(double);
-  bytes += (double) nmax_own * ((maxpartner_cache + 1) * sizeof(int) + sizeof(std::uint16_t));
+  bytes += partners.memory_usage() + (double) nfit_rows * sizeof(int);
   bytes += fits->memory_usage();
   if (qmat) bytes += 2.0 * nmax * NMAT3 * sizeof(double) + gwork.capacity() * sizeof(double);
   return bytes;

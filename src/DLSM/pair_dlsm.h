@@ -17,9 +17,9 @@ PairStyle(dlsm,PairDLSM);
 #define LMP_PAIR_DLSM_H
 
 #include "dlsm_params.h"
+#include "dlsm_partner_index.h"
 #include "pair.h"
 
-#include <climits>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -89,19 +89,9 @@ class PairDLSM : public Pair {
 
   // per-atom work arrays
   int nmax;          // rows of strain (owned and ghost atoms)
-  int nmax_own;      // rows of the arrays of owned atoms only
   double *strain;    // 6 components per atom, owned and ghost (one block)
-  // local index of each partner of an owned atom; ABSENT (broken partners only) if not on
-  // this rank; with SKIP_BIT set where the bond is computed from the partner's end.
-  // maxpartner_cache slots per atom in one block (no row pointers)
-  int *jlocal;
-  int *jlocal_of(int i) const { return jlocal + (bigint) i * maxpartner_cache; }
-  // per owned atom: one past its last partner entry the force pass uses (not SKIP_BIT); the
-  // partners are stored by decreasing tag, so without ghost partners this is about half
-  std::uint16_t *nend;
-  static constexpr int NEND_ALL = UINT16_MAX;    // (beyond 2 bytes) use all the partners
-  static constexpr int ABSENT = -1;
-  static constexpr int SKIP_BIT = INT_MIN;    // the sign bit: never part of a local index
+  // the local index of each partner of the owned atoms (DLSMPartnerIndex::ABSENT, SKIP_BIT)
+  DLSMPartnerIndex partners;
   // the reference part A^-1 of each owned atom's strain fit, kept until one of its bonds
   // breaks or atoms are reordered: an entry of the shared table fits, FIT_STALE (recompute)
   // or DLSM::FitTable::SINGULAR (no strain)
@@ -109,9 +99,7 @@ class PairDLSM : public Pair {
   static constexpr int FIT_STALE = -1;
   DLSM::FitTable *fits;
   int setup_fits;    // 1 if the last strain pass was a set-up one (see next_strain_mode)
-  int maxpartner_cache;
-  bigint cache_ncalls;               // neighbor->ncalls when jlocal was built
-  int cache_version;                 // bonds->version then
+  int nfit_rows;    // rows of fitid
   bigint strain_step;                // timestep of the last strain pass
   int first_setup;                   // 1 until the set-up summary was printed
   double dtcrit_bound;               // Gershgorin lower bound of the critical time step (time)
@@ -158,11 +146,9 @@ class PairDLSM : public Pair {
   template <int COMPACT> void strain_work_range(int from, int to);
   double weibull_strength(const double *, const double *) const;
   void update_cache();
-  // the partner indices of the owned atoms [from, to) (update_cache); return the number of
-  // intact bonds whose partner is out of reach
-  bigint cache_range(int from, int to);
+  // the partner indices of the owned atoms (update_cache; over threads in /omp): the number
+  // of intact bonds whose partner is out of reach
   virtual bigint cache_atoms();
-  void missing_partner_error();
   double measure_critical_timestep();
 
   // pass 1, the strains. The settings of one pass (next_strain_mode(): once per pass)

@@ -163,7 +163,7 @@ bigint PairDLSMOMP::cache_atoms()
   {
     int ifrom, ito, tid;
     loop_setup_thr(ifrom, ito, tid, nlocal, nthreads);
-    nmissing += cache_range(ifrom, ito);
+    nmissing += partners.build_range(bonds, ifrom, ito);
   }
   return nmissing;
 }

@@ -32,6 +32,8 @@
 #include <vector>
 
 using namespace LAMMPS_NS;
+static constexpr int ABSENT = DLSMPartnerIndex::ABSENT;
+static constexpr int SKIP_BIT = DLSMPartnerIndex::SKIP_BIT;
 
 static_assert(PairDLSM::NSTRAIN == DLSM::NVOIGT, "a strain is stored in Voigt order");
 
@@ -113,7 +115,7 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
     const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
     const double *refi = COMPACT ? nullptr : ref[i];
     const unsigned char *diri = COMPACT ? dir[i] : nullptr;
-    const int *jl = jlocal_of(i);
+    const int *jl = partners.row(i);
     const signed char *st = state[i];
     // D = sum dx (x) dX, row-major
     double D[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
@@ -240,7 +242,7 @@ template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
   const bool brk = break_active && !measuring_dt;
   for (int i = from; i < to; i++) {
     const int itype = type[i];
-    const int *jl = jlocal_of(i);
+    const int *jl = partners.row(i);
     const signed char *st = bonds->state[i];
     const unsigned char *diri = COMPACT ? bonds->dir[i] : nullptr;
     const double *refi = COMPACT ? nullptr : bonds->ref[i];
@@ -250,7 +252,7 @@ template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
     const double *epsi = &eps[NSTRAIN * i];
     const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
     double gi[NSTRAIN] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    const int mend = nend[i] == NEND_ALL ? bonds->npartner[i] : nend[i];
+    const int mend = partners.end(i, bonds->npartner[i]);
     for (int m = 0; m < mend; m++) {
       const int j = jl[m];
       if (j < 0 || st[m] != FixDLSMBonds::INTACT) continue;

@@ -23,7 +23,7 @@ run_all() {    # run_all LMP DIR
     mkdir -p "$out/$name"
     (cd "$out/$name" && "$@" > log.txt 2>&1 || true
      grep -E '^ +[0-9]+ |^pair dlsm|^WARNING|^ERROR|^  types|dlsm_crack|bonds' log.txt \
-       | sed 's/\.cpp:[0-9]*/.cpp/' > log.cmp || true)
+       | sed -E 's/\(src\/DLSM\/[a-z_]+\.cpp:[0-9]+\)/(a source line)/' > log.cmp || true)
   }
   local in=$here/in.scene cont=$here/in.cont
   scene paper $lmp -in $in -log none
