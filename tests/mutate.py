@@ -43,7 +43,7 @@ MUTANTS = {
                              "DLSM::point_uniform(q[0], q[1], q[2], 1)"),
     "absent-broken-not-counted": (PAIR, "      if (bonds->state[i][m] != FixDLSMBonds::INTACT) nnotintact++;",
                                   "      if (bonds->state[i][m] != FixDLSMBonds::INTACT && "
-                                  "jlocal_of(i)[m] != ABSENT) nnotintact++;"),
+                                  "partners.row(i)[m] != ABSENT) nnotintact++;"),
     "crack-lattice-units-ignored": ("src/DLSM/dlsm_crack.cpp", "  if (lattice_units) {", "  if (false) {"),
     # caught before
     "shear-force-dropped": (PAIR, "DLSM::intact_bond_force(fn, law.ks, l0, n, T, Tn, F);",
@@ -72,8 +72,7 @@ MUTANTS = {
     "conservative-partner-fit-ignored": (PAIR, "(qi[3 * k] + qj[3 * k]) * dX[0]", "(qi[3 * k] + qi[3 * k]) * dX[0]"),
     "no-break-in-setup": (PAIR, "const int brk = break_active && !measuring_dt;",
                           "const int brk = break_active && !update->setupflag;"),
-    "no-break-first-in-setup": ("src/DLSM/pair_dlsm_strain.cpp", "const bool check = normal_break_active && !measuring_dt && update->setupflag;",
-                                "const bool check = false;"),
+    "no-break-first-in-setup": (PAIR, "  return normal_break_active && !measuring_dt;\n}", "  return false;\n}"),
     "atom-checksum-ignored": ("src/DLSM/fix_dlsm_bonds.cpp",
                               "if (!DLSM::sealed(buf, size))", "if (false)"),
     "counts-by-share": (PAIR, "          nbreak++;\n", "          nbreak += jowned ? 2 : 1;\n"),

@@ -21,7 +21,6 @@
 #include "atom.h"
 #include "comm.h"
 #include "dlsm_checksum.h"
-#include "dlsm_fit_table.h"
 #include "dlsm_geometry.h"
 #include "dlsm_params.h"
 #include "dlsm_physics.h"
@@ -60,9 +59,8 @@ static constexpr double DIR_MATCH = 1.0e-6;
 
 PairDLSM::PairDLSM(LAMMPS *lmp) :
     Pair(lmp), par(lmp), exclude_bit(0), alpha(0.0), nbond_lattice(0), dsize(0.0), strain_needed(0),
-    break_active(0), nsingular(0), ereleased(0.0), bonds(nullptr), list(nullptr), nmax(0),
-    strain(nullptr), fgrad(nullptr), qmat(nullptr), partners(lmp), fitid(nullptr),
-    fits(new DLSM::FitTable), setup_fits(1), nfit_rows(0), strain_step(-1), first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0),
+    break_active(0), ereleased(0.0), bonds(nullptr), list(nullptr), partners(lmp),
+    strains(lmp, par, partners), first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0),
     dtcrit_signature(0), measuring_dt(false), normal_break_active(0), nentries(0), nnotintact(0)
 {
   single_enable = 0;
@@ -84,11 +82,6 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
 PairDLSM::~PairDLSM()
 {
   delete[] pvector;
-  memory->destroy(strain);
-  memory->destroy(fgrad);
-  memory->destroy(qmat);
-  memory->destroy(fitid);
-  delete fits;
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -145,6 +138,7 @@ void PairDLSM::init_style()
                "Pair style dlsm: fix ID {} is taken by a fix of style {}; the pair style "
                "keeps its bonds in a fix of that ID: rename the other fix",
                FIX_ID, store->style);
+  strains.bind(bonds);
 
   // full list, built only once, when the bonds are made
 
@@ -246,7 +240,7 @@ double PairDLSM::measure_critical_timestep()
         PairDLSM::compute(0, 0);
       },
       dsize, kmax);
-  strain_step = -1;
+  strains.invalidate();
   measuring_dt = false;
   return dt;
 }
@@ -642,27 +636,10 @@ void PairDLSM::loaded_face_images()
 
 void PairDLSM::grow_work()
 {
-  if (atom->nmax > nmax) {
-    nmax = atom->nmax;
-    memory->destroy(strain);
-    memory->create(strain, nmax * NSTRAIN, "pair:strain");
-    memory->destroy(fgrad);    // (made again below, at the new size)
-    memory->destroy(qmat);
-    strain_step = -1;
-  }
-  if (par.shearflag == DLSMParams::SHEAR_CONSERVATIVE && !qmat) {
-    memory->create(fgrad, nmax * NMAT3, "pair:fgrad");
-    memory->create(qmat, nmax * NMAT3, "pair:qmat");
-    strain_step = -1;
-  }
+  strains.grow(par.shearflag == DLSMParams::SHEAR_CONSERVATIVE);
   // the partner indices and fit entries are only needed for owned atoms, and are rebuilt
   // whenever the owned atoms change (update_cache)
-  if (partners.grow(bonds)) {
-    nfit_rows = partners.capacity();
-    memory->destroy(fitid);
-    memory->create(fitid, nfit_rows, "pair:fitid");
-    strain_step = -1;
-  }
+  if (partners.grow(bonds)) strains.grow_fits(partners.capacity());
 }
 
 void PairDLSM::update_cache()
@@ -674,11 +651,9 @@ void PairDLSM::update_cache()
   MPI_Allreduce(&nmissing, &nmissing_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (nmissing_all) partners.missing_partner_error(bonds);
   partners.built(bonds);
-  strain_step = -1;
   // atoms were reordered, or bonds cut by a command: the kept fits are stale
+  strains.forget_fits();
   const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++) fitid[i] = FIT_STALE;
-  fits->clear();
 
   // the released energy and the bond entries of the atoms this rank owns now: every bond has
   // an entry at each end, so half the entries count the bonds on any number of ranks and
@@ -716,8 +691,38 @@ void PairDLSM::begin_compute(int eflag, int vflag)
   if (strain_needed) {
     compute_strain();
     comm->forward_comm(this);
-    if (par.shearflag == DLSMParams::SHEAR_CONSERVATIVE) strain_gradient_pass();
+    if (par.shearflag == DLSMParams::SHEAR_CONSERVATIVE) {
+      strains.gradients(break_active && !measuring_dt);
+      comm_what = COMM_QMAT;
+      comm->forward_comm(this);
+      comm_what = COMM_STRAIN;
+    }
   }
+}
+
+/* ----------------------------------------------------------------------
+   pass 1: the least-squares strain of each owned atom from its intact bonds (DLSMStrainPass)
+------------------------------------------------------------------------- */
+
+void PairDLSM::compute_strain()
+{
+  strains.run(strains.next_mode(strain_break_first()));
+}
+
+// over-stretched bonds are dropped from the fits of set-up passes (DLSMStrainPass::Mode), not
+// under the small displacements of the time-step measurement
+bool PairDLSM::strain_break_first() const
+{
+  return normal_break_active && !measuring_dt;
+}
+
+const double *PairDLSM::strain_of_owned()
+{
+  if (!bonds || !bonds->created)
+    error->all(FLERR, "Pair style dlsm strain requested before the first run");
+  update_cache();
+  if (!strains.current()) compute_strain();
+  return strains.strain;
 }
 
 // the force pass over the owned atoms [from, to), adding to f (3 per atom); with log, the
@@ -783,7 +788,7 @@ double PairDLSM::break_bond(int i, int m, int j, bool jowned, int state, double 
                             std::vector<PartnerBreak> *log)
 {
   bonds->break_entry(i, m, state);
-  fitid[i] = FIT_STALE;
+  strains.mark_stale(i);
   bonds->erel[i] += 0.5 * e;
   if (jowned) {
     const PartnerBreak b = {j, atom->tag[i], static_cast<signed char>(state), 0.5 * e};
@@ -800,7 +805,7 @@ double PairDLSM::break_bond(int i, int m, int j, bool jowned, int state, double 
 void PairDLSM::apply_partner_break(const PartnerBreak &b)
 {
   if (bonds->break_partner_entry(b.j, b.itag, b.state)) nnotintact++;
-  fitid[b.j] = FIT_STALE;
+  strains.mark_stale(b.j);
   bonds->erel[b.j] += b.erel;
 }
 
@@ -810,7 +815,7 @@ void PairDLSM::finish_force_pass(const BondTally &tally)
   nnotintact += tally.nbreak;
   pvector[0] = 0.5 * (nentries - nnotintact);
   pvector[1] = 0.5 * nnotintact;
-  pvector[2] = nsingular;
+  pvector[2] = strains.nsingular();
   pvector[3] = ereleased;
 }
 
@@ -835,7 +840,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
 {
   // per-atom rows of LAMMPS's arrays are contiguous: flat views, one load less per partner
   const double *_noalias const x = atom->x[0];
-  const double *_noalias const eps = strain;
+  const double *_noalias const eps = strains.strain;
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
@@ -848,7 +853,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
   // SHEAR 2, shear conservative: the fit term (Q_i + Q_j) dX of every bond in the fits of this
   // computation (those of the strain pass: intact, less those a set-up pass left out as
   // over-stretched, plus the JUST_BROKEN ones a set-up pass keeps)
-  const double *_noalias const q = (SHEAR == 2) ? qmat : nullptr;
+  const double *_noalias const q = (SHEAR == 2) ? strains.qmat : nullptr;
   const bool setup_pass = update->setupflag;
   const bool fit_drops_overstretched = normal_break_active && !measuring_dt && setup_pass;
   bigint nbreak = 0;    // entries of the atoms [from, to) that broke
@@ -992,11 +997,11 @@ int PairDLSM::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
   }
   if (comm_what == COMM_QMAT) {
     for (int ii = 0; ii < n; ii++)
-      for (int k = 0; k < NMAT3; k++) buf[m++] = qmat[NMAT3 * list[ii] + k];
+      for (int k = 0; k < NMAT3; k++) buf[m++] = strains.qmat[NMAT3 * list[ii] + k];
     return m;
   }
   for (int ii = 0; ii < n; ii++) {
-    const double *s = &strain[NSTRAIN * list[ii]];
+    const double *s = &strains.strain[NSTRAIN * list[ii]];
     for (int k = 0; k < NSTRAIN; k++) buf[m++] = s[k];
   }
   return m;
@@ -1015,11 +1020,11 @@ void PairDLSM::unpack_forward_comm(int n, int first, double *buf)
   }
   if (comm_what == COMM_QMAT) {
     for (int i = first; i < first + n; i++)
-      for (int k = 0; k < NMAT3; k++) qmat[NMAT3 * i + k] = buf[m++];
+      for (int k = 0; k < NMAT3; k++) strains.qmat[NMAT3 * i + k] = buf[m++];
     return;
   }
   for (int i = first; i < first + n; i++)
-    for (int k = 0; k < NSTRAIN; k++) strain[NSTRAIN * i + k] = buf[m++];
+    for (int k = 0; k < NSTRAIN; k++) strains.strain[NSTRAIN * i + k] = buf[m++];
 }
 
 /* ----------------------------------------------------------------------
@@ -1079,9 +1084,6 @@ void *PairDLSM::extract(const char *name, int &dim)
 
 double PairDLSM::memory_usage()
 {
-  double bytes = (double) nmax * NSTRAIN * sizeof(double);
-  bytes += partners.memory_usage() + (double) nfit_rows * sizeof(int);
-  bytes += fits->memory_usage();
-  if (qmat) bytes += 2.0 * nmax * NMAT3 * sizeof(double) + gwork.capacity() * sizeof(double);
+  double bytes = partners.memory_usage() + strains.memory_usage();
   return bytes;
 }

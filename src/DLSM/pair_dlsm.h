@@ -18,16 +18,13 @@ PairStyle(dlsm,PairDLSM);
 
 #include "dlsm_params.h"
 #include "dlsm_partner_index.h"
+#include "dlsm_strain_pass.h"
 #include "pair.h"
 
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
-
-namespace DLSM {
-class FitTable;
-}
 
 namespace LAMMPS_NS {
 
@@ -62,7 +59,7 @@ class PairDLSM : public Pair {
   // per-atom strain (xx yy zz xy xz yz) of the owned atoms at the current step,
   // computed on demand when the force pass did not need it
   // (NSTRAIN = 6 values per atom, in local atom order)
-  static constexpr int NSTRAIN = 6;
+  static constexpr int NSTRAIN = DLSMStrainPass::NSTRAIN;
   const double *strain_of_owned();
   // the restart file the model was read from, if any (for messages)
   const std::string &restart_file() const { return par.restart_file; }
@@ -81,26 +78,15 @@ class PairDLSM : public Pair {
   int strain_needed;
   int break_active;           // some pair can break
   int normal_break_active;    // some pair can break by its normal deformation (finite Un)
-  bigint nsingular;           // # of owned particles whose strain fit was singular (last pass)
   double ereleased;           // energy released by bonds broken so far (this rank's share)
 
   class FixDLSMBonds *bonds;
   class NeighList *list;
 
-  // per-atom work arrays
-  int nmax;          // rows of strain (owned and ghost atoms)
-  double *strain;    // 6 components per atom, owned and ghost (one block)
   // the local index of each partner of the owned atoms (DLSMPartnerIndex::ABSENT, SKIP_BIT)
   DLSMPartnerIndex partners;
-  // the reference part A^-1 of each owned atom's strain fit, kept until one of its bonds
-  // breaks or atoms are reordered: an entry of the shared table fits, FIT_STALE (recompute)
-  // or DLSM::FitTable::SINGULAR (no strain)
-  int *fitid;
-  static constexpr int FIT_STALE = -1;
-  DLSM::FitTable *fits;
-  int setup_fits;    // 1 if the last strain pass was a set-up one (see next_strain_mode)
-  int nfit_rows;    // rows of fitid
-  bigint strain_step;                // timestep of the last strain pass
+  // pass 1: the strains, their fits and (shear conservative) the fit gradients
+  DLSMStrainPass strains;
   int first_setup;                   // 1 until the set-up summary was printed
   double dtcrit_bound;               // Gershgorin lower bound of the critical time step (time)
   double dtcrit_measured;            // critical time step from the highest lattice frequency (time)
@@ -136,14 +122,7 @@ class PairDLSM : public Pair {
   enum CommWhat { COMM_STRAIN, COMM_DIRMASK, COMM_QMAT };
   CommWhat comm_what = COMM_STRAIN;
 
-  // shear conservative: the deformation gradient of each owned atom's fit (9 per atom,
-  // row-major; zero where the fit gave no strain) and Q of DLSM::fit_gradient_matrix for
-  // owned and ghost atoms (9 per atom), both nmax rows; and G, the strain work (6 per owned atom)
-  static constexpr int NMAT3 = 9;    // values of a 3x3 matrix, row-major
-  double *fgrad, *qmat;
-  std::vector<double> gwork;
-  void strain_gradient_pass();
-  template <int COMPACT> void strain_work_range(int from, int to);
+  static constexpr int NMAT3 = DLSMStrainPass::NMAT3;
   double weibull_strength(const double *, const double *) const;
   void update_cache();
   // the partner indices of the owned atoms (update_cache; over threads in /omp): the number
@@ -151,28 +130,10 @@ class PairDLSM : public Pair {
   virtual bigint cache_atoms();
   double measure_critical_timestep();
 
-  // pass 1, the strains. The settings of one pass (next_strain_mode(): once per pass)
-  struct StrainMode {
-    bool keep_just_broken;    // set-up: bonds broken at the last force pass still count
-    bool trust_kept;          // a kept fit that counts all bonds needs no state checks
-  };
+  // pass 1, the strains (over threads in /omp)
   virtual void compute_strain();
-  StrainMode next_strain_mode();
-  // an atom whose fit needs a new entry of the shared table: its fit matrix (Voigt order)
-  struct DeferredFit {
-    int i;
-    int nbond;
-    double A[6];
-  };
-  // the strains of the owned atoms k in [from, to) (atom ids[k], or k without ids); returns
-  // the number of singular fits. With defer, an atom whose fit needs a new table entry is
-  // appended to it, without a strain (the table is not changed: threads may share it);
-  // once its entry is made, a second visit gives the strain
-  bigint strain_range(const StrainMode &, int from, int to, const int *ids,
-                      std::vector<DeferredFit> *defer);
-  template <int COMPACT, int BREAK_FIRST>
-  bigint strain_range(const StrainMode &, int from, int to, const int *ids,
-                      std::vector<DeferredFit> *defer);
+  // whether a strain pass now drops over-stretched bonds from the fits (in set-up passes)
+  bool strain_break_first() const;
 
   void begin_compute(int eflag, int vflag);
 

@@ -16,7 +16,7 @@
      states; the shared table of fit inverses is only read by the threads:
      the atoms that need a new entry (after reneighboring or a break) are
      deferred, their entries made on one thread, and their strains then
-     computed on their threads again;
+     computed on their threads again (DLSMStrainPass::thread_range etc.);
    - force pass: forces go to the thread's force array (fix omp reduces
      them); of a bond that breaks, the changes at its owned partner (which
      may be in another thread's range) are logged and made after the loop.
@@ -26,7 +26,6 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "dlsm_fit_table.h"
 #include "domain.h"
 #include "fix_omp.h"
 #include "suffix.h"
@@ -37,8 +36,6 @@
 #include "omp_compat.h"
 
 using namespace LAMMPS_NS;
-
-static constexpr size_t KEEP_DEFERRED = 4096;    // deferred fits kept allocated, per thread
 
 /* ---------------------------------------------------------------------- */
 
@@ -92,62 +89,31 @@ void PairDLSMOMP::compute(int eflag, int vflag)
 
 void PairDLSMOMP::compute_strain()
 {
-  const StrainMode mode = next_strain_mode();
+  const DLSMStrainPass::Mode mode = strains.next_mode(strain_break_first());
   const int nlocal = atom->nlocal;
-  const int dim = domain->dimension;
   const int nthreads = comm->nthreads;
-  if ((int) deferred.size() < nthreads) {
-    deferred.resize(nthreads);
-    revisit.resize(nthreads);
-  }
+  strains.begin_threads(nthreads);
   bigint nsing = 0;
 
-  // 1. every atom on its thread; those that need a new entry of the shared table are deferred
 #if defined(_OPENMP)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(mode) reduction(+ : nsing)
 #endif
   {
     int ifrom, ito, tid;
     loop_setup_thr(ifrom, ito, tid, nlocal, nthreads);
-    deferred[tid].clear();
-    nsing += strain_range(mode, ifrom, ito, nullptr, &deferred[tid]);
+    nsing += strains.thread_range(mode, tid, ifrom, ito);
   }
-
-  // 2. their entries, one thread (neighbours mostly share one: a hash look-up each)
-  bool any = false;
-  for (int t = 0; t < nthreads; t++) {
-    revisit[t].clear();
-    for (const auto &d : deferred[t]) {
-      fitid[d.i] = fits->find_or_add(d.A, d.nbond, dim);
-      revisit[t].push_back(d.i);
-    }
-    any = any || !revisit[t].empty();
-  }
-
-  // 3. their strains, each on its thread again (the table is only read)
-  if (any) {
+  if (strains.make_deferred()) {
 #if defined(_OPENMP)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(mode) reduction(+ : nsing)
 #endif
     {
       int ifrom, ito, tid;
       loop_setup_thr(ifrom, ito, tid, 0, nthreads);    // (only the thread id)
-      deferred[tid].clear();
-      nsing +=
-          strain_range(mode, 0, (int) revisit[tid].size(), revisit[tid].data(), &deferred[tid]);
+      nsing += strains.thread_revisit(mode, tid);
     }
-    // a fit made in step 2 is kept, so none is deferred again; should one be, it is made here
-    for (int t = 0; t < nthreads; t++)
-      for (const auto &d : deferred[t]) nsing += strain_range(mode, 0, 1, &d.i, nullptr);
-    // reneighboring defers every atom (68 B each): such buffers are given back
-    for (int t = 0; t < nthreads; t++)
-      if (revisit[t].capacity() > KEEP_DEFERRED) {
-        std::vector<DeferredFit>().swap(deferred[t]);
-        std::vector<int>().swap(revisit[t]);
-      }
   }
-  nsingular = nsing;
-  strain_step = update->ntimestep;
+  strains.finish_threads(mode, nsing);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -182,8 +148,6 @@ void PairDLSMOMP::tally_bond_thr(int i, int j, int nlocal, double energy, const 
 double PairDLSMOMP::memory_usage()
 {
   double bytes = PairDLSM::memory_usage() + memory_usage_thr();
-  for (const auto &d : deferred) bytes += d.capacity() * sizeof(DeferredFit);
-  for (const auto &r : revisit) bytes += r.capacity() * sizeof(int);
   for (const auto &b : partner_breaks) bytes += b.capacity() * sizeof(PartnerBreak);
   return bytes;
 }

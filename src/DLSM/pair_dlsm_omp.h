@@ -36,8 +36,6 @@ class PairDLSMOMP : public PairDLSM, public ThrOMP {
   void tally_bond_thr(int, int, int, double, const double *, const double *, ThrData *) override;
 
  private:
-  std::vector<std::vector<DeferredFit>> deferred;           // per thread: atoms needing a new fit
-  std::vector<std::vector<int>> revisit;                    // per thread: their indices
   std::vector<std::vector<PartnerBreak>> partner_breaks;    // per thread: this pass's breaks
 };
 

@@ -7,24 +7,17 @@
    DLSM package: see the package README for authors.
 ------------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   pair_style dlsm, pass 1: the least-squares strain of each owned atom
-   from its bonds (DLSM::strain_from_fit, with the reference part A^-1 kept
-   in the shared DLSM::FitTable), and for shear conservative the strain
-   work and fit gradients the force pass needs. The force pass, the
-   partner cache and the set-up are in pair_dlsm.cpp.
-------------------------------------------------------------------------- */
-
-#include "pair_dlsm.h"
+#include "dlsm_strain_pass.h"
 
 #include "atom.h"
-#include "comm.h"
 #include "dlsm_bond_law.h"
 #include "dlsm_fit_table.h"
+#include "dlsm_params.h"
+#include "dlsm_partner_index.h"
 #include "dlsm_physics.h"
 #include "domain.h"
-#include "error.h"
 #include "fix_dlsm_bonds.h"
+#include "memory.h"
 #include "update.h"
 
 #include <cmath>
@@ -32,25 +25,99 @@
 #include <vector>
 
 using namespace LAMMPS_NS;
+
 static constexpr int ABSENT = DLSMPartnerIndex::ABSENT;
 static constexpr int SKIP_BIT = DLSMPartnerIndex::SKIP_BIT;
+static constexpr size_t KEEP_DEFERRED = 4096;    // deferred fits kept allocated, per thread
 
-static_assert(PairDLSM::NSTRAIN == DLSM::NVOIGT, "a strain is stored in Voigt order");
+static_assert(DLSMStrainPass::NSTRAIN == DLSM::NVOIGT, "a strain is stored in Voigt order");
+
+/* ---------------------------------------------------------------------- */
+
+DLSMStrainPass::DLSMStrainPass(LAMMPS *lmp, const DLSMParams &p, const DLSMPartnerIndex &pi) :
+    Pointers(lmp), strain(nullptr), qmat(nullptr), par(p), partners(pi), bonds(nullptr), nmax(0),
+    fgrad(nullptr), fitid(nullptr), nfit_rows(0), fits(new DLSM::FitTable), setup_fits(true),
+    step(-1), nsing_last(0)
+{
+}
+
+DLSMStrainPass::~DLSMStrainPass()
+{
+  memory->destroy(strain);
+  memory->destroy(fgrad);
+  memory->destroy(qmat);
+  memory->destroy(fitid);
+  delete fits;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void DLSMStrainPass::grow(bool conservative)
+{
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(strain);
+    memory->create(strain, nmax * NSTRAIN, "dlsm:strain");
+    memory->destroy(fgrad);    // (made again below, at the new size)
+    memory->destroy(qmat);
+    step = -1;
+  }
+  if (conservative && !qmat) {
+    memory->create(fgrad, nmax * NMAT3, "dlsm:fgrad");
+    memory->create(qmat, nmax * NMAT3, "dlsm:qmat");
+    step = -1;
+  }
+}
+
+void DLSMStrainPass::grow_fits(int nrows)
+{
+  nfit_rows = nrows;
+  memory->destroy(fitid);
+  memory->create(fitid, nfit_rows, "dlsm:fitid");
+  step = -1;
+}
+
+void DLSMStrainPass::forget_fits()
+{
+  for (int i = 0; i < atom->nlocal; i++) fitid[i] = FIT_STALE;
+  fits->clear();
+  step = -1;
+}
+
+bool DLSMStrainPass::current() const
+{
+  return step == update->ntimestep;
+}
+
+void DLSMStrainPass::done(bigint nsing)
+{
+  nsing_last = nsing;
+  step = update->ntimestep;
+}
+
+double DLSMStrainPass::memory_usage() const
+{
+  double bytes = (double) nmax * NSTRAIN * sizeof(double) + (double) nfit_rows * sizeof(int);
+  bytes += fits->memory_usage();
+  if (qmat) bytes += 2.0 * nmax * NMAT3 * sizeof(double) + gwork.capacity() * sizeof(double);
+  for (const auto &d : deferred) bytes += d.capacity() * sizeof(DeferredFit);
+  for (const auto &r : revisit) bytes += r.capacity() * sizeof(int);
+  return bytes;
+}
 
 /* ----------------------------------------------------------------------
-   pass 1: least-squares strain of each owned atom from its intact bonds
+   the strains of the owned atoms, on one thread
 ------------------------------------------------------------------------- */
 
-void PairDLSM::compute_strain()
+void DLSMStrainPass::run(const Mode &mode)
 {
-  nsingular = strain_range(next_strain_mode(), 0, atom->nlocal, nullptr, nullptr);
-  strain_step = update->ntimestep;
+  done(range(mode, 0, atom->nlocal, nullptr, nullptr));
 }
 
 // the settings of one strain pass: called once per pass
-PairDLSM::StrainMode PairDLSM::next_strain_mode()
+DLSMStrainPass::Mode DLSMStrainPass::next_mode(bool break_first)
 {
-  StrainMode mode;
+  Mode mode;
   // bonds that broke in the last force computation still count in a set-up fit (at the step
   // they broke: see FixDLSMBonds::JUST_BROKEN); any other fit drops them for good
   mode.keep_just_broken = update->setupflag;
@@ -59,19 +126,19 @@ PairDLSM::StrainMode PairDLSM::next_strain_mode()
   // may count JUST_BROKEN bonds that must now become BROKEN
   mode.trust_kept = !mode.keep_just_broken && !setup_fits;
   setup_fits = mode.keep_just_broken;
+  // (set-up passes only: see BREAK_FIRST below)
+  mode.break_first = break_first && update->setupflag;
   return mode;
 }
 
-bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const int *ids,
-                              std::vector<DeferredFit> *defer)
+bigint DLSMStrainPass::range(const Mode &mode, int from, int to, const int *ids,
+                             std::vector<DeferredFit> *defer)
 {
-  // (set-up passes only: see BREAK_FIRST below)
-  const bool check = normal_break_active && !measuring_dt && update->setupflag;
   if (bonds->compact)
-    return check ? strain_range<1, 1>(mode, from, to, ids, defer)
-                 : strain_range<1, 0>(mode, from, to, ids, defer);
-  return check ? strain_range<0, 1>(mode, from, to, ids, defer)
-               : strain_range<0, 0>(mode, from, to, ids, defer);
+    return mode.break_first ? range<1, 1>(mode, from, to, ids, defer)
+                            : range<1, 0>(mode, from, to, ids, defer);
+  return mode.break_first ? range<0, 1>(mode, from, to, ids, defer)
+                          : range<0, 0>(mode, from, to, ids, defer);
 }
 
 // COMPACT: reference vectors are entries of the shared direction table, else full per bond.
@@ -84,8 +151,8 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
 // what a continued run's set-up recomputes (the step's JUST_BROKEN bonds are not tested again,
 // its intact ones passed the test at the same positions)
 template <int COMPACT, int BREAK_FIRST>
-bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const int *ids,
-                              std::vector<DeferredFit> *defer)
+bigint DLSMStrainPass::range(const Mode &mode, int from, int to, const int *ids,
+                             std::vector<DeferredFit> *defer)
 {
   // per-atom rows of LAMMPS's arrays are contiguous: flat views, one load less per partner
   const double *_noalias const x = atom->x[0];
@@ -206,14 +273,14 @@ bigint PairDLSM::strain_range(const StrainMode &mode, int from, int to, const in
    (DLSM::fit_gradient_matrix), which the ghosts receive
 ------------------------------------------------------------------------- */
 
-void PairDLSM::strain_gradient_pass()
+void DLSMStrainPass::gradients(bool brk)
 {
   const int nlocal = atom->nlocal;
   gwork.assign((size_t) NSTRAIN * nlocal, 0.0);
   if (bonds->compact)
-    strain_work_range<1>(0, nlocal);
+    strain_work_range<1>(brk, 0, nlocal);
   else
-    strain_work_range<0>(0, nlocal);
+    strain_work_range<0>(brk, 0, nlocal);
   for (int i = 0; i < nlocal; i++) {
     double *Q = &qmat[NMAT3 * i];
     const double *F = &fgrad[NMAT3 * i];
@@ -225,12 +292,9 @@ void PairDLSM::strain_gradient_pass()
     DLSM::fit_gradient_matrix(&strain[NSTRAIN * i], F, fits->inverse(fitid[i]), &gwork[NSTRAIN * i],
                               Q);
   }
-  comm_what = COMM_QMAT;
-  comm->forward_comm(this);
-  comm_what = COMM_STRAIN;
 }
 
-template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
+template <int COMPACT> void DLSMStrainPass::strain_work_range(bool brk, int from, int to)
 {
   const double *_noalias const x = atom->x[0];
   const double *_noalias const eps = strain;
@@ -239,7 +303,6 @@ template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
   const int nlocal = atom->nlocal;
   const double *tab = bonds->dirtab.data();
   const bool mirror = COMPACT && par.surface == DLSM::SURFACE_MIRROR;
-  const bool brk = break_active && !measuring_dt;
   for (int i = from; i < to; i++) {
     const int itype = type[i];
     const int *jl = partners.row(i);
@@ -278,13 +341,60 @@ template <int COMPACT> void PairDLSM::strain_work_range(int from, int to)
   }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   threads (pair_style dlsm/omp)
+------------------------------------------------------------------------- */
 
-const double *PairDLSM::strain_of_owned()
+void DLSMStrainPass::begin_threads(int nthreads)
 {
-  if (!bonds || !bonds->created)
-    error->all(FLERR, "Pair dlsm strain requested before the first run");
-  update_cache();
-  if (strain_step != update->ntimestep) compute_strain();
-  return strain;
+  if ((int) deferred.size() < nthreads) {
+    deferred.resize(nthreads);
+    revisit.resize(nthreads);
+  }
+}
+
+// 1. every atom on its thread; those that need a new entry of the shared table are deferred
+bigint DLSMStrainPass::thread_range(const Mode &mode, int tid, int from, int to)
+{
+  deferred[tid].clear();
+  return range(mode, from, to, nullptr, &deferred[tid]);
+}
+
+// 2. their entries, one thread (neighbours mostly share one: a hash look-up each)
+bool DLSMStrainPass::make_deferred()
+{
+  const int dim = domain->dimension;
+  bool any = false;
+  for (size_t t = 0; t < deferred.size(); t++) {
+    revisit[t].clear();
+    for (const auto &d : deferred[t]) {
+      fitid[d.i] = fits->find_or_add(d.A, d.nbond, dim);
+      revisit[t].push_back(d.i);
+    }
+    any = any || !revisit[t].empty();
+  }
+  return any;
+}
+
+// 3. their strains, each on its thread again (the table is only read)
+bigint DLSMStrainPass::thread_revisit(const Mode &mode, int tid)
+{
+  deferred[tid].clear();
+  return range(mode, 0, (int) revisit[tid].size(), revisit[tid].data(), &deferred[tid]);
+}
+
+void DLSMStrainPass::finish_threads(const Mode &mode, bigint nsing)
+{
+  // a fit made in step 2 is kept, so none is deferred again; should one be, it is made here
+  for (auto &d : deferred)
+    for (const auto &a : d) nsing += range(mode, 0, 1, &a.i, nullptr);
+  // reneighboring defers every atom (68 B each): such buffers are given back
+  for (size_t t = 0; t < deferred.size(); t++) {
+    if (revisit[t].capacity() > KEEP_DEFERRED) {
+      std::vector<DeferredFit>().swap(deferred[t]);
+      std::vector<int>().swap(revisit[t]);
+    } else
+      deferred[t].clear();
+  }
+  done(nsing);
 }
