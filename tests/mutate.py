@@ -23,6 +23,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 PAIR, PHYS, LAW = "src/DLSM/pair_dlsm.cpp", "src/DLSM/dlsm_physics.h", "src/DLSM/dlsm_bond_law.h"
+SETUP, SURFACE = "src/DLSM/pair_dlsm_setup.cpp", "src/DLSM/pair_dlsm_surface.cpp"
 
 # name: (file, text, replacement); the text must occur exactly once in the file
 MUTANTS = {
@@ -39,18 +40,18 @@ MUTANTS = {
         "strain[i][k] = (mask[i] & groupbit) ? (k < 3 ? 1.0 : 2.0) * eps[NCOL * i + k] : 0.0;"),
     "damp-half-chi": ("src/DLSM/fix_dlsm_damp.cpp", "DLSM::damping_force_of_sign(f[i][k], s[k], chi)",
                       "DLSM::damping_force_of_sign(f[i][k], s[k], 0.5 * chi)"),
-    "weibull-seed-ignored": (PAIR, "DLSM::point_uniform(q[0], q[1], q[2], par.weibull_seed)",
+    "weibull-seed-ignored": (SETUP, "DLSM::point_uniform(q[0], q[1], q[2], par.weibull_seed)",
                              "DLSM::point_uniform(q[0], q[1], q[2], 1)"),
     "absent-broken-not-counted": (PAIR, "      if (bonds->state[i][m] != FixDLSMBonds::INTACT) nnotintact++;",
                                   "      if (bonds->state[i][m] != FixDLSMBonds::INTACT && "
-                                  "partners.row(i)[m] != ABSENT) nnotintact++;"),
+                                  "partners.row(i)[m] != DLSMPartnerIndex::ABSENT) nnotintact++;"),
     "crack-lattice-units-ignored": ("src/DLSM/dlsm_crack.cpp", "  if (lattice_units) {", "  if (false) {"),
     # caught before
     "shear-force-dropped": (PAIR, "DLSM::intact_bond_force(fn, law.ks, l0, n, T, Tn, F);",
                             "DLSM::intact_bond_force(fn, 0.0, l0, n, T, Tn, F);"),
     "contact-sign-flipped": (LAW, "return un < 0.0 ? un : 0.0;", "return un < 0.0 ? -un : 0.0;"),
-    "alpha-10-percent-off": (PAIR, ": sall[0] / sall[1] / par.vpart;", ": 1.1 * sall[0] / sall[1] / par.vpart;"),
-    "weibull-draw-skipped": (PAIR, "  return DLSM::weibull_from_uniform(", "  return 1.0 + 0.0 * DLSM::weibull_from_uniform("),
+    "alpha-10-percent-off": (SETUP, ": sall[0] / sall[1] / par.vpart;", ": 1.1 * sall[0] / sall[1] / par.vpart;"),
+    "weibull-draw-skipped": (SETUP, "  return DLSM::weibull_from_uniform(", "  return 1.0 + 0.0 * DLSM::weibull_from_uniform("),
     "shear-one-end-strain": (PAIR, "Tn = DLSM::bond_traction(epsi, &eps[NSTRAIN * j], n, T);",
                              "Tn = DLSM::bond_traction(epsi, epsi, n, T);"),
     "un-10-percent-low": (PAIR, "if (law.fails(un, us2, bonds->strength_of(i, m))) {",
@@ -60,13 +61,13 @@ MUTANTS = {
                                "if (dtcrit_measured <= 0.0) {"),
     "damping-not-continued": ("src/DLSM/fix_dlsm_damp.cpp", "  if (!continues_last_step()) {", "  if (true) {"),
     # the surface correction of issue 13
-    "mirror-partner-weight-ignored": (PAIR, "const int hj = (j == ABSENT) ? 2 : DLSM::end_weight(has(j, code), xj, excluded(i));",
+    "mirror-partner-weight-ignored": (SURFACE, "const int hj = (j == ABSENT) ? 2 : DLSM::end_weight(has(j, code), xj, excluded(i));",
                                       "const int hj = 2;"),
     # the loaded faces (surface/exclude): the body's images not added, the in-face bonds whole
-    "exclude-without-images": (PAIR, "bits[c / 32] |= 1U << (c % 32);", "(void) bits;"),
+    "exclude-without-images": (SURFACE, "bits[c / 32] |= 1U << (c % 32);", "(void) bits;"),
     "exclude-in-face-full-weight": (PHYS, "return (excluded && partner_excluded ? 1 : 2)", "return (false ? 1 : 2)"),
-    "mirror-shear-spring-unscaled": (PAIR, "    fc * par.ks[i][j];", "    par.ks[i][j];"),
-    "thin-alpha-of-the-particles": (PAIR, "alpha = thin ? 0.5 * suml2_lattice / par.vpart :",
+    "mirror-shear-spring-unscaled": (SETUP, "    fc * par.ks[i][j];", "    par.ks[i][j];"),
+    "thin-alpha-of-the-particles": (SETUP, "alpha = thin ? 0.5 * suml2_lattice / par.vpart :",
                                     "alpha = false ? 0.5 * suml2_lattice / par.vpart :"),
     "conservative-fit-term-dropped": (PAIR, "      if (SHEAR == 2 && in_fit) {", "      if (false) {"),
     "conservative-partner-fit-ignored": (PAIR, "(qi[3 * k] + qj[3 * k]) * dX[0]", "(qi[3 * k] + qi[3 * k]) * dX[0]"),
