@@ -16,6 +16,10 @@ namespace DLSM {
 // the continuum a lattice represents (pair_style dlsm ... plane stress|strain; 3D)
 enum Model : int { SOLID3D = 0, PLANE_STRESS = 1, PLANE_STRAIN = 2 };
 
+// the shear spring (shear no|yes|conservative): none, the paper's force, or the exact gradient
+// of the shear energy (DLSM::shear_force_at_fixed_strain and DLSM::fit_gradient_matrix)
+enum Shear : int { SHEAR_OFF = 0, SHEAR_PAPER = 1, SHEAR_CONSERVATIVE = 2 };
+
 // the failure law (failure normal|normal/shear): DLSM::BondLaw::fails()
 enum Failure : int { FAIL_NORMAL = 0, FAIL_NORMAL_SHEAR = 1 };
 
@@ -23,7 +27,8 @@ enum Failure : int { FAIL_NORMAL = 0, FAIL_NORMAL_SHEAR = 1 };
 enum Surface : int { SURFACE_NONE = 0, SURFACE_MIRROR = 1 };
 
 // the size scaling of a potential file's Un (scaling strain|energy): DLSM::scaled_ultimate()
-enum UnScaling : int { SCALE_STRAIN = 0, SCALE_ENERGY = 1 };
+// (SCALE_INVALID: a value read from a corrupted restart file, refused)
+enum UnScaling : int { SCALE_INVALID = -1, SCALE_STRAIN = 0, SCALE_ENERGY = 1 };
 
 }    // namespace DLSM
 

@@ -96,7 +96,7 @@ void DLSMParams::settings(int narg, char **arg)
   rbond = positive_value(FLERR, "rbond", arg[0], lmp);
 
   const int dim = domain->dimension;
-  shearflag = SHEAR_PAPER;
+  shear = DLSM::SHEAR_PAPER;
   failure = DLSM::FAIL_NORMAL;
   model = (dim == 2) ? DLSM::PLANE_STRESS : DLSM::SOLID3D;
   thick = 1.0;
@@ -113,10 +113,10 @@ void DLSMParams::settings(int narg, char **arg)
     const std::string val = arg[iarg + 1];
     if (key == "shear") {
       if (val == "conservative")
-        shearflag = SHEAR_CONSERVATIVE;
+        shear = DLSM::SHEAR_CONSERVATIVE;
       else if (val == "yes" || val == "no" || val == "on" || val == "off" || val == "true" ||
                val == "false")
-        shearflag = utils::logical(FLERR, val, false, lmp) ? SHEAR_PAPER : SHEAR_OFF;
+        shear = utils::logical(FLERR, val, false, lmp) ? DLSM::SHEAR_PAPER : DLSM::SHEAR_OFF;
       else
         error->all(FLERR,
                    "Pair style dlsm: unknown shear value {} (allowed: yes, no, "
@@ -171,7 +171,7 @@ void DLSMParams::settings(int narg, char **arg)
     }
     iarg += 2;
   }
-  if (!shearflag && failure == DLSM::FAIL_NORMAL_SHEAR)
+  if (shear == DLSM::SHEAR_OFF && failure == DLSM::FAIL_NORMAL_SHEAR)
     error->all(FLERR, "Pair style dlsm: failure normal/shear requires shear yes");
   if (!surface_exclude.empty() && surface != DLSM::SURFACE_MIRROR)
     error->all(FLERR, "Pair style dlsm: keyword surface/exclude requires surface mirror");
@@ -485,14 +485,14 @@ static constexpr int RESTART_FORMAT =
 // per type pair: E, nu, Un, Us, Unref, dref, Unscaling
 static constexpr int NRESTART_COEFFS = 7;
 // (the restart record holds each choice as an int)
-static_assert(sizeof(DLSM::Failure) == sizeof(int) && sizeof(DLSM::Model) == sizeof(int) &&
-                  sizeof(DLSM::Surface) == sizeof(int),
+static_assert(sizeof(DLSM::Shear) == sizeof(int) && sizeof(DLSM::Failure) == sizeof(int) &&
+                  sizeof(DLSM::Model) == sizeof(int) && sizeof(DLSM::Surface) == sizeof(int),
               "DLSM's options are ints");
 
 // the settings in their restart order: their addresses and sizes (one list for write and read)
 std::vector<std::pair<void *, size_t>> DLSMParams::restart_settings()
 {
-  return {{&rbond, sizeof(double)}, {&shearflag, sizeof(int)},    {&failure, sizeof(int)},
+  return {{&rbond, sizeof(double)}, {&shear, sizeof(int)},        {&failure, sizeof(int)},
           {&model, sizeof(int)},    {&thick, sizeof(double)},     {&vuser, sizeof(double)},
           {&vpart, sizeof(double)}, {&weibull_m, sizeof(double)}, {&weibull_seed, sizeof(int)},
           {&surface, sizeof(int)}};
@@ -609,7 +609,7 @@ void DLSMParams::read_restart_coeffs(FILE *fp, int **setflag, std::uint64_t &h)
         // (a value other than a law's is refused by check_restart_values)
         Unscaling[i][j] = v[6] == DLSM::SCALE_ENERGY ? DLSM::SCALE_ENERGY
             : v[6] == DLSM::SCALE_STRAIN             ? DLSM::SCALE_STRAIN
-                                                     : -1;
+                                                     : DLSM::SCALE_INVALID;
       }
     }
   if (comm->me == 0) {
@@ -633,7 +633,8 @@ void DLSMParams::check_restart_values(int **setflag) const
     return u > 0.0;
   };    // (inf: unbreakable)
   bool ok = rbond > 0.0 && std::isfinite(rbond) &&
-      (shearflag == SHEAR_OFF || shearflag == SHEAR_PAPER || shearflag == SHEAR_CONSERVATIVE) &&
+      (shear == DLSM::SHEAR_OFF || shear == DLSM::SHEAR_PAPER ||
+       shear == DLSM::SHEAR_CONSERVATIVE) &&
       (failure == DLSM::FAIL_NORMAL || failure == DLSM::FAIL_NORMAL_SHEAR) &&
       (model == DLSM::SOLID3D || model == DLSM::PLANE_STRESS || model == DLSM::PLANE_STRAIN) &&
       thick > 0.0 && std::isfinite(thick) && vuser >= 0.0 && std::isfinite(vuser) && vpart >= 0.0 &&

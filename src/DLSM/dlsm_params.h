@@ -30,8 +30,6 @@ namespace LAMMPS_NS {
 
 class DLSMParams : protected Pointers {
  public:
-  enum Shear { SHEAR_OFF = 0, SHEAR_PAPER = 1, SHEAR_CONSERVATIVE = 2 };
-
   explicit DLSMParams(LAMMPS *);
   ~DLSMParams() override;
 
@@ -54,11 +52,11 @@ class DLSMParams : protected Pointers {
   std::string restart_file;    // the restart file the settings were read from, if any
 
   // settings
-  double rbond = 0.0;             // bond distance at set-up (distance)
-  int shearflag = SHEAR_PAPER;    // Shear: off, the paper's force, or conservative
+  double rbond = 0.0;    // bond distance at set-up (distance)
+  DLSM::Shear shear = DLSM::SHEAR_PAPER;
   DLSM::Failure failure = DLSM::FAIL_NORMAL;
   DLSM::Model model = DLSM::SOLID3D;
-  double thick = 1.0;             // thickness of a 2D model (distance)
+  double thick = 1.0;        // thickness of a 2D model (distance)
   double vuser = 0.0;        // volume (3D) or area (2D) per particle given by the user, 0 if none
   double weibull_m = 0.0;    // Weibull shape of the bond strengths, 0 = homogeneous
   int weibull_seed = 0;      // seed of the bond strengths
@@ -77,7 +75,7 @@ class DLSMParams : protected Pointers {
   // a potential file's size-scaled Un: Un at the particle size dref (distance) and the law
   // (DLSM::UnScaling) by which it scales to the model's size; dref 0: Un is absolute
   double **Unref = nullptr, **dref = nullptr;
-  int **Unscaling = nullptr;
+  DLSM::UnScaling **Unscaling = nullptr;
   // spring stiffnesses (force/distance), derived at set-up
   double **kn = nullptr, **ks = nullptr;
   // the same times DLSM::surface_factor(c), at [i][NSURFACE_CODES * j + c] (surface mirror)

@@ -66,8 +66,8 @@ class DLSMPartnerIndex : protected Pointers {
   static constexpr int NEND_ALL = UINT16_MAX;    // (beyond 2 bytes) use all the partners
   int *index;
   std::uint16_t *nend;
-  int nrows;     // rows (owned atoms, with headroom)
-  int stride;    // slots per row: the store's maxpartner when they were made
+  int nrows;        // rows (owned atoms, with headroom)
+  int stride;       // slots per row: the store's maxpartner when they were made
   bigint ncalls;    // neighbor->ncalls when the indices were made (-1: to be made)
   int version;      // the store's version then
   int *row_to_build(int i) { return index + (bigint) i * stride; }

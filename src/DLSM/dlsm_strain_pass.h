@@ -95,8 +95,8 @@ class DLSMStrainPass : protected Pointers {
   const DLSMParams &par;
   const DLSMPartnerIndex &partners;
   FixDLSMBonds *bonds;
-  int nmax;          // rows of strain (and of fgrad and qmat)
-  double *fgrad;     // shear conservative: the deformation gradient of each fit, NMAT3 per atom
+  int nmax;         // rows of strain (and of fgrad and qmat)
+  double *fgrad;    // shear conservative: the deformation gradient of each fit, NMAT3 per atom
   std::vector<double> gwork;    // shear conservative: G, NSTRAIN per owned atom
   int *fitid;                   // the fit entry of each owned atom
   int nfit_rows;

@@ -47,7 +47,7 @@ std::uint64_t DLSMTimestep::signature(LAMMPS *lmp, const DLSMParams &par, int st
   // the surface factors scale springs, and the conservative shear force is stiffer than the
   // paper's: both change the highest frequency
   h = DLSM::fnv1a(&par.surface, sizeof par.surface, h);
-  h = DLSM::fnv1a(&par.shearflag, sizeof par.shearflag, h);
+  h = DLSM::fnv1a(&par.shear, sizeof par.shear, h);
   for (int i = 1; i <= ntypes; i++) {
     h = DLSM::fnv1a(par.kn[i] + 1, ntypes * sizeof(double), h);
     h = DLSM::fnv1a(par.ks[i] + 1, ntypes * sizeof(double), h);

@@ -212,7 +212,7 @@ void PairDLSM::setup()
 
 void PairDLSM::grow_work()
 {
-  strains.grow(par.shearflag == DLSMParams::SHEAR_CONSERVATIVE);
+  strains.grow(par.shear == DLSM::SHEAR_CONSERVATIVE);
   // the partner indices and fit entries are only needed for owned atoms, and are rebuilt
   // whenever the owned atoms change (update_cache)
   if (partners.grow(bonds)) strains.grow_fits(partners.capacity());
@@ -267,7 +267,7 @@ void PairDLSM::begin_compute(int eflag, int vflag)
   if (strain_needed) {
     compute_strain();
     comm->forward_comm(this);
-    if (par.shearflag == DLSMParams::SHEAR_CONSERVATIVE) {
+    if (par.shear == DLSM::SHEAR_CONSERVATIVE) {
       strains.gradients(break_active && !measuring_dt);
       comm_what = COMM_QMAT;
       comm->forward_comm(this);
@@ -332,7 +332,7 @@ void PairDLSM::eval_flags(int from, int to, double *f, BondTally &tally,
   using On = std::integral_constant<int, 1>;
   using Off = std::integral_constant<int, 0>;
   using Conservative = std::integral_constant<int, 2>;
-  const bool conservative = par.shearflag == DLSMParams::SHEAR_CONSERVATIVE;
+  const bool conservative = par.shear == DLSM::SHEAR_CONSERVATIVE;
   auto run_shear = [&](auto evf, auto brkf) {
     if (!strain_needed)
       run(evf, Off(), brkf);

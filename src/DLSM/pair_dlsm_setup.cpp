@@ -238,10 +238,9 @@ std::string PairDLSM::spring_constants(int &shear_springs)
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
       // E * length is a force per length in lj, si, cgs; nktv2p converts it elsewhere
-      const auto k =
-          DLSM::springs_from_elastic(par.E[i][j], par.nu[i][j], alpha, par.model);
+      const auto k = DLSM::springs_from_elastic(par.E[i][j], par.nu[i][j], alpha, par.model);
       par.kn[i][j] = par.kn[j][i] = k.kn / force->nktv2p;
-      par.ks[i][j] = par.ks[j][i] = par.shearflag ? k.ks / force->nktv2p : 0.0;
+      par.ks[i][j] = par.ks[j][i] = par.shear != DLSM::SHEAR_OFF ? k.ks / force->nktv2p : 0.0;
       for (int c = 0; c < DLSM::NSURFACE_CODES; c++) {
         const double fc = DLSM::surface_factor(c);
         par.knsurf[i][DLSM::NSURFACE_CODES * j + c] = par.knsurf[j][DLSM::NSURFACE_CODES * i + c] =
@@ -251,8 +250,8 @@ std::string PairDLSM::spring_constants(int &shear_springs)
       }
       if (par.ks[i][j] != 0.0) shear_springs = 1;
       if (par.dref[i][j] > 0.0)
-        par.Un[i][j] = par.Un[j][i] = DLSM::scaled_ultimate(par.Unref[i][j], par.dref[i][j], dsize,
-                                                            (DLSM::UnScaling) par.Unscaling[i][j]);
+        par.Un[i][j] = par.Un[j][i] =
+            DLSM::scaled_ultimate(par.Unref[i][j], par.dref[i][j], dsize, par.Unscaling[i][j]);
       if (std::isfinite(par.Un[i][j]) ||
           (par.failure == DLSM::FAIL_NORMAL_SHEAR && std::isfinite(par.Us[i][j])))
         break_active = 1;
