@@ -85,7 +85,6 @@ inline double shear2_from_traction(const double *T, double Tn, const double *n, 
    (the paper's default) or, with the shear criterion on, when the
    magnitude of its shear deformation exceeds Us                          */
 
-
 // the normal criterion alone, from the bond's length r and reference length l0
 inline bool normal_fails(double r, double l0, double Un)
 {
@@ -194,6 +193,66 @@ struct BondLaw {
   {
     const double c = contact_deformation(un);
     return spring_energy(kn, un * un - c * c) + spring_energy(ks, us2);
+  }
+
+  // the force on atom i (n: the unit vector from i to j, r the length, un the normal
+  // deformation): of an intact bond its springs, the shear spring in the form SHEAR gives
+  // (T, Tn: bond_traction() of the strains eps_i, eps_j; unused with SHEAR_OFF), for
+  // SHEAR_CONSERVATIVE at fixed strains (the fit term is the caller's: add_fit_force());
+  // of a broken one its contact
+  template <Shear SHEAR>
+  void force(bool intact, double un, const double *n, double r, double l0, const double *eps_i,
+             const double *eps_j, const double *T, double Tn, double *F) const
+  {
+    if (!intact) {
+      const double fn = contact_force(un);
+      for (int k = 0; k < 3; k++) F[k] = fn * n[k];
+      return;
+    }
+    const double fn = kn * un;
+    if (SHEAR == SHEAR_CONSERVATIVE) {
+      shear_force_at_fixed_strain(eps_i, eps_j, n, T, Tn, r, l0, ks, F);
+      for (int k = 0; k < 3; k++) F[k] += fn * n[k];
+    } else if (SHEAR == SHEAR_PAPER)
+      intact_bond_force(fn, ks, l0, n, T, Tn, F);
+    else
+      for (int k = 0; k < 3; k++) F[k] = fn * n[k];
+  }
+  // the energy: of an intact bond its springs', of a broken one its contact's
+  double energy(bool intact, double un, double us2) const
+  {
+    return intact ? intact_energy(un, us2) : contact_energy(un);
+  }
+};
+
+/* shear conservative: the fit term of a bond in the fits of both its ends, (Q_i + Q_j) dX on
+   atom i (Q: DLSM::fit_gradient_matrix(), row-major; dX the reference vector)            */
+
+inline void add_fit_force(const double *qi, const double *qj, const double *dX, double *F)
+{
+  for (int k = 0; k < 3; k++)
+    F[k] += (qi[3 * k] + qj[3 * k]) * dX[0] + (qi[3 * k + 1] + qj[3 * k + 1]) * dX[1] +
+        (qi[3 * k + 2] + qj[3 * k + 2]) * dX[2];
+}
+
+/* the laws of the bonds of one particle: the rows of its type in the per-type-pair tables,
+   read once per particle (the bond loop indexes them by the partner's type, and with the
+   surface correction by NSURFACE_CODES * type + the bond's code)                         */
+
+struct LawRows {
+  const double *kn, *ks, *Un, *Us;
+  const double *knsurf, *kssurf;    // (surface mirror)
+  Failure failure;
+
+  // SHEAR: the shear spring's stiffness (else 0); MIRROR: the springs scaled by the code
+  template <bool SHEAR, bool MIRROR> BondLaw law(int jtype, int code) const
+  {
+    const int at = MIRROR ? NSURFACE_CODES * jtype + code : 0;
+    return {MIRROR ? knsurf[at] : kn[jtype],
+            !SHEAR       ? 0.0
+                : MIRROR ? kssurf[at]
+                         : ks[jtype],
+            Un[jtype], Us[jtype], failure};
   }
 };
 

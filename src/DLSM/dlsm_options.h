@@ -25,6 +25,8 @@ enum Failure : int { FAIL_NORMAL = 0, FAIL_NORMAL_SHEAR = 1 };
 
 // the correction of free surfaces (surface none|mirror): DLSM::surface_factor()
 enum Surface : int { SURFACE_NONE = 0, SURFACE_MIRROR = 1 };
+// its codes of a bond, 0 .. NSURFACE_CODES - 1 (DLSM::surface_code())
+static constexpr int NSURFACE_CODES = 7;
 
 // the size scaling of a potential file's Un (scaling strain|energy): DLSM::scaled_ultimate()
 // (SCALE_INVALID: a value read from a corrupted restart file, refused)

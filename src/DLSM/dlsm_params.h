@@ -10,6 +10,7 @@
 #ifndef LMP_DLSM_PARAMS_H
 #define LMP_DLSM_PARAMS_H
 
+#include "dlsm_bond_law.h"
 #include "dlsm_options.h"
 #include "pointers.h"
 
@@ -81,6 +82,18 @@ class DLSMParams : protected Pointers {
   // the same times DLSM::surface_factor(c), at [i][NSURFACE_CODES * j + c] (surface mirror)
   double **knsurf = nullptr, **kssurf = nullptr;
   double *density = nullptr;    // per type, from a potential file (mass/volume), 0 if not given
+  // the rows of type itype, for the laws of its bonds (surface mirror: the scaled springs)
+  DLSM::LawRows law_rows(int itype) const
+  {
+    const bool mirror = surface == DLSM::SURFACE_MIRROR;
+    return {kn[itype],
+            ks[itype],
+            Un[itype],
+            Us[itype],
+            mirror ? knsurf[itype] : nullptr,
+            mirror ? kssurf[itype] : nullptr,
+            failure};
+  }
 
  private:
   bool allocated = false;

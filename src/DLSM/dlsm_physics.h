@@ -31,7 +31,6 @@ namespace DLSM {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-
 struct Springs {
   double kn;    // normal spring stiffness (force/distance)
   double ks;    // shear spring stiffness (force/distance), negative for nu > 1/4 (3D)
@@ -106,7 +105,6 @@ inline Lame lame_from_elastic(double E, double nu, Model model)
    Weights are counted in halves: 1, 2 or 4 (half, single, double).
    code = the sum of the ends' weights in halves, less 2 (0 to 6).                          */
 
-
 // the weight of a particle's half of a bond: 2 where the particle has no bond opposite to it
 constexpr int mirror_weight(bool opposite_present)
 {
@@ -127,7 +125,6 @@ constexpr int surface_code(int halves_i, int halves_j)
   return halves_i + halves_j - 2;
 }
 
-static constexpr int NSURFACE_CODES = 7;
 static constexpr int SURFACE_UNCORRECTED = surface_code(2, 2);    // factor 1
 
 // the spring factor of a code: the mean of the ends' weights, (h_i + h_j) / 4
@@ -363,7 +360,6 @@ inline void fit_gradient_matrix(const double *eps, const double *F, const double
      refinement as the paper's toughness of Table 1 does;
    - ENERGY: Un = Un0 sqrt(d / d0), which keeps that energy per area (the
      material's fracture energy) at every particle size.                  */
-
 
 inline double scaled_ultimate(double Un0, double d0, double d, UnScaling law)
 {

@@ -395,14 +395,6 @@ void PairDLSM::finish_force_pass(const BondTally &tally)
   pvector[3] = ereleased;
 }
 
-// the energy and virial of one bond (del = x_i - x_j), for a thread: the threaded variant
-// tallies into thr; this one has a single thread and ignores it
-void PairDLSM::tally_bond_thr(int i, int j, int nlocal, double energy, const double *F,
-                              const double *del, ThrData * /*thr*/)
-{
-  ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, F[0], F[1], F[2], del[0], del[1], del[2]);
-}
-
 /* ----------------------------------------------------------------------
    pass 2: spring forces. A bond between two owned atoms is computed once
    (from the lower tag) and acts on both; a bond to a ghost acts on the
@@ -418,49 +410,34 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
   const double *_noalias const x = atom->x[0];
   const double *_noalias const eps = strains.strain;
   const int *type = atom->type;
-  const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const int *npartner = bonds->npartner;
-  const auto &state = bonds->state;
-  const auto &ref = bonds->ref;
-  const auto &dir = bonds->dir;
   const double *tab = bonds->dirtab.data();
   constexpr bool mirror = COMPACT == 2;    // (the surface correction: see force_range)
-  // SHEAR 2, shear conservative: the fit term (Q_i + Q_j) dX of every bond in the fits of this
-  // computation (those of the strain pass: intact, less those a set-up pass left out as
-  // over-stretched, plus the JUST_BROKEN ones a set-up pass keeps)
+  constexpr auto shear = static_cast<DLSM::Shear>(SHEAR);
+  // shear conservative: the fit term (Q_i + Q_j) dX of every bond in the fits of this
+  // computation (those of the strain pass: in_strain_fit)
   const double *_noalias const q = (SHEAR == 2) ? strains.qmat : nullptr;
-  const bool setup_pass = update->setupflag;
-  const bool fit_drops_overstretched = normal_break_active && !measuring_dt && setup_pass;
+  const bool fit_drops_overstretched = strain_break_first() && update->setupflag;
   bigint nbreak = 0;    // entries of the atoms [from, to) that broke
   double erel = 0.0;
 
   for (int i = from; i < to; i++) {
-    const int itype = type[i];
-    const double *kni = par.kn[itype];
-    const double *ksi = par.ks[itype];
-    const double *Uni = par.Un[itype];
-    const double *Usi = par.Us[itype];
-    const DLSM::Failure fmode = par.failure;
-    // with the correction, the stiffnesses of each partner type and surface code
-    const double *knsi = mirror ? par.knsurf[itype] : nullptr;
-    const double *kssi = mirror ? par.kssurf[itype] : nullptr;
+    const DLSM::LawRows rows = par.law_rows(type[i]);
     const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
     const double *epsi = SHEAR ? &eps[NSTRAIN * i] : nullptr;
-    const double *refi = COMPACT ? nullptr : ref[i];
-    const unsigned char *diri = COMPACT ? dir[i] : nullptr;
+    const double *refi = COMPACT ? nullptr : bonds->ref[i];
+    const unsigned char *diri = COMPACT ? bonds->dir[i] : nullptr;
     const unsigned char *surfi = mirror ? bonds->surf[i] : nullptr;
     const int *jl = partners.row(i);
-    const signed char *st = state[i];
+    const signed char *st = bonds->state[i];
     // the entries after mend are all computed from the other end
-    const int mend = partners.end(i, npartner[i]);
-    double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
+    const int mend = partners.end(i, bonds->npartner[i]);
+    double fi[3] = {0.0, 0.0, 0.0};
 
     for (int m = 0; m < mend; m++) {
       const int j = jl[m];
       if (j < 0) continue;    // computed from the other end (SKIP_BIT), or a broken partner away
       const bool jowned = j < nlocal;
-
       const double dx[3] = {x[3 * j] - xi0, x[3 * j + 1] - xi1, x[3 * j + 2] - xi2};
       const double r = std::sqrt(DLSM::length2(dx));
       const double rinv = 1.0 / r;
@@ -468,31 +445,16 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       // the table holds each entry's length; full vectors give it by a square root
       const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
       const double l0 = COMPACT ? dX[3] : std::sqrt(dX[0] * dX[0] + dX[1] * dX[1] + dX[2] * dX[2]);
-      const int jtype = type[j];
-      // the springs of this bond, scaled by the surface correction at a surface (surface
-      // mirror); its failure test scales Un and Us by its strength factor
-      const int ks_at = mirror ? DLSM::NSURFACE_CODES * jtype + surfi[m] : 0;
-      const DLSM::BondLaw law = {mirror ? knsi[ks_at] : kni[jtype],
-                                 !SHEAR       ? 0.0
-                                     : mirror ? kssi[ks_at]
-                                              : ksi[jtype],
-                                 Uni[jtype], Usi[jtype], fmode};
+      // its failure test scales Un and Us by the bond's strength factor
+      const DLSM::BondLaw law = rows.law<SHEAR != 0, mirror>(type[j], mirror ? surfi[m] : 0);
       const double un = DLSM::normal_deformation(r, l0);
-      double F[3];
-      double energy = 0.0;
-
+      const double *epsj = SHEAR ? &eps[NSTRAIN * j] : nullptr;
       bool intact = st[m] == FixDLSMBonds::INTACT;
-      bool in_fit = false;
-      if (SHEAR == 2) {
-        if (intact)
-          in_fit = !(fit_drops_overstretched &&
-                     DLSM::normal_fails(r, l0, bonds->strength_of(i, m) * law.Un));
-        else
-          in_fit = setup_pass && st[m] == FixDLSMBonds::JUST_BROKEN;
-      }
+      const bool in_fit =
+          SHEAR == 2 && in_strain_fit(i, m, st[m], r, l0, law.Un, fit_drops_overstretched);
       // shear spring: T = (eps_i + eps_j) n and Tn = n.T give us (DLSM::shear_from_traction)
       double T[3] = {0.0, 0.0, 0.0}, Tn = 0.0;
-      if (SHEAR && intact) Tn = DLSM::bond_traction(epsi, &eps[NSTRAIN * j], n, T);
+      if (SHEAR && intact) Tn = DLSM::bond_traction(epsi, epsj, n, T);
       if (BREAK && intact) {
         // |us|^2, only where a failure check or the energy needs it
         const double us2 = SHEAR ? DLSM::shear2_from_traction(T, Tn, n, l0) : 0.0;
@@ -506,59 +468,56 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
           nbreak++;
         }
       }
-      if (intact) {
-        const double fn = law.kn * un;
-        if (SHEAR == 2) {
-          DLSM::shear_force_at_fixed_strain(epsi, &eps[NSTRAIN * j], n, T, Tn, r, l0, law.ks, F);
-          for (int k = 0; k < 3; k++) F[k] += fn * n[k];
-        } else if (SHEAR)
-          DLSM::intact_bond_force(fn, law.ks, l0, n, T, Tn, F);
-        else
-          for (int k = 0; k < 3; k++) F[k] = fn * n[k];
-        if (EVFLAG && eflag_either)
-          energy = law.intact_energy(un, SHEAR ? DLSM::shear2_from_traction(T, Tn, n, l0) : 0.0);
-      } else {
-        const double fn = law.contact_force(un);
-        for (int k = 0; k < 3; k++) F[k] = fn * n[k];
-        if (EVFLAG && eflag_either) energy = law.contact_energy(un);
-      }
-
-      if (SHEAR == 2 && in_fit) {    // the bond in both ends' fits: (Q_i + Q_j) dX on i
-        const double *qi = &q[NMAT3 * i], *qj = &q[NMAT3 * j];
-        for (int k = 0; k < 3; k++)
-          F[k] += (qi[3 * k] + qj[3 * k]) * dX[0] + (qi[3 * k + 1] + qj[3 * k + 1]) * dX[1] +
-              (qi[3 * k + 2] + qj[3 * k + 2]) * dX[2];
-      }
-      fi0 += F[0];
-      fi1 += F[1];
-      fi2 += F[2];
-      if (jowned) {
-        f[3 * j] -= F[0];
-        f[3 * j + 1] -= F[1];
-        f[3 * j + 2] -= F[2];
-      }
-      if (EVFLAG) {
-        const double del[3] = {-dx[0], -dx[1], -dx[2]};
-        // a thread tallies through the threaded variant; one thread calls this class's directly
-        if (thr)
-          tally_bond_thr(i, j, nlocal, energy, F, del, thr);
-        else
-          PairDLSM::tally_bond_thr(i, j, nlocal, energy, F, del, nullptr);
-      }
+      double F[3];
+      law.force<shear>(intact, un, n, r, l0, epsi, epsj, T, Tn, F);
+      double energy = 0.0;
+      if (EVFLAG && eflag_either)
+        energy = law.energy(intact, un,
+                            SHEAR && intact ? DLSM::shear2_from_traction(T, Tn, n, l0) : 0.0);
+      if (SHEAR == 2 && in_fit) DLSM::add_fit_force(&q[NMAT3 * i], &q[NMAT3 * j], dX, F);
+      for (int k = 0; k < 3; k++) fi[k] += F[k];
+      if (jowned)
+        for (int k = 0; k < 3; k++) f[3 * j + k] -= F[k];
+      if (EVFLAG) tally_bond(i, j, nlocal, energy, F, dx, thr);
     }
     // stop at the first non-finite force instead of propagating it (one test per atom)
-    if (!std::isfinite(fi0 + fi1 + fi2))
-      error->one(FLERR,
-                 "Pair style dlsm: non-finite force on atom {} at step {} (coincident particles, "
-                 "or an unstable run: check the time step and loading)",
-                 tag[i], update->ntimestep);
-    f[3 * i] += fi0;
-    f[3 * i + 1] += fi1;
-    f[3 * i + 2] += fi2;
+    if (!std::isfinite(fi[0] + fi[1] + fi[2])) non_finite_force_error(i);
+    for (int k = 0; k < 3; k++) f[3 * i + k] += fi[k];
   }
 
   tally.nbreak += nbreak;
   tally.ereleased += erel;
+}
+
+// shear conservative: whether bond m of owned atom i (state s) is in the fits of this
+// computation, those of the strain pass: intact, less those a set-up pass left out as
+// over-stretched (drop_overstretched), plus the JUST_BROKEN ones a set-up pass keeps
+bool PairDLSM::in_strain_fit(int i, int m, int s, double r, double l0, double Un,
+                             bool drop_overstretched) const
+{
+  if (s == FixDLSMBonds::INTACT)
+    return !(drop_overstretched && DLSM::normal_fails(r, l0, bonds->strength_of(i, m) * Un));
+  return update->setupflag && s == FixDLSMBonds::JUST_BROKEN;
+}
+
+// the energy and virial of one bond (dx = x_j - x_i): a thread's tallies (/omp), or this
+// class's
+void PairDLSM::tally_bond(int i, int j, int nlocal, double energy, const double *F,
+                          const double *dx, ThrData *thr)
+{
+  const double del[3] = {-dx[0], -dx[1], -dx[2]};
+  if (thr)
+    tally_bond_thr(i, j, nlocal, energy, F, del, thr);
+  else
+    ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, F[0], F[1], F[2], del[0], del[1], del[2]);
+}
+
+void PairDLSM::non_finite_force_error(int i)
+{
+  error->one(FLERR,
+             "Pair style dlsm: non-finite force on atom {} at step {} (coincident particles, "
+             "or an unstable run: check the time step and loading)",
+             atom->tag[i], update->ntimestep);
 }
 
 /* ---------------------------------------------------------------------- */

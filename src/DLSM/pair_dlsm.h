@@ -155,8 +155,13 @@ class PairDLSM : public Pair {
                     std::vector<PartnerBreak> *log);
   void apply_partner_break(const PartnerBreak &);
   void finish_force_pass(const BondTally &);
-  virtual void tally_bond_thr(int i, int j, int nlocal, double energy, const double *F,
-                              const double *del, ThrData *thr);
+  // the tallies of one bond (dx = x_j - x_i); with thr, the thread's (tally_bond_thr)
+  void tally_bond(int i, int j, int nlocal, double energy, const double *F, const double *dx,
+                  ThrData *thr);
+  virtual void tally_bond_thr(int, int, int, double, const double *, const double *, ThrData *) {}
+  bool in_strain_fit(int i, int m, int s, double r, double l0, double Un,
+                     bool drop_overstretched) const;
+  [[noreturn]] void non_finite_force_error(int i);
   template <int COMPACT>
   void eval_flags(int from, int to, double *f, BondTally &, std::vector<PartnerBreak> *, ThrData *);
   template <int EVFLAG, int SHEAR, int BREAK, int COMPACT>

@@ -543,6 +543,77 @@ TEST(Springs, BondForceIsNormalPlusShearSpring)
   }
 }
 
+TEST(Springs, BondLawForceOfEachShearForm)
+{
+  // BondLaw::force(), as the force pass calls it, against independent forms: without shear
+  // springs and with the conservative form (at fixed strains), the gradient of the bond's
+  // energy BondLaw::energy() with respect to dx = x_j - x_i (central differences, h 1e-6:
+  // error ~h^2 times third derivatives of order 1, so 1e-9 absolute); the paper's form
+  // fn n + ks us; a broken bond only its compression contact
+  const double ei[NVOIGT] = {1.0e-2, -4.0e-3, 2.0e-3, 3.0e-3, -1.5e-3, 2.5e-3};
+  const double ej[NVOIGT] = {-2.0e-3, 5.0e-3, 1.0e-3, -1.0e-3, 2.0e-3, 0.5e-3};
+  const BondLaw law = {3.1, 0.8, UNBREAKABLE, UNBREAKABLE, FAIL_NORMAL};
+  const double l0 = 1.2;
+  auto energy = [&](const Vec3 &v, bool shear, bool intact) {
+    const Vec3 n = v / v.norm();
+    double us[3] = {0.0, 0.0, 0.0};
+    if (shear) shear_deformation(ei, ej, n.data(), l0, us);
+    return law.energy(intact, normal_deformation(v.norm(), l0), length2(us));
+  };
+  for (const Vec3 &dx : {Vec3(0.9, 0.5, -0.4), Vec3(0.3, -0.2, 0.8)}) {    // stretched, compressed
+    const Vec3 n = dx / dx.norm();
+    const double r = dx.norm(), un = normal_deformation(r, l0);
+    double T[3];
+    const double Tn = bond_traction(ei, ej, n.data(), T);
+    Vec3 Foff, Fcons, Fpaper, Fbroken;
+    law.force<SHEAR_OFF>(true, un, n.data(), r, l0, ei, ej, T, Tn, Foff.data());
+    law.force<SHEAR_CONSERVATIVE>(true, un, n.data(), r, l0, ei, ej, T, Tn, Fcons.data());
+    law.force<SHEAR_PAPER>(true, un, n.data(), r, l0, ei, ej, T, Tn, Fpaper.data());
+    law.force<SHEAR_PAPER>(false, un, n.data(), r, l0, ei, ej, T, Tn, Fbroken.data());
+    const double h = 1.0e-6;
+    for (int c = 0; c < 3; c++) {
+      Vec3 p = dx, m = dx;
+      p[c] += h;
+      m[c] -= h;
+      EXPECT_NEAR(Foff[c], (energy(p, false, true) - energy(m, false, true)) / (2.0 * h), 1e-9);
+      EXPECT_NEAR(Fcons[c], (energy(p, true, true) - energy(m, true, true)) / (2.0 * h), 1e-9);
+      EXPECT_NEAR(Fbroken[c], (energy(p, true, false) - energy(m, true, false)) / (2.0 * h), 1e-9);
+    }
+    Vec3 us;
+    shear_deformation(ei, ej, n.data(), l0, us.data());
+    EXPECT_LT((Fpaper - (law.kn * un * n + law.ks * us)).norm(), 1e-14 * Fpaper.norm());
+    EXPECT_EQ(Fbroken.norm() == 0.0, un > 0.0);    // a contact only in compression
+  }
+}
+
+TEST(Springs, LawRowsReadTheBondsEntries)
+{
+  // a particle's rows give the law of its pair with the partner's type, and with the surface
+  // correction the entry of the partner's type and the bond's code
+  const int ntypes = 3;
+  std::vector<double> kn(ntypes), ks(ntypes), Un(ntypes), Us(ntypes);
+  std::vector<double> kns(ntypes * NSURFACE_CODES), kss(ntypes * NSURFACE_CODES);
+  for (int t = 0; t < ntypes; t++) {
+    kn[t] = 1.0 + t, ks[t] = 10.0 + t, Un[t] = 100.0 + t, Us[t] = 1000.0 + t;
+    for (int c = 0; c < NSURFACE_CODES; c++) {
+      kns[NSURFACE_CODES * t + c] = -(t + 0.1 * c);
+      kss[NSURFACE_CODES * t + c] = -(10 + t + 0.1 * c);
+    }
+  }
+  const LawRows rows = {kn.data(),  ks.data(),  Un.data(),        Us.data(),
+                        kns.data(), kss.data(), FAIL_NORMAL_SHEAR};
+  const BondLaw plain = rows.law<true, false>(2, 5), noshear = rows.law<false, false>(2, 5),
+                mirror = rows.law<true, true>(2, 5);
+  EXPECT_EQ(plain.kn, 3.0);
+  EXPECT_EQ(plain.ks, 12.0);
+  EXPECT_EQ(noshear.ks, 0.0);
+  EXPECT_EQ(mirror.kn, kns[NSURFACE_CODES * 2 + 5]);
+  EXPECT_EQ(mirror.ks, kss[NSURFACE_CODES * 2 + 5]);
+  EXPECT_EQ(mirror.Un, 102.0);
+  EXPECT_EQ(mirror.Us, 1002.0);
+  EXPECT_EQ(mirror.failure, FAIL_NORMAL_SHEAR);
+}
+
 TEST(Failure, NormalAndShearCriteria)
 {
   const BondLaw normal = {2.0, 1.0, 1.0, 2.0, FAIL_NORMAL}, both = {2.0, 1.0, 1.0, 2.0, FAIL_NORMAL_SHEAR};
