@@ -94,51 +94,16 @@ void DLSMParams::settings(int narg, char **arg)
 {
   if (narg < 1) utils::missing_cmd_args(FLERR, "pair_style dlsm", error);
   rbond = positive_value(FLERR, "rbond", arg[0], lmp);
-
   const int dim = domain->dimension;
-  shear = DLSM::SHEAR_PAPER;
-  failure = DLSM::FAIL_NORMAL;
-  model = (dim == 2) ? DLSM::PLANE_STRESS : DLSM::SOLID3D;
-  thick = 1.0;
-  vuser = 0.0;
-  weibull_m = 0.0;
-  weibull_seed = 0;
-  surface = DLSM::SURFACE_NONE;
-  surface_exclude.clear();
+  default_settings(dim);
 
   int iarg = 1;
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style dlsm " + key, error);
     const std::string val = arg[iarg + 1];
-    if (key == "shear") {
-      if (val == "conservative")
-        shear = DLSM::SHEAR_CONSERVATIVE;
-      else if (val == "yes" || val == "no" || val == "on" || val == "off" || val == "true" ||
-               val == "false")
-        shear = utils::logical(FLERR, val, false, lmp) ? DLSM::SHEAR_PAPER : DLSM::SHEAR_OFF;
-      else
-        error->all(FLERR,
-                   "Pair style dlsm: unknown shear value {} (allowed: yes, no, "
-                   "conservative)",
-                   val);
-    } else if (key == "failure") {
-      if (val == "normal")
-        failure = DLSM::FAIL_NORMAL;
-      else if (val == "normal/shear")
-        failure = DLSM::FAIL_NORMAL_SHEAR;
-      else
-        error->all(FLERR,
-                   "Pair style dlsm: unknown failure value {} (allowed: normal, normal/shear)",
-                   val);
-    } else if (key == "plane") {
-      if (dim != 2) error->all(FLERR, "Pair style dlsm: keyword plane requires dimension 2");
-      if (val == "stress")
-        model = DLSM::PLANE_STRESS;
-      else if (val == "strain")
-        model = DLSM::PLANE_STRAIN;
-      else
-        error->all(FLERR, "Pair style dlsm: unknown plane value {} (allowed: stress, strain)", val);
+    if (choice_keyword(key, val, dim)) {
+      // (shear, failure, plane, surface: set)
     } else if (key == "thickness") {
       if (dim != 2) error->all(FLERR, "Pair style dlsm: keyword thickness requires dimension 2");
       thick = positive_value(FLERR, "thickness", val, lmp);
@@ -151,13 +116,6 @@ void DLSMParams::settings(int narg, char **arg)
       iarg++;
     } else if (key == "volume") {
       vuser = positive_value(FLERR, "volume", val, lmp);
-    } else if (key == "surface") {
-      if (val == "none")
-        surface = DLSM::SURFACE_NONE;
-      else if (val == "mirror")
-        surface = DLSM::SURFACE_MIRROR;
-      else
-        error->all(FLERR, "Pair style dlsm: unknown surface value {} (allowed: none, mirror)", val);
     } else if (key == "surface/exclude") {
       surface_exclude = val;    // (a group ID, found at init: groups may come later)
       if (surface_exclude.size() > MAX_GROUP_ID)
@@ -175,6 +133,63 @@ void DLSMParams::settings(int narg, char **arg)
     error->all(FLERR, "Pair style dlsm: failure normal/shear requires shear yes");
   if (!surface_exclude.empty() && surface != DLSM::SURFACE_MIRROR)
     error->all(FLERR, "Pair style dlsm: keyword surface/exclude requires surface mirror");
+}
+
+// the settings a pair_style dlsm command without keywords has, in dim dimensions
+void DLSMParams::default_settings(int dim)
+{
+  shear = DLSM::SHEAR_PAPER;
+  failure = DLSM::FAIL_NORMAL;
+  model = (dim == 2) ? DLSM::PLANE_STRESS : DLSM::SOLID3D;
+  thick = 1.0;
+  vuser = 0.0;
+  weibull_m = 0.0;
+  weibull_seed = 0;
+  surface = DLSM::SURFACE_NONE;
+  surface_exclude.clear();
+}
+
+// the keywords that pick one of a few choices (shear, failure, plane, surface); false where key
+// is none of them
+bool DLSMParams::choice_keyword(const std::string &key, const std::string &val, int dim)
+{
+  if (key == "shear") {
+    if (val == "conservative")
+      shear = DLSM::SHEAR_CONSERVATIVE;
+    else if (val == "yes" || val == "no" || val == "on" || val == "off" || val == "true" ||
+             val == "false")
+      shear = utils::logical(FLERR, val, false, lmp) ? DLSM::SHEAR_PAPER : DLSM::SHEAR_OFF;
+    else
+      error->all(FLERR,
+                 "Pair style dlsm: unknown shear value {} (allowed: yes, no, "
+                 "conservative)",
+                 val);
+  } else if (key == "failure") {
+    if (val == "normal")
+      failure = DLSM::FAIL_NORMAL;
+    else if (val == "normal/shear")
+      failure = DLSM::FAIL_NORMAL_SHEAR;
+    else
+      error->all(FLERR, "Pair style dlsm: unknown failure value {} (allowed: normal, normal/shear)",
+                 val);
+  } else if (key == "plane") {
+    if (dim != 2) error->all(FLERR, "Pair style dlsm: keyword plane requires dimension 2");
+    if (val == "stress")
+      model = DLSM::PLANE_STRESS;
+    else if (val == "strain")
+      model = DLSM::PLANE_STRAIN;
+    else
+      error->all(FLERR, "Pair style dlsm: unknown plane value {} (allowed: stress, strain)", val);
+  } else if (key == "surface") {
+    if (val == "none")
+      surface = DLSM::SURFACE_NONE;
+    else if (val == "mirror")
+      surface = DLSM::SURFACE_MIRROR;
+    else
+      error->all(FLERR, "Pair style dlsm: unknown surface value {} (allowed: none, mirror)", val);
+  } else
+    return false;
+  return true;
 }
 
 /* ----------------------------------------------------------------------

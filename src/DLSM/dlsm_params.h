@@ -98,6 +98,8 @@ class DLSMParams : protected Pointers {
  private:
   bool allocated = false;
   void destroy();
+  void default_settings(int dim);
+  bool choice_keyword(const std::string &key, const std::string &val, int dim);
   int coeff_numbers(int narg, char **arg, int ilo, int ihi, int jlo, int jhi, int **setflag);
   int coeff_file(char **arg, int **setflag);
   // the settings in their restart order: their addresses and sizes (one list for write and read)

@@ -74,75 +74,78 @@ std::uint64_t DLSMTimestep::signature(LAMMPS *lmp, const DLSMParams &par, int st
    small displacement (no breaking: this runs during set-up)
 ------------------------------------------------------------------------- */
 
-double DLSMTimestep::measure(LAMMPS *lmp, const std::function<void()> &compute_forces, double dsize,
-                             double kmax)
-{
-  Atom *atom = lmp->atom;
-  Comm *comm = lmp->comm;
-  MPI_Comm world = lmp->world;
-  static constexpr int NITER = 100;                  // power iterations (converge from below)
-  static constexpr double PERTURB = 1.0e-6;          // largest displacement, in particle sizes
-  static constexpr double F0_NEGLIGIBLE = 1.0e-6;    // relative size of an f0 not stored
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int dim = lmp->domain->dimension;
-  double **x = atom->x;
-  double **f = atom->f;
-  const tagint *tag = atom->tag;
+namespace {
 
-  // at most two copies per atom (memory): the iteration vector u lives in the displacement
-  // x - x0, and M^-1 K u in f, as the iteration is indifferent to the scale of u; the
-  // forces f0 at x0 are kept only where they are not negligible (below)
-  std::vector<double> x0(3 * nlocal), f0;
-  auto mass = [&](int i) {
-    return (atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]]) / lmp->force->ftm2v;
-  };
-  auto forces = [&]() {
-    for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
-    comm->forward_comm();
-    compute_forces();
-  };
-  // x = x0 + u, u = w scaled to the largest displacement PERTURB dsize (w(i, k) on owned atoms)
-  auto displace = [&](auto w) {
-    double wmax_local = 0.0, wmax = 0.0;
+/* one measurement's vectors and steps. The iteration vector u lives in the displacement
+   x - x0 and M^-1 K u in f, as the iteration is indifferent to the scale of u: at most two
+   copies per atom (memory), x0 and, where they are not negligible, the forces f0 at x0 */
+
+class PowerIteration {
+ public:
+  static constexpr double PERTURB = 1.0e-6;    // largest displacement, in particle sizes
+
+  PowerIteration(LAMMPS *lmp, const std::function<void()> &compute_forces, double dsize) :
+      lmp(lmp), compute_forces(compute_forces), dsize(dsize), nlocal(lmp->atom->nlocal),
+      x(lmp->atom->x), f(lmp->atom->f), x0(3 * nlocal)
+  {
     for (int i = 0; i < nlocal; i++)
-      for (int k = 0; k < 3; k++) wmax_local = MAX(wmax_local, std::fabs(w(i, k)));
-    MPI_Allreduce(&wmax_local, &wmax, 1, MPI_DOUBLE, MPI_MAX, world);
+      for (int k = 0; k < 3; k++) x0[3 * i + k] = x[i][k];
+  }
+
+  // the forces at the current positions in f (zeroed first, the ghosts' positions sent)
+  void forces()
+  {
+    const int nall = nlocal + lmp->atom->nghost;
+    for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
+    lmp->comm->forward_comm();
+    compute_forces();
+  }
+
+  /* f0 = f(x0), for K u = -(f(x0 + u) - f0). Bonds made at this set-up are at their
+     reference lengths, so f0 is round-off: below F0_NEGLIGIBLE of the force of the stiffest
+     spring (kmax) stretched by the perturbation it changes K u by less than that fraction,
+     and is not stored                                                                      */
+  void keep_start_forces(double kmax)
+  {
+    static constexpr double F0_NEGLIGIBLE = 1.0e-6;    // relative size of an f0 not stored
+    forces();
+    if (max_abs([&](int i, int k) {
+          return f[i][k];
+        }) > F0_NEGLIGIBLE * kmax * PERTURB * dsize) {
+      f0.resize(3 * nlocal);
+      for (int i = 0; i < nlocal; i++)
+        for (int k = 0; k < 3; k++) f0[3 * i + k] = f[i][k];
+    }
+  }
+
+  // x = x0 + u, u = w scaled to the largest displacement PERTURB dsize (w(i, k) on owned
+  // atoms); false if w is zero
+  template <typename W> bool displace(W w)
+  {
+    const double wmax = max_abs(w);
     if (wmax == 0.0) return false;
     const double scale = PERTURB * dsize / wmax;
     for (int i = 0; i < nlocal; i++)
       for (int k = 0; k < 3; k++) x[i][k] = x0[3 * i + k] + scale * w(i, k);
     return true;
-  };
-
-  for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < 3; k++) x0[3 * i + k] = x[i][k];
-  forces();
-  // K u = -(f(x0 + u) - f0). Bonds made at this set-up are at their reference lengths, so f0
-  // is round-off: below F0_NEGLIGIBLE of the force of the stiffest spring stretched by the
-  // perturbation it changes K u by less than that fraction, and is not stored
-  double fmax_local = 0.0, fmax = 0.0;
-  for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < 3; k++) fmax_local = MAX(fmax_local, std::fabs(f[i][k]));
-  MPI_Allreduce(&fmax_local, &fmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  if (fmax > F0_NEGLIGIBLE * kmax * PERTURB * dsize) {
-    f0.resize(3 * nlocal);
-    for (int i = 0; i < nlocal; i++)
-      for (int k = 0; k < 3; k++) f0[3 * i + k] = f[i][k];
   }
-  const bool with_f0 = !f0.empty();
+  bool displace_along_f()
+  {
+    return displace([&](int i, int k) {
+      return f[i][k];
+    });
+  }
 
-  // a start vector that depends on the atom IDs only
-  bool moved = displace([&](int i, int k) {
-    return (k < dim) ? DLSM::point_uniform(tag[i], k, 0, 2718281) - 0.5 : 0.0;
-  });
-  double lambda = 0.0;
-  for (int it = 0; it < NITER && moved; it++) {
+  // f <- M^-1 K u = -(f(x0 + u) - f0) / m; returns lambda = |M^-1 K u|_M / |u|_M, or 0
+  double apply()
+  {
+    Atom *atom = lmp->atom;
+    const bool with_f0 = !f0.empty();
     forces();
-    // f <- M^-1 K u = -(f - f0) / m; lambda = |M^-1 K u|_M / |u|_M
     double s[2] = {0.0, 0.0}, sall[2];
     for (int i = 0; i < nlocal; i++) {
-      const double mi = mass(i);
+      const double mi =
+          (atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]]) / lmp->force->ftm2v;
       for (int k = 0; k < 3; k++) {
         const double u = x[i][k] - x0[3 * i + k];
         const double y = -(f[i][k] - (with_f0 ? f0[3 * i + k] : 0.0)) / mi;
@@ -151,18 +154,62 @@ double DLSMTimestep::measure(LAMMPS *lmp, const std::function<void()> &compute_f
         f[i][k] = y;
       }
     }
-    MPI_Allreduce(s, sall, 2, MPI_DOUBLE, MPI_SUM, world);
-    if (!(sall[0] > 0.0 && sall[1] > 0.0)) break;
-    lambda = std::sqrt(sall[0] / sall[1]);
-    moved = displace([&](int i, int k) {
-      return f[i][k];
-    });
+    MPI_Allreduce(s, sall, 2, MPI_DOUBLE, MPI_SUM, lmp->world);
+    if (!(sall[0] > 0.0 && sall[1] > 0.0)) return 0.0;
+    return std::sqrt(sall[0] / sall[1]);
   }
 
-  for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < 3; k++) x[i][k] = x0[3 * i + k];
-  comm->forward_comm();
-  for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
+  // the positions and forces as they were
+  void restore()
+  {
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 3; k++) x[i][k] = x0[3 * i + k];
+    lmp->comm->forward_comm();
+    const int nall = nlocal + lmp->atom->nghost;
+    for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
+  }
+
+ private:
+  LAMMPS *lmp;
+  const std::function<void()> &compute_forces;
+  const double dsize;
+  const int nlocal;
+  double **x, **f;
+  std::vector<double> x0, f0;
+
+  // the largest |w(i, k)| over the owned atoms of all ranks
+  template <typename W> double max_abs(W w) const
+  {
+    double local = 0.0, all = 0.0;
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 3; k++) local = MAX(local, std::fabs(w(i, k)));
+    MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_MAX, lmp->world);
+    return all;
+  }
+};
+
+}    // namespace
+
+double DLSMTimestep::measure(LAMMPS *lmp, const std::function<void()> &compute_forces, double dsize,
+                             double kmax)
+{
+  static constexpr int NITER = 100;    // power iterations (converge from below)
+  const int dim = lmp->domain->dimension;
+  const tagint *tag = lmp->atom->tag;
+  PowerIteration p(lmp, compute_forces, dsize);
+  p.keep_start_forces(kmax);
+  // a start vector that depends on the atom IDs only
+  bool moved = p.displace([&](int i, int k) {
+    return (k < dim) ? DLSM::point_uniform(tag[i], k, 0, 2718281) - 0.5 : 0.0;
+  });
+  double lambda = 0.0;
+  for (int it = 0; it < NITER && moved; it++) {
+    const double estimate = p.apply();
+    if (estimate == 0.0) break;
+    lambda = estimate;
+    moved = p.displace_along_f();
+  }
+  p.restore();
   return (lambda > 0.0) ? 2.0 / std::sqrt(lambda) : UNLIMITED;
 }
 

@@ -295,7 +295,7 @@ bool PairDLSM::strain_break_first() const
 const double *PairDLSM::strain_of_owned()
 {
   if (!bonds || !bonds->created)
-    error->all(FLERR, "Pair style dlsm strain requested before the first run");
+    error->all(FLERR, "Pair dlsm strain requested before the first run");
   update_cache();
   if (!strains.current()) compute_strain();
   return strains.strain;
