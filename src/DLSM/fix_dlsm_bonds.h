@@ -132,6 +132,7 @@ class FixDLSMBonds : public Fix {
   // surface correction code of each bond (DLSM::surface_code; its springs are scaled by
   // DLSM::surface_factor), set by pair_style dlsm surface mirror; compact storage only
   Rows<unsigned char> surf;
+  void set_surface_code(int i, int m, unsigned char code) { surf[i][m] = code; }
   // factor on the ultimate deformations of each bond (heterogeneity); allocated only for a
   // heterogeneous model (empty: every factor is 1)
   Rows<double> strength;
@@ -141,15 +142,21 @@ class FixDLSMBonds : public Fix {
   int find_partner(int i, tagint tag) const;
 
   // the state changes. In a force computation: entry m of owned atom i breaks (BROKEN, or
-  // JUST_BROKEN where a strain fit of this step counted it); its owned partner j's entry
-  // likewise (returns whether it was intact); a JUST_BROKEN entry that no fit counts any more
-  // becomes BROKEN (the strain pass)
-  void break_entry(int i, int m, signed char s) { state[i][m] = s; }
-  bool break_partner_entry(int j, tagint itag, signed char s)
+  // JUST_BROKEN where a strain fit of this step counted it) and the atom's share of the
+  // released energy (energy units) is booked; its owned partner j's entry likewise (returns
+  // whether it was intact); a JUST_BROKEN entry that no fit counts any more becomes BROKEN
+  // (the strain pass)
+  void break_entry(int i, int m, signed char s, double erel_share)
+  {
+    state[i][m] = s;
+    erel[i] += erel_share;
+  }
+  bool break_partner_entry(int j, tagint itag, signed char s, double erel_share)
   {
     signed char &st = state[j][find_partner(j, itag)];
     const bool was_intact = st == INTACT;
     st = s;
+    erel[j] += erel_share;
     return was_intact;
   }
   void settle(int i, int m) { state[i][m] = BROKEN; }

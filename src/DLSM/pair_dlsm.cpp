@@ -363,9 +363,8 @@ void PairDLSM::eval_flags(int from, int to, double *f, BondTally &tally,
 double PairDLSM::break_bond(int i, int m, int j, bool jowned, int state, double e,
                             std::vector<PartnerBreak> *log)
 {
-  bonds->break_entry(i, m, state);
+  bonds->break_entry(i, m, state, 0.5 * e);
   strains.mark_stale(i);
-  bonds->erel[i] += 0.5 * e;
   if (jowned) {
     const PartnerBreak b = {j, atom->tag[i], static_cast<signed char>(state), 0.5 * e};
     if (log)
@@ -380,9 +379,8 @@ double PairDLSM::break_bond(int i, int m, int j, bool jowned, int state, double 
 // the other end of a bond that broke: its entry, its fit and its share of the released energy
 void PairDLSM::apply_partner_break(const PartnerBreak &b)
 {
-  if (bonds->break_partner_entry(b.j, b.itag, b.state)) nnotintact++;
+  if (bonds->break_partner_entry(b.j, b.itag, b.state, b.erel)) nnotintact++;
   strains.mark_stale(b.j);
-  bonds->erel[b.j] += b.erel;
 }
 
 void PairDLSM::finish_force_pass(const BondTally &tally)

@@ -84,7 +84,7 @@ void PairDLSM::surface_codes()
       const bool xj = j != ABSENT && excluded(j);
       const int hi = DLSM::end_weight(has(i, code ^ 1), excluded(i), xj);
       const int hj = (j == ABSENT) ? 2 : DLSM::end_weight(has(j, code), xj, excluded(i));
-      bonds->surf[i][m] = DLSM::surface_code(hi, hj);
+      bonds->set_surface_code(i, m, DLSM::surface_code(hi, hj));
     }
   }
   int any[2] = {asymmetric, inside}, all[2] = {0, 0};
