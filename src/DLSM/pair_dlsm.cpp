@@ -301,57 +301,47 @@ const double *PairDLSM::strain_of_owned()
   return strains.strain;
 }
 
+// calls fn(std::integral_constant<int, v>()) for a run-time v in [0, N): one compiled variant
+// of a kernel per value
+template <int N> struct CompiledFor {
+  template <typename Fn> static void call(int v, Fn &&fn)
+  {
+    if (v == N - 1)
+      fn(std::integral_constant<int, N - 1>());
+    else
+      CompiledFor<N - 1>::call(v, fn);
+  }
+};
+template <> struct CompiledFor<1> {
+  template <typename Fn> static void call(int, Fn &&fn) { fn(std::integral_constant<int, 0>()); }
+};
+
 // the force pass over the owned atoms [from, to), adding to f (3 per atom); with log, the
 // state changes of owned partners of bonds that break are appended to it instead of made
-// (apply_partner_break); thr: the thread's tallies (/omp), or none
+// (apply_partner_break); thr: the thread's tallies (/omp), or none. Each combination of the
+// flags is compiled apart (chosen here, once per call), so that a model pays only for what it
+// uses: energy and virial tallies; the shear spring (0 none, 1 the paper's, 2 conservative);
+// breaking; the storage (0 per-bond vectors, 1 the direction table, 2 the table with the
+// surface correction's factors)
 void PairDLSM::force_range(int from, int to, double *f, BondTally &tally,
                            std::vector<PartnerBreak> *log, ThrData *thr)
 {
-  // storage kind: 0 per-bond vectors, 1 the direction table, 2 the table with the surface
-  // correction (compiled apart, so that a model without it does not pay for its factors)
-  if (!bonds->compact)
-    eval_flags<0>(from, to, f, tally, log, thr);
-  else if (par.surface == DLSM::SURFACE_MIRROR)
-    eval_flags<2>(from, to, f, tally, log, thr);
-  else
-    eval_flags<1>(from, to, f, tally, log, thr);
-}
-
-template <int COMPACT>
-void PairDLSM::eval_flags(int from, int to, double *f, BondTally &tally,
-                          std::vector<PartnerBreak> *log, ThrData *thr)
-{
+  const int shear = !strain_needed ? 0 : par.shear == DLSM::SHEAR_CONSERVATIVE ? 2 : 1;
   // bonds break in set-up force computations too (a bond stretched beyond its ultimate value
   // between runs acts as broken from the first force on), but never under the small
   // displacements of the time-step measurement
   const int brk = break_active && !measuring_dt;
-  auto run = [&](auto evf, auto shr, auto brkf) {
-    eval<decltype(evf)::value, decltype(shr)::value, decltype(brkf)::value, COMPACT>(
-        from, to, f, tally, log, thr);
-  };
-  using On = std::integral_constant<int, 1>;
-  using Off = std::integral_constant<int, 0>;
-  using Conservative = std::integral_constant<int, 2>;
-  const bool conservative = par.shear == DLSM::SHEAR_CONSERVATIVE;
-  auto run_shear = [&](auto evf, auto brkf) {
-    if (!strain_needed)
-      run(evf, Off(), brkf);
-    else if (conservative)
-      run(evf, Conservative(), brkf);
-    else
-      run(evf, On(), brkf);
-  };
-  if (evflag) {
-    if (brk)
-      run_shear(On(), On());
-    else
-      run_shear(On(), Off());
-  } else {
-    if (brk)
-      run_shear(Off(), On());
-    else
-      run_shear(Off(), Off());
-  }
+  const int storage = !bonds->compact ? 0 : par.surface == DLSM::SURFACE_MIRROR ? 2 : 1;
+  CompiledFor<2>::call(evflag ? 1 : 0, [&](auto ev) {
+    CompiledFor<3>::call(shear, [&](auto sh) {
+      CompiledFor<2>::call(brk, [&](auto bk) {
+        CompiledFor<3>::call(storage, [&](auto st) {
+          eval<decltype(ev)::value, decltype(sh)::value, decltype(bk)::value, decltype(st)::value>(
+              from, to, f, tally, log, thr);
+        });
+      });
+    });
+  });
 }
 
 /* bond m of owned atom i (partner j, owned here: jowned) breaks into state, releasing the energy

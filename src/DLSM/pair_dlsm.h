@@ -162,8 +162,6 @@ class PairDLSM : public Pair {
   bool in_strain_fit(int i, int m, int s, double r, double l0, double Un,
                      bool drop_overstretched) const;
   [[noreturn]] void non_finite_force_error(int i);
-  template <int COMPACT>
-  void eval_flags(int from, int to, double *f, BondTally &, std::vector<PartnerBreak> *, ThrData *);
   template <int EVFLAG, int SHEAR, int BREAK, int COMPACT>
   void eval(int from, int to, double *f, BondTally &, std::vector<PartnerBreak> *, ThrData *);
 };
