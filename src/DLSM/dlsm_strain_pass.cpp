@@ -154,39 +154,106 @@ template <int COMPACT, int BREAK_FIRST>
 bigint DLSMStrainPass::range(const Mode &mode, int from, int to, const int *ids,
                              std::vector<DeferredFit> *defer)
 {
-  // per-atom rows of LAMMPS's arrays are contiguous: a flat view, one load less per partner
+  // per-atom rows of LAMMPS's arrays are contiguous: flat views, one load less per partner
   const double *_noalias const x = atom->x[0];
-  const double *tab = bonds->dirtab.data();
   const int dim = domain->dimension;
+  const int *npartner = bonds->npartner;
+  const auto &state = bonds->state;
+  const auto &ref = bonds->ref;
+  const auto &dir = bonds->dir;
+  const double *tab = bonds->dirtab.data();
+  const int *type = atom->type;
+  const bool keep_just_broken = mode.keep_just_broken;
+  const bool trust_kept = mode.trust_kept;
   bigint nsing = 0;
+
   for (int k = from; k < to; k++) {
     const int i = ids ? ids[k] : k;
-    const int np = bonds->npartner[i];
+    const int np = npartner[i];
     double *eps = &strain[NSTRAIN * i];
     double *Fi = fgrad ? &fgrad[NMAT3 * i] : nullptr;    // (shear conservative)
     if (Fi)
       for (int c = 0; c < NMAT3; c++) Fi[c] = 0.0;
-    if (mode.trust_kept && fitid[i] == DLSM::FitTable::SINGULAR) {    // a kept singular fit
+    if (trust_kept && fitid[i] == DLSM::FitTable::SINGULAR) {    // a kept singular fit: no strain
       for (int c = 0; c < NSTRAIN; c++) eps[c] = 0.0;
       if (np > 0) nsing++;
       continue;
     }
+    const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
+    const double *refi = COMPACT ? nullptr : ref[i];
+    const unsigned char *diri = COMPACT ? dir[i] : nullptr;
+    const int *jl = partners.row(i);
+    const signed char *st = state[i];
     // D = sum dx (x) dX, row-major
     double D[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    // (never in a set-up pass, so never with BREAK_FIRST)
-    if (mode.trust_kept && fitid[i] >= 0 && fits->nbond(fitid[i]) == np) {
-      // all bonds intact, A^-1 kept: the common case, kept here in the loop
-      const double xi[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
-      const double *refi = COMPACT ? nullptr : bonds->ref[i];
-      const unsigned char *diri = COMPACT ? bonds->dir[i] : nullptr;
-      const int *jl = partners.row(i);
-      for (int m = 0; m < np; m++) {
-        const double *xj = &x[3 * (jl[m] & ~SKIP_BIT)];
-        const double dx[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
-        DLSM::add_current(D, dx, COMPACT ? &tab[4 * diri[m]] : &refi[3 * m]);
+    // adds bond m to D and returns its reference vector; none if it fails the test (test:
+    // BREAK_FIRST and the bond intact)
+    auto add_bond = [&](int m, bool test) -> const double * {
+      const int j = jl[m] & ~SKIP_BIT;
+      const double *xj = &x[3 * j];
+      const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
+      const double dx[3] = {xj[0] - xi0, xj[1] - xi1, xj[2] - xi2};
+      if (BREAK_FIRST && test) {
+        const double l0 = COMPACT ? dX[3] : std::sqrt(DLSM::length2(dX));
+        const double u = bonds->strength_of(i, m) * par.Un[type[i]][type[j]];
+        if (DLSM::normal_fails(std::sqrt(DLSM::length2(dx)), l0, u)) return nullptr;
       }
-    } else if (!refit_atom<COMPACT, BREAK_FIRST>(mode, i, dim, D, defer))
-      continue;    // deferred
+      DLSM::add_current(D, dx, dX);
+      return dX;
+    };
+
+    // (never in a set-up pass, so never with BREAK_FIRST)
+    if (trust_kept && fitid[i] >= 0 && fits->nbond(fitid[i]) == np) {
+      for (int m = 0; m < np; m++) add_bond(m, false);    // all bonds intact, A^-1 kept
+    } else {
+      // A = sum dX (x) dX changes only when a bond breaks: accumulated only when stale
+      bool stale = fitid[i] == FIT_STALE;
+      double A[NSTRAIN] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+      int nbond = 0;
+      // the kept A holds a bond that no longer counts: start the atom again, with a new A
+      auto restart_stale = [&](int &m) {
+        stale = true;
+        for (double &v : A) v = 0.0;
+        for (double &v : D) v = 0.0;
+        nbond = 0;
+        m = -1;
+      };
+      for (int m = 0; m < np; m++) {
+        const int s = st[m];
+        if (s != FixDLSMBonds::INTACT) {
+          if (s == FixDLSMBonds::BROKEN) continue;
+          if (!keep_just_broken) {    // JUST_BROKEN, a step ago: now BROKEN
+            bonds->settle(i, m);
+            if (!stale) restart_stale(m);
+            continue;
+          }
+          if (jl[m] == ABSENT) continue;    // a just-broken partner already out of reach
+        }
+        const double *dX = add_bond(m, s == FixDLSMBonds::INTACT);
+        if (!dX) {    // (BREAK_FIRST) fails in this computation
+          if (!stale) restart_stale(m);
+          continue;
+        }
+        if (stale) {
+          DLSM::add_reference(A, dX);
+          nbond++;
+        }
+      }
+      if (stale) {
+        // the table is shared: where others read it at the same time, the entry is made later
+        // (the states above are final for this pass: a second visit finds the same bonds)
+        if (defer) {
+          fitid[i] = FIT_STALE;
+          DeferredFit d;
+          d.i = i;
+          d.nbond = nbond;
+          std::memcpy(d.A, A, sizeof(A));
+          defer->push_back(d);
+          continue;
+        }
+        fitid[i] = fits->find_or_add(A, nbond, dim);
+      }
+    }
     bool ok = false;
     if (fitid[i] >= 0) {
       ok = DLSM::strain_from_fit(fits->inverse(fitid[i]), D, dim, eps, Fi);
@@ -197,86 +264,6 @@ bigint DLSMStrainPass::range(const Mode &mode, int from, int to, const int *ids,
     if (!ok && np > 0) nsing++;
   }
   return nsing;
-}
-
-// D (zero on entry) of owned atom i whose kept fit may not hold: from the bonds that count
-// in its fit, checking each bond's state, and its fit entry: the kept one, or (stale:
-// A = sum dX (x) dX changes only when a bond breaks) one for the A of these bonds. Returns
-// false where the entry is deferred (defer: the table is shared by threads)
-template <int COMPACT, int BREAK_FIRST>
-bool DLSMStrainPass::refit_atom(const Mode &mode, int i, int dim, double *D,
-                                std::vector<DeferredFit> *defer)
-{
-  const double *_noalias const x = atom->x[0];
-  const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
-  const double *tab = bonds->dirtab.data();
-  const double *refi = COMPACT ? nullptr : bonds->ref[i];
-  const unsigned char *diri = COMPACT ? bonds->dir[i] : nullptr;
-  const int *jl = partners.row(i);
-  const signed char *st = bonds->state[i];
-  const int np = bonds->npartner[i];
-  // adds bond m to D and returns its reference vector; none if it fails the test (test:
-  // BREAK_FIRST and the bond intact)
-  auto add_bond = [&](int m, bool test) -> const double * {
-    const int j = jl[m] & ~SKIP_BIT;
-    const double *xj = &x[3 * j];
-    const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
-    const double dx[3] = {xj[0] - xi0, xj[1] - xi1, xj[2] - xi2};
-    if (BREAK_FIRST && test) {
-      const double l0 = COMPACT ? dX[3] : std::sqrt(DLSM::length2(dX));
-      const double u = bonds->strength_of(i, m) * par.Un[atom->type[i]][atom->type[j]];
-      if (DLSM::normal_fails(std::sqrt(DLSM::length2(dx)), l0, u)) return nullptr;
-    }
-    DLSM::add_current(D, dx, dX);
-    return dX;
-  };
-
-  bool stale = fitid[i] == FIT_STALE;
-  double A[NSTRAIN] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  int nbond = 0;
-  // the kept A holds a bond that no longer counts: start the atom again, with a new A
-  auto restart_stale = [&](int &m) {
-    stale = true;
-    for (double &v : A) v = 0.0;
-    for (int c = 0; c < 9; c++) D[c] = 0.0;
-    nbond = 0;
-    m = -1;
-  };
-  for (int m = 0; m < np; m++) {
-    const int s = st[m];
-    if (s != FixDLSMBonds::INTACT) {
-      if (s == FixDLSMBonds::BROKEN) continue;
-      if (!mode.keep_just_broken) {    // JUST_BROKEN, a step ago: now BROKEN
-        bonds->settle(i, m);
-        if (!stale) restart_stale(m);
-        continue;
-      }
-      if (jl[m] == ABSENT) continue;    // a just-broken partner already out of reach
-    }
-    const double *dX = add_bond(m, s == FixDLSMBonds::INTACT);
-    if (!dX) {    // (BREAK_FIRST) fails in this computation
-      if (!stale) restart_stale(m);
-      continue;
-    }
-    if (stale) {
-      DLSM::add_reference(A, dX);
-      nbond++;
-    }
-  }
-  if (!stale) return true;
-  // the table is shared: where others read it at the same time, the entry is made later (the
-  // states above are final for this pass: a second visit finds the same bonds)
-  if (defer) {
-    fitid[i] = FIT_STALE;
-    DeferredFit d;
-    d.i = i;
-    d.nbond = nbond;
-    std::memcpy(d.A, A, sizeof(A));
-    defer->push_back(d);
-    return false;
-  }
-  fitid[i] = fits->find_or_add(A, nbond, dim);
-  return true;
 }
 
 /* ----------------------------------------------------------------------

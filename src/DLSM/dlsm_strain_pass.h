@@ -122,8 +122,6 @@ class DLSMStrainPass : protected Pointers {
   bigint range(const Mode &, int from, int to, const int *ids, std::vector<DeferredFit> *defer);
   template <int COMPACT, int BREAK_FIRST>
   bigint range(const Mode &, int from, int to, const int *ids, std::vector<DeferredFit> *defer);
-  template <int COMPACT, int BREAK_FIRST>
-  bool refit_atom(const Mode &, int i, int dim, double *D, std::vector<DeferredFit> *defer);
   template <int COMPACT> void strain_work_range(bool brk, int from, int to);
 };
 

@@ -390,6 +390,18 @@ void PairDLSM::finish_force_pass(const BondTally &tally)
    communication is needed. Broken pairs keep a compression-only contact.
 ------------------------------------------------------------------------- */
 
+// shear conservative: whether bond m of owned atom i (state s) is in the fits of this
+// computation, those of the strain pass: intact, less those a set-up pass left out as
+// over-stretched (drop_overstretched), plus the JUST_BROKEN ones a set-up pass keeps (inline:
+// a call per bond would spill the kernel's registers)
+inline bool PairDLSM::in_strain_fit(int i, int m, int s, double r, double l0, double Un,
+                                    bool drop_overstretched) const
+{
+  if (s == FixDLSMBonds::INTACT)
+    return !(drop_overstretched && DLSM::normal_fails(r, l0, bonds->strength_of(i, m) * Un));
+  return update->setupflag && s == FixDLSMBonds::JUST_BROKEN;
+}
+
 template <int EVFLAG, int SHEAR, int BREAK, int COMPACT>
 void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally,
                     std::vector<PartnerBreak> *log, ThrData *thr)
@@ -475,17 +487,6 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
 
   tally.nbreak += nbreak;
   tally.ereleased += erel;
-}
-
-// shear conservative: whether bond m of owned atom i (state s) is in the fits of this
-// computation, those of the strain pass: intact, less those a set-up pass left out as
-// over-stretched (drop_overstretched), plus the JUST_BROKEN ones a set-up pass keeps
-bool PairDLSM::in_strain_fit(int i, int m, int s, double r, double l0, double Un,
-                             bool drop_overstretched) const
-{
-  if (s == FixDLSMBonds::INTACT)
-    return !(drop_overstretched && DLSM::normal_fails(r, l0, bonds->strength_of(i, m) * Un));
-  return update->setupflag && s == FixDLSMBonds::JUST_BROKEN;
 }
 
 // the energy and virial of one bond (dx = x_j - x_i): a thread's tallies (/omp), or this
