@@ -1,5 +1,6 @@
 """Regression of examples/crack_arrest: a crack loaded to just below initiation runs through
-the plate when the displacement is held, and arrests when it is unloaded (paper Fig. 5)."""
+the plate when the displacement is held or unloaded too slowly, and arrests when it is
+unloaded fast enough (paper Fig. 5, points 4 to 7)."""
 import numpy as np
 import pytest
 
@@ -42,3 +43,10 @@ def test_unloading_arrests():
     assert A0 + 5e-3 < half[-1] < HALF_WIDTH - 5e-3
     last = half[2 * len(half) // 3:]
     assert last.max() - last.min() < 1.5e-3
+
+
+def test_slow_unloading_does_not_arrest():
+    # unloading at 0.1 m/s (U* back to zero over all of stage 2) takes energy out too slowly:
+    # the crack still reaches the plate's edge (the paper's point 7), where 0.5 m/s stops it
+    t, half = history("unload", "0.1")
+    assert half[-1] > HALF_WIDTH - 1.5e-3

@@ -1,4 +1,4 @@
-"""Run in.crack_arrest for the four stage-2 loadings and plot crack length against time.
+"""Run in.crack_arrest for the stage-2 loadings and plot crack length against time.
 
     /usr/bin/python3 run_all.py [--lmp ../../build/lmp] [--np 1]
 
@@ -13,7 +13,8 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 CASES = [("load", "0.5", "(1) keep loading"), ("hold", "0.5", "(2) hold"),
-         ("unload", "0.5", "(3) unload at 0.5 m/s"), ("unload", "2.0", "(3) unload at 2 m/s"),
+         ("unload", "0.1", "(3) unload at 0.1 m/s"), ("unload", "0.5", "(3) unload at 0.5 m/s"),
+         ("unload", "2.0", "(3) unload at 2 m/s"),
          ("unload", "5.0", "(3) unload at 5 m/s")]
 
 
