@@ -277,10 +277,14 @@ void DLSMStrainPass::gradients(bool brk)
 {
   const int nlocal = atom->nlocal;
   gwork.assign((size_t) NSTRAIN * nlocal, 0.0);
-  if (bonds->compact)
-    strain_work_range<1>(brk, 0, nlocal);
-  else
+  // the storage kinds of the force pass: 0 per-bond vectors, 1 the table, 2 with the surface
+  // correction
+  if (!bonds->compact)
     strain_work_range<0>(brk, 0, nlocal);
+  else if (par.surface == DLSM::SURFACE_MIRROR)
+    strain_work_range<2>(brk, 0, nlocal);
+  else
+    strain_work_range<1>(brk, 0, nlocal);
   for (int i = 0; i < nlocal; i++) {
     double *Q = &qmat[NMAT3 * i];
     const double *F = &fgrad[NMAT3 * i];
@@ -302,15 +306,13 @@ template <int COMPACT> void DLSMStrainPass::strain_work_range(bool brk, int from
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const double *tab = bonds->dirtab.data();
-  const bool mirror = COMPACT && par.surface == DLSM::SURFACE_MIRROR;
+  constexpr bool mirror = COMPACT == 2;
   for (int i = from; i < to; i++) {
-    const int itype = type[i];
     const int *jl = partners.row(i);
     const signed char *st = bonds->state[i];
     const unsigned char *diri = COMPACT ? bonds->dir[i] : nullptr;
     const double *refi = COMPACT ? nullptr : bonds->ref[i];
-    const double *ksi = par.ks[itype];
-    const double *kssi = mirror ? par.kssurf[itype] : nullptr;
+    const DLSM::LawRows rows = par.law_rows(type[i]);
     const unsigned char *surfi = mirror ? bonds->surf[i] : nullptr;
     const double *epsi = &eps[NSTRAIN * i];
     const double xi0 = x[3 * i], xi1 = x[3 * i + 1], xi2 = x[3 * i + 2];
@@ -324,18 +326,15 @@ template <int COMPACT> void DLSMStrainPass::strain_work_range(bool brk, int from
       const double rinv = 1.0 / r;
       const double n[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
       const double l0 = COMPACT ? tab[4 * diri[m] + 3] : std::sqrt(DLSM::length2(&refi[3 * m]));
-      const int jtype = type[j];
-      const double ks_ij = mirror ? kssi[DLSM::NSURFACE_CODES * jtype + surfi[m]] : ksi[jtype];
+      const DLSM::BondLaw law = rows.law<true, mirror>(type[j], mirror ? surfi[m] : 0);
       double us[3];
       DLSM::shear_deformation(epsi, &eps[NSTRAIN * j], n, l0, us);
-      if (brk) {
-        const DLSM::BondLaw law = {0.0, ks_ij, par.Un[itype][jtype], par.Us[itype][jtype],
-                                   par.failure};
-        if (law.fails(DLSM::normal_deformation(r, l0), DLSM::length2(us), bonds->strength_of(i, m)))
-          continue;    // breaks in this computation: no shear energy
-      }
-      DLSM::bond_strain_work(us, n, l0, ks_ij, gi);
-      if (j < nlocal) DLSM::bond_strain_work(us, n, l0, ks_ij, &G[NSTRAIN * j]);
+      // breaks in this computation (the force pass's test): no shear energy
+      if (brk &&
+          law.fails(DLSM::normal_deformation(r, l0), DLSM::length2(us), bonds->strength_of(i, m)))
+        continue;
+      DLSM::bond_strain_work(us, n, l0, law.ks, gi);
+      if (j < nlocal) DLSM::bond_strain_work(us, n, l0, law.ks, &G[NSTRAIN * j]);
     }
     for (int k = 0; k < NSTRAIN; k++) G[NSTRAIN * i + k] += gi[k];
   }
