@@ -229,6 +229,22 @@ struct StrainFit {
 
 // relative size of the smallest pivot below which a fit counts as singular
 static constexpr double SINGULAR_TOL = 1.0e-8;
+/* the largest condition number ||A||_F ||A^-1||_F of a fit that gives a strain. Beyond it the
+   fit would amplify the position noise of its bonds into strain (and shear forces) more than
+   FIT_COND_MAX / 3 times as much as a bulk particle's fit does (condition 3), and it counts as
+   singular. No fit of a lattice comes near it: the worst subsets of the bonds of sc (18
+   bonds) reach 30.2, sc with 26 bonds at least 71, bcc (14) 16.7, fcc (12) 8.9, hex (6) 4.0,
+   square (8) 10.5, so lattice models are not affected. A jittered block (displace_atoms
+   random 0.03 d) whose breaks left particles with nearly coplanar bonds (condition ~1e3-1e4)
+   blew up without it: strains of 2 where bonds break at 0.03, the kinetic energy 7 times. */
+static constexpr double FIT_COND_MAX = 1.0e3;
+
+// the Frobenius norm of a symmetric matrix in Voigt order
+inline double frobenius_norm_voigt(const double *M)
+{
+  return std::sqrt(M[0] * M[0] + M[1] * M[1] + M[2] * M[2] +
+                   2.0 * (M[3] * M[3] + M[4] * M[4] + M[5] * M[5]));
+}
 
 /* Euler-Almansi strain e = (I - (F F^T)^-1) / 2 of a 3x3 deformation gradient F (row-major;
    a 2D one has F(2,2) = 1 and no out-of-plane terms), in Voigt order; false when det F <= 0
@@ -256,12 +272,8 @@ inline bool almansi_strain(const double *F, double *eps)
   return true;
 }
 
-/* the reference part of the fit, A^-1 (symmetric, Voigt order; zero out of plane in 2D): A
-   depends only on the reference vectors of the intact bonds, so it can be kept until a bond of
-   the particle breaks. false when the bonds do not span the space (fewer than 3 non-coplanar
-   bonds in 3D, 2 non-collinear in 2D, relative pivot below SINGULAR_TOL).            */
-
-inline bool invert_fit_matrix(const double *A, int nbond, int dim, double *Ainv)
+// A^-1 of any fit whose pivots pass SINGULAR_TOL, however ill-conditioned
+inline bool invert_fit_pivots(const double *A, int nbond, int dim, double *Ainv)
 {
   for (int k = 0; k < NVOIGT; k++) Ainv[k] = 0.0;
   if (nbond < dim) return false;
@@ -288,6 +300,20 @@ inline bool invert_fit_matrix(const double *A, int nbond, int dim, double *Ainv)
   Ainv[4] = c02 * r;
   Ainv[5] = (d * e - a * f) * r;
   return true;
+}
+
+/* the reference part of the fit, A^-1 (symmetric, Voigt order; zero out of plane in 2D): A
+   depends only on the reference vectors of the intact bonds, so it can be kept until a bond of
+   the particle breaks. false (and A^-1 zero) when the bonds do not span the space (fewer than
+   3 non-coplanar bonds in 3D, 2 non-collinear in 2D, relative pivot below SINGULAR_TOL) or
+   nearly do not (condition number above FIT_COND_MAX).                                   */
+
+inline bool invert_fit_matrix(const double *A, int nbond, int dim, double *Ainv)
+{
+  if (!invert_fit_pivots(A, nbond, dim, Ainv)) return false;
+  if (frobenius_norm_voigt(A) * frobenius_norm_voigt(Ainv) <= FIT_COND_MAX) return true;
+  for (int k = 0; k < NVOIGT; k++) Ainv[k] = 0.0;
+  return false;
 }
 
 /* the strain from A^-1 and D (row-major 3x3, sum dx (x) dX): F = D A^-1 and its

@@ -500,6 +500,45 @@ TEST(StrainFit, SingularCases)
   EXPECT_FALSE(ok);
 }
 
+TEST(StrainFit, IllConditionedFitsAreSingularLatticeFitsAreNot)
+{
+  // every subset of a lattice's bonds whose fit passes the pivot test also passes the
+  // condition test: lattice models are not affected by FIT_COND_MAX (sc 18 bonds: 2^18
+  // subsets, the worst condition 30.2; hex 6 in 2D: 4.0)
+  auto worst = [](const std::vector<Vec3> &bonds, int dim) {
+    double cmax = 0.0;
+    const int n = static_cast<int>(bonds.size());
+    for (int mask = 1; mask < (1 << n); mask++) {
+      double A[NVOIGT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, Ainv[NVOIGT];
+      int nb = 0;
+      for (int k = 0; k < n; k++)
+        if (mask >> k & 1) {
+          add_reference(A, bonds[k].data());
+          nb++;
+        }
+      if (!invert_fit_pivots(A, nb, dim, Ainv)) continue;
+      EXPECT_TRUE(invert_fit_matrix(A, nb, dim, Ainv)) << "subset " << mask;
+      cmax = std::max(cmax, frobenius_norm_voigt(A) * frobenius_norm_voigt(Ainv));
+    }
+    return cmax;
+  };
+  EXPECT_NEAR(worst(sc18(1.0), 3), 30.2, 0.1);
+  EXPECT_NEAR(worst(hex6(1.0), 2), 4.0, 1e-9);
+  // a plane of bonds lifted by 1 % out of it passes the pivot test but not the condition test
+  // (condition ~1e4): its strain would be noise; 30 % stays a fit
+  for (double lift : {0.01, 0.3}) {
+    double A[NVOIGT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, Ainv[NVOIGT];
+    int nb = 0;
+    for (const auto &b : hex6(1.0)) {
+      const Vec3 v(b.x(), b.y(), nb % 2 ? lift : -lift);
+      add_reference(A, v.data());
+      nb++;
+    }
+    EXPECT_TRUE(invert_fit_pivots(A, nb, 3, Ainv));
+    EXPECT_EQ(invert_fit_matrix(A, nb, 3, Ainv), lift > 0.1) << "lift " << lift;
+  }
+}
+
 TEST(Springs, ShearDeformationIsTangential)
 {
   const Mat3 eps = test_strain(3);
