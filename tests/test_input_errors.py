@@ -78,7 +78,8 @@ CASES = {
                                     "dump 1 all custom 1 d.txt c_1[1]\nrun 0\n",
                                     "requires pair_style dlsm"),
     "partner deleted": (GOOD_PAIR + "timestep 0.01\nrun 0\ngroup g id 10\n"
-                        "delete_atoms group g compress no\nrun 0\n", "intact bond partner 10 of atom"),
+                        "delete_atoms group g compress no\nrun 0\n",
+                        "does not exist any more (deleted by delete_atoms?)"),
     "non-finite force": (GOOD_PAIR + "timestep 0.01\nrun 0\nset atom 2 x 0 y 0 z 0\nrun 0\n",
                          "non-finite force on atom"),
     "bond store fix taken": ("fix DLSM_BONDS all nve\n" + GOOD_PAIR + "run 0\n",

@@ -164,6 +164,21 @@ run 100
     assert r.rc != 0 and re.search(r"is lost: \d+ of 512 atoms are gone", err), r.output[-2000:]
 
 
+def test_partner_beyond_the_ghost_cutoff_is_named_so():
+    # unbreakable bonds on 2 ranks, one atom of the +x face shot out in one step (1 cm): the
+    # box grows, its partners end on the other rank beyond the ghost cutoff. The message says
+    # the bond is longer than the cutoff and that the run may be unstable, not that the
+    # partner was deleted or lost
+    r = run(BLOCK.format(nu=0.19).replace("1.0e-6\ncompute", "none\ncompute") + """
+group one id 8
+velocity one set 1.0e4 0 0 units box
+run 100
+""", np=2)
+    err = r.error() or ""
+    assert r.rc != 0 and re.search(r"intact bond of atoms \d+ and \d+ is longer than the ghost "
+                                   r"cutoff", err) and "the run is unstable" in err, r.output[-2000:]
+
+
 # --- fix dlsm/damp across run boundaries and restarts -----------------------------------------
 
 # a notched block pulled apart at its top and bottom rows, damped, cracking (about 450 bonds

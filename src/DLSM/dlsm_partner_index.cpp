@@ -125,10 +125,21 @@ void DLSMPartnerIndex::missing_partner_error(const FixDLSMBonds *bonds)
                "Pair style dlsm: intact bond partner {} of atom {} is lost: {} of {} atoms are "
                "gone (through a non-periodic 'f' boundary?); use boundary s or m, or a larger box",
                first[1], first[0], atom->natoms - nall, atom->natoms);
+  // the partner exists (owned by some rank): the bond is longer than the ghost cutoff
+  const int jown = atom->map(first[1]);
+  int mine_exists = (jown >= 0 && jown < atom->nlocal) ? 1 : 0, exists = 0;
+  MPI_Allreduce(&mine_exists, &exists, 1, MPI_INT, MPI_MAX, world);
+  if (!exists)
+    error->all(FLERR,
+               "Pair style dlsm: intact bond partner {} of atom {} does not exist any more "
+               "(deleted by delete_atoms?); fix {} keeps the bonds of every atom",
+               first[1], first[0], FixDLSMBonds::ID);
   error->all(FLERR,
-             "Pair style dlsm: intact bond partner {} of atom {} is not on this rank (fix {}); "
-             "increase the ghost cutoff with comm_modify cutoff",
-             first[1], first[0], FixDLSMBonds::ID);
+             "Pair style dlsm: intact bond of atoms {} and {} is longer than the ghost cutoff "
+             "{}: for an unbreakable bond stretched that far, increase it with comm_modify "
+             "cutoff; else the run is unstable (check the time step, the loading and the "
+             "kinetic energy)",
+             first[0], first[1], neighbor->cutneighmax);
 }
 
 /* ---------------------------------------------------------------------- */
