@@ -142,9 +142,11 @@ def test_units_tag_checked():
 
 
 def test_partner_error_names_the_fix():
+    # a deleted partner is named as deleted, with the fix that keeps the bonds; the advice for
+    # a bond longer than the ghost cutoff (comm_modify cutoff) is not given for it
     script, _ = CASES["partner deleted"]
-    r = run(BASE + script)
-    assert "DLSM_BONDS" in r.error() and "comm_modify cutoff" in r.error()
+    err = run(BASE + script).error()
+    assert "DLSM_BONDS" in err and "deleted" in err and "comm_modify cutoff" not in err
 
 
 def test_two_dimensional_keywords():
