@@ -95,8 +95,7 @@ class PowerIteration {
   // the forces at the current positions in f (zeroed first, the ghosts' positions sent)
   void forces()
   {
-    const int nall = nlocal + lmp->atom->nghost;
-    for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
+    zero_forces();
     lmp->comm->forward_comm();
     compute_forces();
   }
@@ -165,8 +164,7 @@ class PowerIteration {
     for (int i = 0; i < nlocal; i++)
       for (int k = 0; k < 3; k++) x[i][k] = x0[3 * i + k];
     lmp->comm->forward_comm();
-    const int nall = nlocal + lmp->atom->nghost;
-    for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
+    zero_forces();
   }
 
  private:
@@ -176,6 +174,13 @@ class PowerIteration {
   const int nlocal;
   double **x, **f;
   std::vector<double> x0, f0;
+
+  // f = 0 on owned and ghost atoms
+  void zero_forces()
+  {
+    const int nall = nlocal + lmp->atom->nghost;
+    for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
+  }
 
   // the largest |w(i, k)| over the owned atoms of all ranks
   template <typename W> double max_abs(W w) const

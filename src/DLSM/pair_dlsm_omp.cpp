@@ -26,12 +26,10 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "domain.h"
 #include "fix_omp.h"
 #include "suffix.h"
 #include "thr_data.h"
 #include "timer.h"
-#include "update.h"
 
 #include "omp_compat.h"
 
