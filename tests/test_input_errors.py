@@ -293,11 +293,11 @@ def test_bad_potential_file(name):
 
 
 def test_unbreakable_material_is_warned_of():
-    # a material without a strength (Un = 0, such as potentials/rock.dlsm's plate, for which the
-    # paper gives none): a run with it never breaks a bond, and the set-up says so once per
-    # material
+    # a material without a strength (Un = 0, e.g. one not calibrated yet): a run with it never
+    # breaks a bond, and the set-up says so once per material
     r = run(BASE.replace("units lj", "units si") + "pair_style dlsm 1.5\n"
-            f"pair_coeff * * {ROOT}/potentials/rock.dlsm plate plate\n")
+            "pair_coeff * * soft.dlsm plate plate\n",
+            files={"soft.dlsm": HEADER + "plate 35.0e9 0.21 2.45e3 0.0 0.0\n"})
     assert r.output.count("WARNING: Pair coeff dlsm: material plate in") == 1
     assert "has Un = 0: its bonds never break (give it a strength to model fracture)" in r.output
     r = run(BASE.replace("units lj", "units si") + "pair_style dlsm 1.5\n"

@@ -1,0 +1,240 @@
+"""Blasting in perforated plates (the paper's Figs. 16-17): runs in.blast_plate for each case,
+counts the cracks around each hole (tools/dlsm_cracks.py), and draws the crack over time, the
+energy budget and the sweep of the second phase's fraction and strength ratio.
+
+    /usr/bin/python3 run_blast.py [--cases NAME ...] [--sweep] [--budget] [--np 1] [--jobs 2]
+                                  [--lmp ../../build/lmp] [--out runs] [--replot]
+
+Each case runs in OUT/NAME (blast_NAME.txt, dump.NAME, log.lammps). Figures: OUT/sequence.png
+(the main cases' damage at four times), OUT/energy.png (the budget of the homogeneous plate),
+OUT/sweep.png (--sweep: fraction x ratio, with and without the middle hole); tables:
+OUT/table.md (cracks of every case run), OUT/budget.md (--budget: the energy balance against
+the time step and the shear form); OUT/results.json has every number. The main four cases take
+about a minute on 2 cores, the sweep 18 more runs (3 minutes), the budget 6 (3 minutes).
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE / "../../tools"))
+from dlsm_cracks import analyse, arc_angles  # noqa: E402
+from dlsm_pattern import damage_map, draw, snapshots  # noqa: E402
+
+D = 0.001            # particle spacing (m), in.blast_plate's default
+HOLES = [(-0.05, 0.0, 0.005), (0.05, 0.0, 0.005)]    # in.blast_plate's blast holes (m)
+MIDDLE = (0.0, 0.0, 0.003)
+CORE = 4.0           # cracks are counted where they leave 4 hole radii (20 mm)
+TWO_PHASE = {"phase2": 0.2, "ratio": 3.0}            # the paper's Fig. 16c
+CASES = {
+    "homogeneous": ({}, "two holes, homogeneous"),
+    "two_phase": (TWO_PHASE, "two holes, 20 % second phase at strength ratio 3"),
+    "middle": ({"middle": 1}, "with the 6 mm middle hole, homogeneous"),
+    "middle_two_phase": ({"middle": 1, **TWO_PHASE}, "with the middle hole, two-phase"),
+}
+FRACTIONS = (0.1, 0.2, 0.3)
+RATIOS = (1 / 3, 2.0, 3.0)
+for _m in (0, 1):
+    for _f in FRACTIONS:
+        for _r in RATIOS:
+            CASES[f"sweep_m{_m}_f{_f:g}_r{_r:.3g}"] = (
+                {"middle": _m, "phase2": _f, "ratio": _r},
+                f"{'three' if _m else 'two'} holes, {_f:.0%} second phase, ratio {_r:.3g}")
+for _s in ("yes", "conservative", "no"):
+    for _dt in (0.3, 0.15):
+        CASES[f"budget_{_s}_{_dt:g}"] = ({"shear": _s, "dtfrac": _dt},
+                                         f"homogeneous, shear {_s}, dt {_dt:g} d/cp")
+MAIN = ["homogeneous", "two_phase", "middle", "middle_two_phase"]
+
+
+def launcher(np_):
+    if np_ == 1:
+        return []
+    return ["mpirun", "-np", str(np_), "--oversubscribe"] + \
+        (["--allow-run-as-root"] if os.geteuid() == 0 else [])
+
+
+def run_case(lmp, np_, name, variables, out):
+    work = out / name
+    work.mkdir(parents=True, exist_ok=True)
+    cmd = launcher(np_) + [str(lmp), "-in", str(HERE / "in.blast_plate"), "-var", "name", name]
+    for k, v in variables.items():
+        cmd += ["-var", k, repr(v) if isinstance(v, float) else str(v)]
+    subprocess.run(cmd + ["-log", "log.lammps", "-screen", "none"], cwd=work, check=True)
+
+
+def holes_of(variables):
+    return HOLES + ([MIDDLE] if variables.get("middle") else [])
+
+
+def final_damage(work, name):
+    last = None
+    for step, cols, rows in snapshots(str(work / f"dump.{name}")):
+        last = (step, cols, rows)
+    return damage_map(last[2], last[1], spacing=D)
+
+
+def result(out, name):
+    variables = CASES[name][0]
+    work = out / name
+    t, W, pe, ke, rel, broken = np.loadtxt(work / f"blast_{name}.txt", unpack=True)
+    x, y, v = final_damage(work, name)
+    holes, linked = analyse(x, y, v, holes_of(variables), D, core=CORE)
+    gap = pe + ke + rel - W
+    # each crack arc's angle at the core radius from the nearest direction 30 + 60 k degrees,
+    # where the triangular lattice's cracks run (README): uniform angles give 30 / sqrt(3)
+    off = [np.degrees(a) % 60.0 - 30.0 for hx, hy, hr in HOLES
+           for a in arc_angles(x, y, v, (hx, hy), CORE * hr, D)]
+    return {"lattice_offset_rms_deg": float(np.sqrt(np.mean(np.square(off)))) if off else 0.0,
+            "name": name, "what": CASES[name][1], "variables": variables,
+            "broken": int(broken[-1]), "work_J": W[-1], "released_J": rel[-1],
+            "balance": (pe[-1] + ke[-1] + rel[-1]) / W[-1],
+            "largest_gap_over_work": float(np.max(np.abs(gap)) / W[-1]),
+            "holes": holes[:2], "linked": [list(p) for p in linked]}
+
+
+def table(results, names):
+    rows = ["| case | what | broken bonds | cracks leaving 20 mm (left, right) | their rms angle "
+            "from the lattice's crack directions (deg) | crossings at 40 / 80 mm | longest reach "
+            "(mm) | branched | holes linked |", "|---|---|---|---|---|---|---|---|---|"]
+    for n in names:
+        r = results[n]
+        h = r["holes"]
+        cross = " ; ".join("/".join(str(c) for c in list(x["crossings"].values())[1:]) for x in h)
+        link = ", ".join(f"{i}-{j}" for i, j in r["linked"]) or "no"
+        rows.append(f"| {n} | {r['what']} | {r['broken']} | {h[0]['count']}, {h[1]['count']} | "
+                    f"{r['lattice_offset_rms_deg']:.1f} | {cross} | {h[0]['longest'] * 1e3:.0f}, {h[1]['longest'] * 1e3:.0f} | "
+                    f"{h[0]['branched']}, {h[1]['branched']} | {link} |")
+    return "\n".join(rows) + "\n"
+
+
+def draw_plate(ax, x, y, v, variables, title):
+    import matplotlib.pyplot as plt
+    draw(ax, x * 1e3, y * 1e3, v, D * 1e3, vmax=1.0)
+    ax.add_patch(plt.Rectangle((-200, -100), 400, 200, fill=False, lw=0.5))
+    for hx, hy, hr in holes_of(variables):
+        ax.add_patch(plt.Circle((hx * 1e3, hy * 1e3), hr * 1e3, color="tab:blue", lw=0.5,
+                                fill=False))
+    ax.set_xlim(-202, 202)
+    ax.set_ylim(-102, 102)
+    ax.axis("off")
+    ax.set_title(title, fontsize=8)
+
+
+def sequence(out, names, png, times=(10e-6, 25e-6, 50e-6, 150e-6)):
+    """Damage of each case at (about) these times: the dump snapshots nearest them."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(len(names), len(times), figsize=(3.2 * len(times),
+                                                              1.75 * len(names)), squeeze=False)
+    for row, name in zip(axes, names):
+        work = out / name
+        dt = float(re.findall(r"^timestep ([-+.eE0-9]+)\s*$", (work / "log.lammps").read_text(),
+                              re.M)[-1])
+        frames = {step: (cols, rows) for step, cols, rows in snapshots(str(work / f"dump.{name}"))}
+        steps = np.array(sorted(frames))
+        for ax, t in zip(row, times):
+            step = int(steps[np.argmin(np.abs(steps * dt - t))])
+            x, y, v = damage_map(frames[step][1], frames[step][0], spacing=D)
+            draw_plate(ax, x, y, v, CASES[name][0], f"{name}, {step * dt * 1e6:.0f} us")
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+
+
+def energy(out, name, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    t, W, pe, ke, rel, broken = np.loadtxt(out / name / f"blast_{name}.txt", unpack=True)
+    fig, ax = plt.subplots(figsize=(5.5, 3.8))
+    us = t * 1e6
+    ax.plot(us, W * 1e3, "k", label="work of the blast")
+    ax.plot(us, pe * 1e3, label="elastic")
+    ax.plot(us, ke * 1e3, label="kinetic")
+    ax.plot(us, rel * 1e3, label="released by breaking")
+    ax.plot(us, (pe + ke + rel) * 1e3, "k--", lw=0.8, label="elastic + kinetic + released")
+    ax.set_xlabel("time (us)")
+    ax.set_ylabel("energy (mJ; plate 1 mm thick)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+
+
+def sweep(out, results, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2 * len(FRACTIONS), len(RATIOS),
+                             figsize=(3.2 * len(RATIOS), 1.75 * 2 * len(FRACTIONS)))
+    for m in (0, 1):
+        for i, f in enumerate(FRACTIONS):
+            for j, r in enumerate(RATIOS):
+                name = f"sweep_m{m}_f{f:g}_r{r:.3g}"
+                x, y, v = final_damage(out / name, name)
+                draw_plate(axes[m * len(FRACTIONS) + i, j], x, y, v, CASES[name][0],
+                           f"{'three' if m else 'two'} holes, {f:.0%} at ratio {r:.3g}: "
+                           f"{results[name]['broken']} broken")
+    fig.tight_layout()
+    fig.savefig(png, dpi=100)
+
+
+def budget_table(results):
+    rows = ["| shear | dt / (d / cp) | broken bonds | (elastic + kinetic + released) / work at "
+            "the end (155 us) | largest gap / final work |", "|---|---|---|---|---|"]
+    for s in ("yes", "conservative", "no"):
+        for dt in (0.3, 0.15):
+            r = results[f"budget_{s}_{dt:g}"]
+            rows.append(f"| {s} | {dt:g} | {r['broken']} | {r['balance']:.4f} | "
+                        f"{r['largest_gap_over_work']:.4f} |")
+    return "\n".join(rows) + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--cases", nargs="*", choices=sorted(CASES), default=None)
+    ap.add_argument("--sweep", action="store_true", help="also the fraction x ratio sweep")
+    ap.add_argument("--budget", action="store_true", help="also the time-step and shear study")
+    ap.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    ap.add_argument("--jobs", type=int, default=2, help="runs at once")
+    ap.add_argument("--lmp", default=str(HERE / "../../build/lmp"))
+    ap.add_argument("--out", default=str(HERE / "runs"))
+    ap.add_argument("--replot", action="store_true", help="do not run: remake figures and tables")
+    args = ap.parse_args()
+    out = Path(args.out)
+    names = list(args.cases) if args.cases else list(MAIN)
+    if args.sweep:
+        names += [n for n in CASES if n.startswith("sweep_")]
+    if args.budget:
+        names += [n for n in CASES if n.startswith("budget_")]
+    if not args.replot:
+        with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+            list(pool.map(lambda n: run_case(args.lmp, args.np, n, CASES[n][0], out), names))
+    results = {n: result(out, n) for n in names}
+    (out / "results.json").write_text(json.dumps(results, indent=1))
+    text = table(results, [n for n in names if not n.startswith("budget_")])
+    (out / "table.md").write_text(text)
+    print(text)
+    shown = [n for n in MAIN if n in results]
+    if shown:
+        sequence(out, shown, out / "sequence.png")
+    if "homogeneous" in results:
+        energy(out, "homogeneous", out / "energy.png")
+    if args.sweep:
+        sweep(out, results, out / "sweep.png")
+    if args.budget:
+        text = budget_table(results)
+        (out / "budget.md").write_text(text)
+        print(text)
+
+
+if __name__ == "__main__":
+    main()

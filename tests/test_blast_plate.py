@@ -1,0 +1,130 @@
+"""Regression of examples/blast_plate (the paper's Figs. 16-17) on 2 mm particles: the blast's
+work is accounted for, elastic runs agree on 1 and 2 ranks, the energy that breaking creates
+is a time-discretisation error (first order in the time step), and the homogeneous plate's
+cracks leave each hole along the triangular lattice's directions."""
+import math
+import re
+import sys
+
+import numpy as np
+import pytest
+
+from lmp import ROOT, run_ok
+
+sys.path.insert(0, str(ROOT / "tools"))
+import dlsm_cracks  # noqa: E402
+from dlsm_pattern import damage_map, snapshots  # noqa: E402
+
+EXAMPLE = ROOT / "examples" / "blast_plate" / "in.blast_plate"
+D = 0.002
+HOLES = [(-0.05, 0.0, 0.005), (0.05, 0.0, 0.005)]
+
+
+def blast(np_=1, **variables):
+    """in.blast_plate at 2 mm with these variables; (time, work, elastic, kinetic, released,
+    broken) columns and the run."""
+    variables = {"d": D, "name": "t", **variables}
+    head = "".join(f"variable {k} index {v}\n" for k, v in variables.items())
+    r = run_ok(head + EXAMPLE.read_text(), np=np_)
+    return np.loadtxt(r.workdir / "blast_t.txt", unpack=True), r
+
+
+@pytest.fixture(scope="module")
+def elastic():
+    # Un / d = 1: no bond breaks; the pulse (50 us) and 10 us of free vibration after it; the
+    # shear springs' force the exact gradient of their energy (shear conservative: with the
+    # paper's force, shear yes, the stored energy is not a potential of the forces and the
+    # budget is off by 0.4 % of the work on 1 mm particles)
+    return [blast(np_, Unstar=1.0, tend=60e-6, shear="conservative")[0] for np_ in (1, 2)]
+
+
+def test_elastic_work_is_stored(elastic):
+    """Without breaking, elastic + kinetic energy equals the blast's work (its power f.v
+    integrated by the trapezoid rule, every step) at every output, to 1e-3 of the largest
+    work: the velocity Verlet energy error and the trapezoid rule's are O(dt^2) (measured
+    4.1e-4 at 0.3 d/cp and 1.6e-4 at 0.15 d/cp on 2 mm particles, largest at the pulse's peak,
+    where its slope jumps)."""
+    t, W, pe, ke, rel, broken = elastic[0]
+    assert broken[-1] == 0 and rel[-1] == 0.0
+    assert W.max() > 0
+    assert np.max(np.abs(pe + ke - W)) < 1e-3 * W.max()
+
+
+def test_elastic_blast_same_on_two_ranks(elastic):
+    """The elastic run is deterministic: 1 and 2 ranks agree to round-off in every energy."""
+    one, two = elastic
+    for a, b in zip(one[1:4], two[1:4]):
+        assert np.max(np.abs(a - b)) < 1e-9 * np.max(np.abs(a))
+
+
+def test_input_is_the_potential_files_plate():
+    """in.blast_plate's material (E, nu, density, Un / d) is potentials/rock.dlsm's plate."""
+    words = next(line.split() for line in (ROOT / "potentials" / "rock.dlsm").read_text()
+                 .splitlines() if line.startswith("plate "))
+    E, nu, rho, Un, d0 = (float(w) for w in words[1:6])
+    defaults = {m.group(1): float(m.group(2)) for m in re.finditer(
+        r"^variable (\w+) +index ([-+.eE0-9]+)", EXAMPLE.read_text(), re.M)}
+    assert (defaults["E"], defaults["nu"], defaults["rho"]) == (E, nu, rho)
+    assert defaults["Unstar"] == pytest.approx(Un / d0, rel=1e-12)
+
+
+def test_energy_created_at_breaks_is_first_order_in_dt():
+    """With normal springs only (an exact potential) elastic + kinetic + released energy
+    exceeds the blast's work because a bond's force vanishes between two steps while its
+    energy is booked at its deformation of the step in which it breaks: the work its force
+    would have done over the last step, 1/2 F du with du = v dt, is missing. Halving dt halves
+    the excess (a ratio 2, within 1.5 to 3 for the crack patterns that differ between the runs;
+    measured 2.1 here and 2.05 on 1 mm particles, examples/blast_plate/README.md)."""
+    excess = []
+    for frac in (0.3, 0.15):
+        (t, W, pe, ke, rel, broken), _ = blast(shear="no", dtfrac=frac, tend=100e-6)
+        assert broken[-1] > 200
+        excess.append((pe[-1] + ke[-1] + rel[-1] - W[-1]) / W[-1])
+    assert excess[0] > 0 and excess[1] > 0
+    assert 1.5 < excess[0] / excess[1] < 3.0, excess
+
+
+def test_homogeneous_cracks_follow_the_lattice():
+    """The paper's Fig. 16b: on the regular lattice the blast's cracks follow the lattice's
+    directions. A radial crack opens under the hoop tension around its hole, and the lattice
+    is weakest in tension along a bond (tools/dlsm_strength.py: uniaxial strength E (Un/d)
+    along a bond, 1/0.70 of it between bonds): the cracks leave each hole where the hoop
+    direction is a bond's, at 30 + 60 k degrees (`lattice hex`: bonds at 0, 60, 120 degrees).
+    The homogeneous plate's cracks cross the circle of 20 mm about each hole within 10 degrees
+    of those six directions (the arcs are a few spacings wide, 6 to 12 degrees), at least
+    four of them, and the left and right holes have the same count (the plate is
+    mirror-symmetric)."""
+    (t, W, pe, ke, rel, broken), r = blast()
+    frames = list(snapshots(str(r.workdir / "dump.t")))
+    step, cols, rows = frames[-1]
+    x, y, v = damage_map(rows, cols, spacing=D)
+    holes, _ = dlsm_cracks.analyse(x, y, v, HOLES, D, core=4.0)
+    counts = [h["count"] for h in holes]
+    assert counts[0] == counts[1] >= 4, counts
+    for hx, hy, hr in HOLES:
+        angles = dlsm_cracks.arc_angles(x, y, v, (hx, hy), 4.0 * hr, D)
+        assert len(angles) >= 4
+        for a in angles:
+            off = math.degrees(a) % 60.0 - 30.0
+            assert abs(off) < 10.0, (hx, math.degrees(a))
+
+
+def lattice_offsets(holes_angles):
+    """Each crack arc's angle from the nearest direction 30 + 60 k (degrees)."""
+    return np.array([math.degrees(a) % 60.0 - 30.0 for angles in holes_angles for a in angles])
+
+
+def test_second_phase_hides_the_lattice():
+    """The paper's Fig. 16c: 20 % of the particles at 3 times the strength spread the crack
+    directions. Angles spread uniformly would be off the nearest 30 + 60 k direction by 30 /
+    sqrt(3) = 17.3 degrees rms; the homogeneous plate's are all within 0.1 degree of them
+    (measured; the test above allows 10 for any one arc). Asserted: rms above 5 degrees, for
+    the example's seed (measured 10.6; 15.8 with seed 7: at 2 mm a hole has 5 to 10 arcs, so
+    the rms itself scatters by a few degrees)."""
+    (t, W, pe, ke, rel, broken), r = blast(phase2=0.2, ratio=3.0)
+    step, cols, rows = list(snapshots(str(r.workdir / "dump.t")))[-1]
+    x, y, v = damage_map(rows, cols, spacing=D)
+    off = lattice_offsets([dlsm_cracks.arc_angles(x, y, v, (hx, hy), 4.0 * hr, D)
+                           for hx, hy, hr in HOLES])
+    assert len(off) >= 8
+    assert np.sqrt(np.mean(off ** 2)) > 5.0, off
