@@ -93,8 +93,9 @@ def test_homogeneous_cracks_follow_the_lattice():
     The homogeneous plate's cracks cross the circle of 20 mm about each hole within 10 degrees
     of those six directions (the arcs are a few spacings wide, 6 to 12 degrees), at least
     four of them, and the left and right holes have the same count (the plate is
-    mirror-symmetric)."""
-    (t, W, pe, ke, rel, broken), r = blast()
+    mirror-symmetric). At 100 us: a crack along the holes' axis, joining them, arrives at
+    about 150 us (a seventh arc, at 0 and 180 degrees)."""
+    (t, W, pe, ke, rel, broken), r = blast(tend=100e-6)
     frames = list(snapshots(str(r.workdir / "dump.t")))
     step, cols, rows = frames[-1]
     x, y, v = damage_map(rows, cols, spacing=D)
