@@ -1,7 +1,7 @@
 """Bad input stops with a LAMMPS error that names the keyword or value at fault."""
 import pytest
 
-from lmp import LMP_PLAIN, PLUGIN, PLUGIN_MISMATCH, ROOT, run
+from lmp import LMP_PLAIN, PLUGIN, PLUGIN_MISMATCH, ROOT, run, run_ok
 
 BASE = """
 units lj
@@ -303,6 +303,32 @@ def test_unbreakable_material_is_warned_of():
     r = run(BASE.replace("units lj", "units si") + "pair_style dlsm 1.5\n"
             f"pair_coeff * * {ROOT}/potentials/rock.dlsm johnstone johnstone\n")
     assert "never break" not in r.output
+
+
+SMALL_SI = """
+units si
+atom_modify map array
+boundary s s s
+lattice sc 1.0e-4
+region box block 0 6 0 6 0 6
+create_box 1 box
+create_atoms 1 box
+mass 1 2.0e-9
+pair_style dlsm 1.5e-4
+pair_coeff * * 1.0e9 0.2 none
+"""
+
+
+def test_skin_far_beyond_rbond_is_warned_of():
+    # units si keeps LAMMPS's default skin of 1 mm: with 0.1 mm particles (rbond 0.15 mm) the
+    # set-up's list and the ghost atoms grow like (1 + skin / rbond)^3, ((1 + 6.67) / 1.5)^3 =
+    # 134 times those of a skin of rbond / 2; said once, at the first run
+    r = run_ok(SMALL_SI + "run 0\nrun 0\n")
+    assert r.output.count("WARNING: Pair style dlsm: neighbor skin 0.001 is 6.67 times rbond") == 1
+    assert "grow like (1 + skin / rbond)^3, 134 times those of a skin of rbond / 2" in r.output
+    assert "LAMMPS's default skin in units si is 0.001 m" in r.output
+    r = run_ok(SMALL_SI + "neighbor 7.5e-5 bin\nrun 0\n")
+    assert "neighbor skin" not in r.output
 
 
 def test_missing_potential_file_is_named():

@@ -108,6 +108,10 @@ void PairDLSM::coeff(int narg, char **arg)
 
 /* ---------------------------------------------------------------------- */
 
+// a neighbor skin beyond this many rbond is warned of (init_style), and the skin suggested
+static constexpr double SKIN_WARN_RATIO = 2.0;
+static constexpr double SKIN_SUGGESTED_RATIO = 0.5;
+
 void PairDLSM::init_style()
 {
   if (!atom->tag_enable) error->all(FLERR, "Pair style dlsm requires atom IDs");
@@ -134,6 +138,19 @@ void PairDLSM::init_style()
 
   neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
   partners.invalidate();
+  // a skin much longer than rbond (LAMMPS's default 0.001 m in units si, with particles far
+  // smaller than a millimetre) makes that list and the ghost atoms grow like (1 + skin /
+  // rbond)^dim, and overflows the list's pages; said once, at the first run
+  if (first_setup && comm->me == 0 && neighbor->skin > SKIN_WARN_RATIO * par.rbond)
+    error->warning(
+        FLERR,
+        "Pair style dlsm: neighbor skin {} is {:.3g} times rbond {}: the bond set-up's "
+        "neighbor list and the ghost atoms grow like (1 + skin / rbond)^{}, {:.3g} "
+        "times those of a skin of rbond / 2; set one with the neighbor command (LAMMPS's "
+        "default skin in units si is 0.001 m)",
+        neighbor->skin, neighbor->skin / par.rbond, par.rbond, domain->dimension,
+        std::pow((1.0 + neighbor->skin / par.rbond) / (1.0 + SKIN_SUGGESTED_RATIO),
+                 domain->dimension));
 
   // the particles of loaded faces, which surface mirror weighs as the body's boundary
   exclude_bit = 0;
