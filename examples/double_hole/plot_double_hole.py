@@ -83,7 +83,7 @@ def main():
               f"cracks, median/largest: left {dist['left'][0]:.2f}/{dist['left'][1]:.2f} mm, "
               f"right {dist['right'][0]:.2f}/{dist['right'][1]:.2f} mm")
     axes[0].set_xlabel("opening (um)")
-    axes[0].set_ylabel("load (N per spacing of thickness)")
+    axes[0].set_ylabel("load (N per mm of thickness)")
     axes[0].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(args.png, dpi=110)
