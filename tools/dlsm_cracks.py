@@ -30,7 +30,7 @@ Definitions (d the particle spacing, estimated from the snapshot when --d is not
 As a module: `analyse(x, y, damage, holes, d, threshold, core)` returns a dict per hole and
 the list of linked pairs; `arcs(x, y, centre, radius, d)` counts the arcs in which points
 cross a circle and `arc_angles(x, y, damage, centre, radius, d)` gives the crack arcs'
-directions.
+directions; `components(points, link)` labels the clusters of points in any dimension.
 """
 import argparse
 import json
@@ -42,18 +42,22 @@ WALL = 2.0      # a cluster touches a hole within R + WALL d of its centre
 MIN_REACH = 3.0  # a crack reaches beyond the core radius by more than this many spacings
 
 
-def _components(x, y, link):
-    """Connected components of the points linked by distances <= link: labels, count."""
+def components(points, link):
+    """Connected components of points (n x dim) linked by distances <= link: labels, count."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
     from scipy.spatial import cKDTree
-    n = len(x)
+    n = len(points)
     if n == 0:
         return np.zeros(0, dtype=int), 0
-    pairs = cKDTree(np.c_[x, y]).query_pairs(link, output_type="ndarray")
+    pairs = cKDTree(points).query_pairs(link, output_type="ndarray")
     g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
     count, labels = connected_components(g, directed=False)
     return labels, count
+
+
+def _components(x, y, link):
+    return components(np.c_[x, y], link)
 
 
 def _arc_groups(x, y, centre, radius, d):

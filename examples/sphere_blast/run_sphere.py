@@ -15,12 +15,17 @@ import json
 import os
 import re
 import subprocess
+import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE / "../../tools"))
+from dlsm_cracks import components  # noqa: E402
+from dlsm_pattern import snapshots  # noqa: E402
+
 D, R, RS = 0.001, 0.050, 0.020       # in.sphere_blast's spacing, outer and source radii (m)
 CRACKED = 0.25                       # damage of a cracked particle (a sc crack face: 5/18)
 LINK = 1.5                           # cracked particles within 1.5 d belong to one crack
@@ -46,9 +51,6 @@ def run_case(lmp, np_, name, out):
 
 def frames(work, name):
     """{step: (x, y, z, damage)} of the dump."""
-    import sys
-    sys.path.insert(0, str(HERE / "../../tools"))
-    from dlsm_pattern import snapshots
     result = {}
     for step, cols, rows in snapshots(str(work / f"dump.{name}")):
         ix = [cols.index(c) for c in ("x", "y", "z", "c_dmg")]
@@ -59,16 +61,11 @@ def frames(work, name):
 def reaches_surface(x, y, z, v):
     """Whether a crack (a cluster of cracked particles) joins the source's wall to the outer
     surface."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-    from scipy.spatial import cKDTree
     c = v >= CRACKED
     p = np.c_[x[c], y[c], z[c]]
     if len(p) == 0:
         return False
-    pairs = cKDTree(p).query_pairs(LINK * D, output_type="ndarray")
-    g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(p),) * 2)
-    _, labels = connected_components(g, directed=False)
+    labels, _ = components(p, LINK * D)
     r = np.linalg.norm(p, axis=1)
     inner = set(labels[r < RS + 2 * D].tolist())
     outer = set(labels[r > R - LINK * D].tolist())
