@@ -115,6 +115,13 @@ def run_ok(script, **kw):
     return r
 
 
+def run_example(path, np=1, tail="", **variables):
+    """Run an example's input with these variables defined first (index variables: they take
+    precedence over the input's own defaults) and `tail` appended after it."""
+    head = "".join(f"variable {k} index {v}\n" for k, v in variables.items())
+    return run_ok(head + Path(path).read_text() + tail, np=np)
+
+
 def lame(E, nu, plane_stress=False):
     """Continuum Lame constants (lambda, mu) of an isotropic solid; in-plane ones for plane
     stress. Written from the textbook, independently of src/DLSM/dlsm_physics.h."""

@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from lmp import ROOT, run_ok
+from lmp import ROOT, run_example
 
 sys.path.insert(0, str(ROOT / "tools"))
 import dlsm_cracks  # noqa: E402
@@ -23,9 +23,7 @@ HOLES = [(-0.05, 0.0, 0.005), (0.05, 0.0, 0.005)]
 def blast(np_=1, **variables):
     """in.blast_plate at 2 mm with these variables; (time, work, elastic, kinetic, released,
     broken) columns and the run."""
-    variables = {"d": D, "name": "t", **variables}
-    head = "".join(f"variable {k} index {v}\n" for k, v in variables.items())
-    r = run_ok(head + EXAMPLE.read_text(), np=np_)
+    r = run_example(EXAMPLE, np_, **{"d": D, "name": "t", **variables})
     return np.loadtxt(r.workdir / "blast_t.txt", unpack=True), r
 
 

@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from lmp import ROOT, run_ok
+from lmp import ROOT, run_example
 
 sys.path.insert(0, str(ROOT / "tools"))
 from dlsm_pattern import snapshots  # noqa: E402
@@ -18,9 +18,7 @@ E, NU, A, B = 35.0e9, 0.21, 0.020, 0.050      # in.sphere_blast's material and r
 
 
 def blast(np_=1, tail="", **variables):
-    variables = {"d": D, "name": "t", **variables}
-    head = "".join(f"variable {k} index {v}\n" for k, v in variables.items())
-    r = run_ok(head + EXAMPLE.read_text() + tail, np=np_)
+    r = run_example(EXAMPLE, np_, tail, **{"d": D, "name": "t", **variables})
     return np.loadtxt(r.workdir / "sphere_t.txt", unpack=True), r
 
 
