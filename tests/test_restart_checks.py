@@ -7,6 +7,7 @@ computed here independently of the source (FNV-1a 64 over the record's bytes).""
 import random
 import re
 import struct
+import subprocess
 
 import pytest
 
@@ -51,12 +52,14 @@ print "RESULT pe $(pe:%.17g)"
 """
 
 NTYPES = 2
-PAIR_FORMAT = struct.pack("<i", 20261219)
+PAIR_FORMAT = struct.pack("<i", 20261222)
 PAIR_COEFFS = 7                         # doubles per set type pair: E nu Un Us Unref dref law
 STORE_FORMAT = struct.pack("<d", 20261216.0)
 STORE_SIZE = 6 + 4 * 256 + 1            # doubles of the bond store's global record
-PAIR_SETTINGS = 60                      # bytes: rbond, shear, failure, model, thick, vuser,
-                                        # vpart, weibull m, seed, surface (8+4+4+4+8+8+8+8+4+4)
+PAIR_SETTINGS = 68                      # bytes: rbond, shear, failure, model, thick, vuser,
+                                        # vpart, weibull m, seed, surface, alpha
+                                        # (8+4+4+4+8+8+8+8+4+4+8)
+HANG_S = 120                            # s: a read-back takes 1 to 2 s
 EXCLUDE = b"top"                        # then the surface/exclude group ID: length, characters
 
 
@@ -122,9 +125,9 @@ def restart(tmp_path_factory):
     return r.workdir, data, layout, reference
 
 
-def read_back(workdir, data, name="c.restart"):
+def read_back(workdir, data, name="c.restart", timeout=900):
     (workdir / name).write_bytes(bytes(data))
-    return run(READ.format(file=name), workdir=workdir)
+    return run(READ.format(file=name), workdir=workdir, timeout=timeout)
 
 
 def with_checksum(data, start, end):
@@ -150,7 +153,7 @@ def test_flipped_pair_settings(restart):
     r = read_back(workdir, flipped(data, L.pair[0] + 3))    # a byte of rbond
     assert "the settings in restart file c.restart fail their checksum" in (r.error() or "")
     r = read_back(workdir, flipped(data, L.pair[0] - 4))    # the format tag
-    assert "restart file c.restart holds no dlsm settings of format 20261219" in (r.error() or "")
+    assert "restart file c.restart holds no dlsm settings of format 20261222" in (r.error() or "")
     r = read_back(workdir, flipped(data, L.exclude + 4))    # a character of the group ID
     assert "the settings in restart file c.restart fail their checksum" in (r.error() or "")
 
@@ -263,11 +266,21 @@ def test_random_flips_anywhere_never_crash(restart):
     # anywhere in the file (LAMMPS's own header and atoms too): an error, or a run; never a
     # signal. A flip in LAMMPS's own per-atom data (positions, velocities) can change the run
     # without a word: that data is LAMMPS's, outside the package's checksums
-    workdir, data, _, _ = restart
+    # LAMMPS's own reader (4 Feb 2025, read_restart.cpp:222) steps from atom to atom by each
+    # record's size, a double: a flip that makes it useless (0, or another record's middle) can
+    # loop forever, before any check of the package runs. Accepted there only: a read that does
+    # not end in HANG_S must have had that double flipped (the one after an atom's bond block,
+    # the next atom's size); the package's doc warns of it
+    workdir, data, layout, _ = restart
+    sizes = [end for _, end, _ in layout.blocks if end < len(data)]
     rng = random.Random(16)
     for _ in range(24):
         pos, bit = rng.randrange(len(data)), rng.randrange(8)
-        r = read_back(workdir, flipped(data, pos, bit))
+        try:
+            r = read_back(workdir, flipped(data, pos, bit), timeout=HANG_S)
+        except subprocess.TimeoutExpired:
+            assert any(s <= pos < s + 8 for s in sizes), (pos, bit)
+            continue
         assert r.rc >= 0, (pos, bit, r.rc, r.output[-800:])
         if r.rc != 0:
             assert r.error() or "memory allocation failed" in r.output, (pos, bit, r.output[-800:])

@@ -116,6 +116,8 @@ void DLSMParams::settings(int narg, char **arg)
       iarg++;
     } else if (key == "volume") {
       vuser = positive_value(FLERR, "volume", val, lmp);
+    } else if (key == "alpha") {
+      auser = positive_value(FLERR, "alpha", val, lmp);
     } else if (key == "surface/exclude") {
       surface_exclude = val;    // (a group ID, found at init: groups may come later)
       if (surface_exclude.size() > MAX_GROUP_ID)
@@ -124,7 +126,7 @@ void DLSMParams::settings(int narg, char **arg)
     } else {
       error->all(FLERR,
                  "Pair style dlsm: unknown keyword {} (allowed: shear, failure, plane, thickness, "
-                 "volume, weibull, surface, surface/exclude)",
+                 "volume, alpha, weibull, surface, surface/exclude)",
                  key);
     }
     iarg += 2;
@@ -143,6 +145,7 @@ void DLSMParams::default_settings(int dim)
   model = (dim == 2) ? DLSM::PLANE_STRESS : DLSM::SOLID3D;
   thick = 1.0;
   vuser = 0.0;
+  auser = 0.0;
   weibull_m = 0.0;
   weibull_seed = 0;
   surface = DLSM::SURFACE_NONE;
@@ -495,7 +498,7 @@ void DLSMParams::symmetrize(int i, int j)
 ------------------------------------------------------------------------- */
 
 static constexpr int RESTART_FORMAT =
-    20261219;    // the format's tag (a date, raised at each change)
+    20261222;    // the format's tag (a date, raised at each change)
 
 // per type pair: E, nu, Un, Us, Unref, dref, Unscaling
 static constexpr int NRESTART_COEFFS = 7;
@@ -510,7 +513,7 @@ std::vector<std::pair<void *, size_t>> DLSMParams::restart_settings()
   return {{&rbond, sizeof(double)}, {&shear, sizeof(int)},        {&failure, sizeof(int)},
           {&model, sizeof(int)},    {&thick, sizeof(double)},     {&vuser, sizeof(double)},
           {&vpart, sizeof(double)}, {&weibull_m, sizeof(double)}, {&weibull_seed, sizeof(int)},
-          {&surface, sizeof(int)}};
+          {&surface, sizeof(int)},  {&auser, sizeof(double)}};
 }
 
 void DLSMParams::write_restart_settings(FILE *fp, std::uint64_t &h)
@@ -652,8 +655,9 @@ void DLSMParams::check_restart_values(int **setflag) const
        shear == DLSM::SHEAR_CONSERVATIVE) &&
       (failure == DLSM::FAIL_NORMAL || failure == DLSM::FAIL_NORMAL_SHEAR) &&
       (model == DLSM::SOLID3D || model == DLSM::PLANE_STRESS || model == DLSM::PLANE_STRAIN) &&
-      thick > 0.0 && std::isfinite(thick) && vuser >= 0.0 && std::isfinite(vuser) && vpart >= 0.0 &&
-      std::isfinite(vpart) && weibull_m >= 0.0 && std::isfinite(weibull_m) && weibull_seed >= 0 &&
+      thick > 0.0 && std::isfinite(thick) && vuser >= 0.0 && std::isfinite(vuser) && auser >= 0.0 &&
+      std::isfinite(auser) && vpart >= 0.0 && std::isfinite(vpart) && weibull_m >= 0.0 &&
+      std::isfinite(weibull_m) && weibull_seed >= 0 &&
       (surface == DLSM::SURFACE_NONE || surface == DLSM::SURFACE_MIRROR) &&
       (surface_exclude.empty() || surface == DLSM::SURFACE_MIRROR);
   for (int i = 1; i <= atom->ntypes && ok; i++)

@@ -59,6 +59,7 @@ class DLSMParams : protected Pointers {
   DLSM::Model model = DLSM::SOLID3D;
   double thick = 1.0;        // thickness of a 2D model (distance)
   double vuser = 0.0;        // volume (3D) or area (2D) per particle given by the user, 0 if none
+  double auser = 0.0;        // geometry coefficient alpha given by the user (1/distance), 0 if none
   double weibull_m = 0.0;    // Weibull shape of the bond strengths, 0 = homogeneous
   int weibull_seed = 0;      // seed of the bond strengths
   DLSM::Surface surface = DLSM::SURFACE_NONE;    // the correction of free surfaces

@@ -105,6 +105,7 @@ class PairDLSM : public Pair {
   struct Coordination {
     int nbfull = 0;
     bigint nbond_all = 0;
+    bigint nfull = 0;    // particles with nbfull bonds
     bool thin = false;
   };
   Coordination coordination();

@@ -32,10 +32,12 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -203,9 +205,29 @@ PairDLSM::Coordination PairDLSM::coordination()
   MPI_Allreduce(s, sall, 2, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&nbond_local, &c.nbond_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (c.nbond_all == 0) error->all(FLERR, "Pair style dlsm: the model has no bonds");
+  c.nfull = (bigint) sall[1];
   c.thin = nbond_lattice > nbfull;    // no particle has all the lattice's bonds
   const bool thin = c.thin;
-  alpha = thin ? 0.5 * suml2_lattice / par.vpart : sall[0] / sall[1] / par.vpart;
+  if (par.auser > 0.0)
+    alpha = par.auser;
+  else
+    alpha = thin ? 0.5 * suml2_lattice / par.vpart : sall[0] / sall[1] / par.vpart;
+  // a lattice body's interior is most of it, and a full site the commonest; in a random
+  // packing the coordination scatters about its mean, the most coordinated particles are a
+  // minority, and their alpha makes the springs too soft (26 % on a 2d packing with rbond 1.5 d:
+  // 7 bonds against 5.85 on average, alpha 4.71 against 3.48)
+  if (par.auser == 0.0 && !thin && !bonds->compact && first_setup) {
+    std::vector<bigint> hist(nbfull + 1, 0), hall(nbfull + 1, 0);
+    for (int i = 0; i < nlocal; i++) hist[npartner[i]]++;
+    MPI_Allreduce(hist.data(), hall.data(), nbfull + 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    const int mode = std::max_element(hall.begin(), hall.end()) - hall.begin();
+    if (mode != nbfull && comm->me == 0)
+      error->warning(FLERR,
+                     "Pair style dlsm: {} of {} particles have the most bonds any has ({}), "
+                     "{} the commonest number ({}), and alpha is the mean of the former: an "
+                     "irregular packing? Give its alpha (pair_style dlsm keyword alpha)",
+                     c.nfull, atom->natoms, nbfull, hall[mode], mode);
+  }
   if (thin && par.surface == DLSM::SURFACE_NONE && comm->me == 0 && first_setup)
     error->warning(FLERR,
                    "Pair style dlsm: no particle has all {} bonds of the lattice (at most {}: a "
@@ -290,7 +312,9 @@ void PairDLSM::print_summary(const Coordination &c, int shear_springs, const std
                  "{}, surface {}\n{}",
                  c.nbond_all / 2, (double) c.nbond_all / atom->natoms, c.nbfull, dsize, par.vpart,
                  alpha,
-                 c.thin ? fmt::format(" (of the lattice's {} bonds per site)", nbond_lattice) : "",
+                 par.auser > 0.0 ? " (given)"
+                     : c.thin ? fmt::format(" (of the lattice's {} bonds per site)", nbond_lattice)
+                              : "",
                  shear_springs ? "on" : "off", break_active ? "breakable" : "unbreakable",
                  par.surface == DLSM::SURFACE_MIRROR ? "mirror" : "none", pairs);
 }

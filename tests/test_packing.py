@@ -1,0 +1,140 @@
+"""Models that are no lattice (issue 16, section 5): a random packing made by LAMMPS itself
+(create_atoms random, then pair_style soft and minimize), read back with read_data.
+
+- Without the keyword alpha such a model is warned of: its most coordinated particles, over
+  which alpha is averaged on a lattice, are a minority.
+- With alpha = <sum over a particle's bonds of l0^2 / 2> / V_p over all particles of the
+  periodic packing, an affine strain gives the continuum's stresses within the sampling of
+  the packing's bond directions.
+- alpha given on a lattice scales every stress by the lattice's alpha over the given one.
+"""
+import re
+
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+
+from lmp import lame, run_ok
+
+L = 30.0               # periodic square (lj units; the packing's spacing is about 1)
+FRACTION = 0.85        # particles per area, as a fraction of the triangular lattice's
+E, NU = 1.0, 0.2
+STRAIN = 1.0e-6
+
+PACK = f"""
+units lj
+dimension 2
+boundary p p p
+atom_modify map array
+region box prism 0 {L} 0 {L} -0.5 0.5 0 0 0
+create_box 1 box
+create_atoms 1 random {round(FRACTION * L * L / (np.sqrt(3) / 2))} 12345 NULL overlap 0.6 maxtry 200
+mass 1 1.0
+pair_style soft 1.0
+pair_coeff * * 20.0
+minimize 0 1e-10 20000 200000
+write_data pack.data nocoeff
+"""
+
+
+@pytest.fixture(scope="module")
+def packing():
+    r = run_ok(PACK)
+    text = (r.workdir / "pack.data").read_text()
+    n = int(re.search(r"^(\d+) atoms", text, re.M).group(1))
+    rows = [row for row in text.split("Atoms")[1].split("Velocities")[0].splitlines()[1:]
+            if row.strip()]
+    assert len(rows) == n
+    xy = np.array([[float(v) for v in row.split()[2:4]] for row in rows]) % L
+    return r.workdir / "pack.data", xy
+
+
+def mean_alpha(xy, rbond):
+    """alpha over all particles of the periodic packing (each bond once), and V_p."""
+    pairs = cKDTree(xy, boxsize=L).query_pairs(rbond, output_type="ndarray")
+    dv = xy[pairs[:, 0]] - xy[pairs[:, 1]]
+    dv -= L * np.round(dv / L)
+    vp = L * L / len(xy)
+    return float((dv ** 2).sum() / (len(xy) * vp)), vp, len(pairs)
+
+
+def affine(data, pair_style, deform):
+    r = run_ok(f"""
+units lj
+dimension 2
+boundary p p p
+atom_modify map array
+read_data {data}
+mass 1 1.0
+{pair_style}
+pair_coeff * * {E} {NU} none
+run 0
+{deform}
+run 0
+print "STRESS $(-pxx:%.12e) $(-pyy:%.12e) $(-pxy:%.12e)"
+""")
+    return [float(v) / STRAIN for v in re.search(r"^STRESS (\S+) (\S+) (\S+)", r.output,
+                                                  re.M).groups()], r
+
+
+def test_irregular_packing_without_alpha_is_warned_of(packing):
+    data, xy = packing
+    _, r = affine(data, f"pair_style dlsm 1.5 plane stress volume {L * L / len(xy)}", "")
+    m = re.search(r"WARNING: Pair style dlsm: (\d+) of (\d+) particles have the most bonds any "
+                  r"has \((\d+)\), (\d+) the commonest number \((\d+)\), and alpha is the mean of "
+                  r"the former: an irregular packing\? Give its alpha \(pair_style dlsm keyword "
+                  r"alpha\)", r.output)
+    assert m, r.output[-2000:]
+    nfull, n, nmax, nmode, mode = map(int, m.groups())
+    assert n == len(xy) and nmode > nfull and mode < nmax
+    _, r = affine(data, f"pair_style dlsm 1.5 plane stress volume {L * L / len(xy)} alpha 3.0",
+                  "")
+    assert "irregular packing" not in r.output and "alpha 3 (given)" in r.output
+
+
+@pytest.mark.parametrize("rbond", [1.5, 2.5])
+def test_packing_alpha_gives_the_continuum_under_affine_strain(packing, rbond):
+    """C11, C12 and C66 of plane stress within 2.5 %: an affine strain has the continuum's
+    energy when the bond directions, weighted by l0^2, are isotropic to fourth order, which a
+    random packing is only statistically: the anisotropy of a sample of n bonds is of order
+    1/sqrt(n) (1/sqrt(2582) = 2.0 % at rbond 1.5, 1.1 % at 2.5); measured 0.6 % and 0.4 %."""
+    data, xy = packing
+    alpha, vp, nbonds = mean_alpha(xy, rbond)
+    style = f"pair_style dlsm {rbond} plane stress thickness 1.0 volume {vp} alpha {alpha!r}"
+    sxx, syy, _ = affine(data, style, f"change_box all x scale {1 + STRAIN} remap units box")[0]
+    _, _, sxy = affine(data, style, f"change_box all xy final {L * STRAIN} remap units box")[0]
+    lam, mu = lame(E, NU, plane_stress=True)
+    for got, want in ((sxx, lam + 2 * mu), (syy, lam), (sxy, mu)):
+        assert got == pytest.approx(want, rel=0.025), (got, want, nbonds)
+
+
+def test_alpha_given_scales_the_stresses():
+    """k_n and k_s are proportional to 1 / alpha: the triangular lattice's stress with alpha
+    given as twice its own is half (to round-off). Its own: spacing a with sqrt(3)/2 a^2 = 1
+    (lattice hex 1.0 in lj units), V_p = 1 (thickness 1), 3 bonds of length a per particle:
+    alpha = 3 a^2 / V_p = 2 sqrt(3)."""
+    base = """
+units lj
+dimension 2
+boundary p p p
+atom_modify map array
+lattice hex 1.0
+region box prism 0 6 0 4 -0.5 0.5 0 0 0
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+{style}
+pair_coeff * * 1.0 0.2 none
+run 0
+change_box all x scale 1.000001 remap units box
+run 0
+print "STRESS $(-pxx:%.15e) $(-pyy:%.15e)"
+"""
+    r = run_ok(base.format(style="pair_style dlsm 1.1"))
+    own = 2 * np.sqrt(3)
+    assert float(re.search(r"alpha (\S+),", r.output).group(1)) == pytest.approx(own, rel=1e-5)
+    s1 = [float(v) for v in re.search(r"^STRESS (\S+) (\S+)", r.output, re.M).groups()]
+    r = run_ok(base.format(style=f"pair_style dlsm 1.1 alpha {2 * own!r}"))
+    s2 = [float(v) for v in re.search(r"^STRESS (\S+) (\S+)", r.output, re.M).groups()]
+    for a, b in zip(s1, s2):
+        assert b == pytest.approx(a / 2, rel=1e-12)
