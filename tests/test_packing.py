@@ -9,12 +9,13 @@
 - alpha given on a lattice scales every stress by the lattice's alpha over the given one.
 """
 import re
+import sys
 
 import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from lmp import lame, run_ok
+from lmp import LMP, ROOT, lame, run_ok
 
 L = 30.0               # periodic square (lj units; the packing's spacing is about 1)
 FRACTION = 0.85        # particles per area, as a fraction of the triangular lattice's
@@ -138,3 +139,45 @@ print "STRESS $(-pxx:%.15e) $(-pyy:%.15e)"
     s2 = [float(v) for v in re.search(r"^STRESS (\S+) (\S+)", r.output, re.M).groups()]
     for a, b in zip(s1, s2):
         assert b == pytest.approx(a / 2, rel=1e-12)
+
+
+# ---- tools/dlsm_packing.py: a tile, its alpha after relaxing, and a body of copies of it
+
+def packing_tool():
+    sys.path.insert(0, str(ROOT / "tools"))
+    import dlsm_packing
+    return dlsm_packing
+
+
+@pytest.fixture(scope="module")
+def tile(tmp_path_factory):
+    tool = packing_tool()
+    work = tmp_path_factory.mktemp("tile")
+    run_ok(tool.tile_script(30, 0.85, 1, 1.0, work / "tile.data"), workdir=work)
+    return tool, work / "tile.data", tool.elastic(LMP, work / "tile.data", 2.5, NU)
+
+
+def test_relaxed_packing_is_isotropic_with_the_nu_asked(tile):
+    """A random packing is isotropic only statistically: the relaxed tile's shear constant
+    C66 within 2 % of the isotropic (C11 - C12) / 2 and its nu within 2 % of the one asked
+    (rbond 2.5 d, 17.9 bonds per particle, 7,900 bonds: a sampling error of about 1 %;
+    measured 0.9 % and 0.8 %). It is softer than the affine estimate (3 % in E: non-affine
+    relaxation), which alpha_relaxed undoes."""
+    tool, data, r = tile
+    assert abs(r["relaxed"]["C66_over_isotropic"] - 1) < 0.02, r["relaxed"]
+    assert abs(r["relaxed"]["nu"] / NU - 1) < 0.02, r["relaxed"]
+    assert 0.9 < r["relaxed"]["E"] < r["affine"]["E"]
+
+
+def test_body_of_tile_copies_has_the_tile_constants(tile, tmp_path):
+    """A 2 x 2 copy of the tile, given the tile's alpha_relaxed and V_p, has E = 1 and the
+    tile's nu after relaxing: under a homogeneous strain the copies start alike and so move
+    alike, step for step, to round-off (measured 8e-12); asserted 1e-6."""
+    tool, data, r = tile
+    run_ok(f"units lj\ndimension 2\natom_modify map array\nread_data {data}\n"
+           f"replicate 2 2 1\nwrite_data {tmp_path / 'big.data'} nocoeff\n", workdir=tmp_path)
+    big = tool.elastic(LMP, tmp_path / "big.data", 2.5, NU)
+    assert big["alpha"] == pytest.approx(r["alpha"], rel=1e-9)       # the same bonds, 4 times
+    scale = big["alpha"] / r["alpha_relaxed"]                         # springs with alpha_relaxed
+    assert big["relaxed"]["E"] * scale == pytest.approx(1.0, abs=1e-6)
+    assert big["relaxed"]["nu"] == pytest.approx(r["relaxed"]["nu"], abs=1e-6)

@@ -1,0 +1,226 @@
+"""Irregular (random) 2d packings for pair_style dlsm, and their geometry coefficient alpha.
+
+    /usr/bin/python3 dlsm_packing.py tile OUT.data [--size 30] [--fraction 0.85] [--seed 1]
+                                     [--d 1.0] [--lmp ../build/lmp]
+    /usr/bin/python3 dlsm_packing.py measure TILE.data --rbond 2.5 --nu 0.2
+                                     [--plane stress|strain] [--thickness 1.0] [--lmp ...]
+
+tile: a periodic square of side SIZE d holding FRACTION times the particles of the triangular
+lattice of spacing d (2 / sqrt(3) / d^2 per area), placed at random by LAMMPS's create_atoms
+random (no two closer than 0.6 d) and relaxed by pair_style soft (cutoff d) and minimize, so
+that few pairs stay closer than about d. Written with write_data (atom style atomic, no
+coefficients). A body is cut from copies of the tile in the user's input:
+
+    read_data tile.data
+    replicate 8 4 1                 # the tile repeats: keep SIZE well above the features
+    change_box all boundary s s p
+    region body ...                 # then delete_atoms region outside ...
+
+measure: the packing's numbers for pair_style dlsm with this rbond: the volume per particle
+V_p = area * thickness / N, alpha = sum over all bonds of l0^2 / (N V_p) (each bond once,
+every particle of the periodic tile counted: it has no surface), and the elastic constants
+C11, C12, C66 that the springs give (E = 1 in lj units, the nu asked for) under an affine
+strain of 1e-6 and after the particles relax by fix dlsm/damp; E and nu follow from them
+(plane stress: E = (C11^2 - C12^2) / C11, nu = C12 / C11; plane strain as the formulas of
+the isotropic continuum). A random packing relaxes non-affinely and is softer than its alpha
+predicts: alpha_relaxed = alpha * E_relaxed / E is the alpha that restores E after relaxing.
+Prints the numbers and the pair_style line; --json for a machine-readable copy.
+
+As a module: tile_script(...), read_positions(path), alpha(xy, box, rbond, thickness),
+elastic(...).
+"""
+import argparse
+import json
+import math
+import re
+import subprocess
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+STRAIN = 1.0e-6          # affine strain of the patch tests (small: springs stay linear, 1e-6)
+RELAX_STEPS = 20000      # damped steps of the relaxed patch test (the stress then changes by
+                         # less than 1e-4 per 5000 steps on a 30 d tile)
+DAMP = 0.7               # fix dlsm/damp coefficient of the relaxation
+DT_FRACTION = 0.3        # time step as a fraction of the pair style's measured critical step
+
+
+def tile_script(size, fraction, seed, d, out):
+    n = round(fraction * size * size / (math.sqrt(3) / 2))
+    L = size * d
+    return f"""units lj
+dimension 2
+boundary p p p
+atom_modify map array
+region box prism 0 {L!r} 0 {L!r} -0.5 0.5 0 0 0
+create_box 1 box
+create_atoms 1 random {n} {seed} NULL overlap {0.6 * d!r} maxtry 200
+mass 1 1.0
+pair_style soft {d!r}
+pair_coeff * * 20.0
+minimize 0 1e-10 20000 200000
+write_data {out} nocoeff
+"""
+
+
+def run_lammps(lmp, script, workdir):
+    (workdir / "in.packing").write_text(script)
+    p = subprocess.run([str(lmp), "-in", "in.packing", "-log", "log.lammps", "-nocite"],
+                       cwd=workdir, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise SystemExit(f"dlsm_packing: LAMMPS failed:\n{(p.stdout + p.stderr)[-2000:]}")
+    return p.stdout
+
+
+def read_positions(path):
+    """(x, y) of the atoms of a 2d data file written by write_data, and the box (lx, ly)."""
+    text = Path(path).read_text()
+    n = int(re.search(r"^(\d+) atoms", text, re.M).group(1))
+    lo_hi = {ax: [float(v) for v in re.search(rf"^(\S+) (\S+) {ax}lo {ax}hi", text, re.M).groups()]
+             for ax in "xy"}
+    rows = [row for row in text.split("Atoms")[1].split("Velocities")[0].splitlines()[1:]
+            if row.strip()]
+    if len(rows) != n:
+        raise SystemExit(f"dlsm_packing: {path} lists {len(rows)} atoms, its header {n}")
+    xy = np.array([[float(v) for v in row.split()[2:4]] for row in rows])
+    box = np.array([lo_hi["x"][1] - lo_hi["x"][0], lo_hi["y"][1] - lo_hi["y"][0]])
+    return (xy - [lo_hi["x"][0], lo_hi["y"][0]]) % box, box
+
+
+def alpha(xy, box, rbond, thickness=1.0):
+    """alpha (1/distance, the thickness included), V_p and bonds per particle (each bond at
+    both ends) of the periodic packing."""
+    from scipy.spatial import cKDTree
+    pairs = cKDTree(xy, boxsize=box).query_pairs(rbond, output_type="ndarray")
+    dv = xy[pairs[:, 0]] - xy[pairs[:, 1]]
+    dv -= box * np.round(dv / box)
+    vp = box[0] * box[1] * thickness / len(xy)
+    return float((dv ** 2).sum() / (len(xy) * vp)), vp, 2 * len(pairs) / len(xy)
+
+
+def patch_script(data, style, nu, deform, relax, steps):
+    body = f"""units lj
+dimension 2
+boundary p p p
+atom_modify map array
+read_data {data}
+mass 1 1.0
+{style}
+pair_coeff * * 1.0 {nu!r} none
+run 0
+{deform}
+run 0
+print "AFFINE $(-pxx:%.12e) $(-pyy:%.12e) $(-pxy:%.12e)"
+"""
+    if relax:
+        body += f"""fix nve all nve
+fix damp all dlsm/damp {DAMP}
+run {steps}
+print "RELAXED $(-pxx:%.12e) $(-pyy:%.12e) $(-pxy:%.12e)"
+"""
+    return body
+
+
+def critical_dt(output):
+    m = re.search(r"pair dlsm: critical time step (\S+)", output)
+    return float(m.group(1))
+
+
+def constants(C11, C12, C66, plane):
+    """E, nu (and the isotropy check C66 / ((C11 - C12) / 2)) from in-plane constants."""
+    if plane == "stress":
+        E, nu = (C11 ** 2 - C12 ** 2) / C11, C12 / C11
+    else:      # plane strain: C11 = lambda + 2 mu, C12 = lambda
+        lam, mu = C12, (C11 - C12) / 2
+        nu = lam / (2 * (lam + mu))
+        E = mu * (3 * lam + 2 * mu) / (lam + mu)
+    return E, nu, C66 / ((C11 - C12) / 2)
+
+
+def elastic(lmp, data, rbond, nu, plane="stress", thickness=1.0, relax=True,
+            steps=RELAX_STEPS):
+    """Affine (and relaxed) C11, C12, C66, E, nu of the tile with the all-particle alpha."""
+    xy, box = read_positions(data)
+    a, vp, nb = alpha(xy, box, rbond, thickness)
+    style = (f"pair_style dlsm {rbond!r} plane {plane} thickness {thickness!r} "
+             f"volume {vp / thickness!r} alpha {a!r}")
+    work = Path(tempfile.mkdtemp(prefix="dlsm_packing_"))
+    deform = {"xx": f"change_box all x scale {1 + STRAIN!r} remap units box",
+              "xy": f"change_box all xy final {box[1] * STRAIN!r} remap units box"}
+    # the time step: a fraction of the critical one the pair style measures at set-up
+    probe = run_lammps(lmp, patch_script(Path(data).resolve(), style, nu, "", False, 0), work)
+    dt = DT_FRACTION * critical_dt(probe)
+    out = {}
+    for mode, cmd in deform.items():
+        text = run_lammps(lmp, patch_script(Path(data).resolve(), style + f"\ntimestep {dt!r}",
+                                            nu, cmd, relax, steps), work)
+        out[mode] = {k: [float(v) / STRAIN for v in re.search(rf"^{k.upper()} (\S+) (\S+) (\S+)",
+                                                                 text, re.M).groups()]
+                     for k in (("affine", "relaxed") if relax else ("affine",))}
+    result = {"particles": len(xy), "box": box.tolist(), "rbond": rbond, "nu_asked": nu,
+              "plane": plane, "thickness": thickness, "volume_per_particle": vp,
+              "bonds_per_particle": nb, "alpha": a, "pair_style": style}
+    for state in out["xx"]:
+        C11, C12 = out["xx"][state][0] / thickness, out["xx"][state][1] / thickness
+        C66 = out["xy"][state][2] / thickness
+        E, nu_, iso = constants(C11, C12, C66, plane)
+        result[state] = {"C11": C11, "C12": C12, "C66": C66, "E": E, "nu": nu_,
+                         "C66_over_isotropic": iso}
+    if relax:
+        result["alpha_relaxed"] = a * result["relaxed"]["E"]
+    return result
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    t = sub.add_parser("tile", help="make a periodic relaxed random packing")
+    t.add_argument("out", type=Path)
+    t.add_argument("--size", type=float, default=30.0, help="side in units of d")
+    t.add_argument("--fraction", type=float, default=0.85,
+                   help="particles per area over the triangular lattice's")
+    t.add_argument("--seed", type=int, default=1)
+    t.add_argument("--d", type=float, default=1.0, help="spacing (distance units)")
+    m = sub.add_parser("measure", help="alpha, V_p and elastic constants of a tile")
+    m.add_argument("data", type=Path)
+    m.add_argument("--rbond", type=float, required=True)
+    m.add_argument("--nu", type=float, required=True)
+    m.add_argument("--plane", choices=("stress", "strain"), default="stress")
+    m.add_argument("--thickness", type=float, default=1.0)
+    m.add_argument("--no-relax", action="store_true", help="the affine constants only")
+    m.add_argument("--json", type=Path)
+    for p in (t, m):
+        p.add_argument("--lmp", type=Path, default=HERE / "../build/lmp")
+    args = ap.parse_args()
+    if args.cmd == "tile":
+        if not 0.0 < args.fraction <= 1.0:
+            raise SystemExit("dlsm_packing: --fraction must be in (0, 1]")
+        out = args.out.resolve()
+        work = Path(tempfile.mkdtemp(prefix="dlsm_packing_"))
+        run_lammps(args.lmp.resolve(), tile_script(args.size, args.fraction, args.seed, args.d,
+                                                   out), work)
+        xy, box = read_positions(out)
+        print(f"{out}: {len(xy)} particles in {box[0]:g} x {box[1]:g}")
+        return
+    r = elastic(args.lmp.resolve(), args.data, args.rbond, args.nu, args.plane, args.thickness,
+                relax=not args.no_relax)
+    print(f"{r['particles']} particles, {r['bonds_per_particle']:.2f} bonds per particle, "
+          f"V_p {r['volume_per_particle']:.6g}, alpha {r['alpha']:.6g}")
+    for state in ("affine", "relaxed"):
+        if state in r:
+            s = r[state]
+            print(f"{state:8s} C11 {s['C11']:.5g} C12 {s['C12']:.5g} C66 {s['C66']:.5g}: "
+                  f"E {s['E']:.4f} (asked 1), nu {s['nu']:.4f} (asked {args.nu:g}), "
+                  f"C66 / isotropic {s['C66_over_isotropic']:.4f}")
+    if "alpha_relaxed" in r:
+        print(f"alpha that restores E after relaxing: {r['alpha_relaxed']:.6g}")
+    print(r["pair_style"])
+    if args.json:
+        args.json.write_text(json.dumps(r, indent=1))
+
+
+if __name__ == "__main__":
+    main()
