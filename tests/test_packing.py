@@ -181,3 +181,56 @@ def test_body_of_tile_copies_has_the_tile_constants(tile, tmp_path):
     scale = big["alpha"] / r["alpha_relaxed"]                         # springs with alpha_relaxed
     assert big["relaxed"]["E"] * scale == pytest.approx(1.0, abs=1e-6)
     assert big["relaxed"]["nu"] == pytest.approx(r["relaxed"]["nu"], abs=1e-6)
+
+
+WAVE = """
+units lj
+dimension 2
+atom_modify map array
+read_data {data}
+replicate {nx} {ny} 1
+mass 1 {vp!r}
+pair_style dlsm 2.5 plane stress thickness 1.0 volume {vp!r} alpha {alpha!r}
+pair_coeff * * {E} {nu} none
+run 0 post no
+fix x0 all store/state 0 {axis}u
+variable k equal 2*PI/l{axis}
+variable s atom sin(v_k*f_x0)
+variable du atom 1e-6*l{axis}*v_s
+displace_atoms all move {move} units box
+compute pu all property/atom {axis}u
+variable su atom (c_pu-f_x0)*v_s
+variable ss atom v_s*v_s
+compute amp all reduce sum v_su v_ss
+variable A equal c_amp[1]/c_amp[2]
+timestep 0.5
+fix nve all nve
+thermo_style custom step time v_A
+thermo_modify format float %.12g
+thermo 5
+run 1500
+"""
+
+
+@pytest.mark.parametrize("axis", ["x", "y"])
+def test_p_wave_speed_of_the_packing(tile, axis):
+    """A body of 10 tiles in a row (300 d, periodic) with the tile's alpha_relaxed and mass
+    rho V_p (rho 1): its longest longitudinal mode u = A sin(2 pi x / L), the neighbours
+    across the width held by periodicity (plane-stress C11), oscillates with period L / c_p,
+    c_p = sqrt(E / (rho (1 - nu^2))), within 1 % (the lattice's dispersion at a wavelength of
+    300 d is 1e-4; the packing's nu is 0.8 % from the one asked, which moves c_p by 0.03 %;
+    measured 0.04 % along x, 0.12 % along y). With the affine alpha it would be 1.5 % too
+    fast."""
+    tool, data, r = tile
+    nx, ny = (10, 1) if axis == "x" else (1, 10)
+    move = "v_du 0 0" if axis == "x" else "0 v_du 0"
+    run = run_ok(WAVE.format(data=data, nx=nx, ny=ny, vp=r["volume_per_particle"],
+                             alpha=r["alpha_relaxed"], E=E, nu=NU, axis=axis, move=move))
+    rows = re.findall(r"^\s+\d+\s+(\S+)\s+(\S+)\s*$", run.output, re.M)
+    t, amp = np.array(rows, dtype=float).T
+    zeros = [t[i] - amp[i] * (t[i + 1] - t[i]) / (amp[i + 1] - amp[i])
+             for i in range(len(amp) - 1) if amp[i] * amp[i + 1] < 0]
+    assert len(zeros) >= 4, zeros
+    period = 2 * np.mean(np.diff(zeros))
+    c = 30.0 * 10 / period
+    assert c == pytest.approx(np.sqrt(E / (1 - NU ** 2)), rel=0.01)
