@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from lmp import ROOT, run_example
+from lmp import LMP, ROOT, run_example, run_ok
 
 sys.path.insert(0, str(ROOT / "tools"))
 import dlsm_cracks  # noqa: E402
@@ -127,3 +127,23 @@ def test_second_phase_hides_the_lattice():
                            for hx, hy, hr in HOLES])
     assert len(off) >= 8
     assert np.sqrt(np.mean(off ** 2)) > 5.0, off
+
+
+def test_packing_plate_stores_the_blast_work(tmp_path):
+    """The plate cut from copies of a random tile (tools/dlsm_packing.py, -var packing: issue
+    16, section 5) with the tile's alpha_relaxed and area per particle: without breaking, the
+    blast's work is stored as on the lattice, within 1e-3 (shear conservative; measured
+    3.7e-4), so the packing path of the input (read_data, replicate, cut, masses rho V_p t,
+    the forces on the wall particles it finds) is consistent."""
+    sys.path.insert(0, str(ROOT / "tools"))
+    import dlsm_packing
+    run_ok(dlsm_packing.tile_script(30, 0.85, 3, D, tmp_path / "tile.data", units="si"),
+           workdir=tmp_path)
+    rbond = 2.5 * D
+    m = dlsm_packing.elastic(LMP, tmp_path / "tile.data", rbond, 0.21, thickness=D)
+    (t, W, pe, ke, rel, broken), _ = blast(packing=tmp_path / "tile.data", rbond=rbond,
+                                           vp=m["volume_per_particle"] / D,
+                                           alpha=m["alpha_relaxed"], surface="none",
+                                           Unstar=1.0, tend=40e-6, shear="conservative")
+    assert broken[-1] == 0 and W.max() > 0
+    assert np.max(np.abs(pe + ke - W)) < 1e-3 * W.max()

@@ -1,7 +1,7 @@
 """Irregular (random) 2d packings for pair_style dlsm, and their geometry coefficient alpha.
 
     /usr/bin/python3 dlsm_packing.py tile OUT.data [--size 30] [--fraction 0.85] [--seed 1]
-                                     [--d 1.0] [--lmp ../build/lmp]
+                                     [--d 1.0] [--units lj] [--lmp ../build/lmp]
     /usr/bin/python3 dlsm_packing.py measure TILE.data --rbond 2.5 --nu 0.2
                                      [--plane stress|strain] [--thickness 1.0] [--lmp ...]
 
@@ -45,12 +45,13 @@ RELAX_STEPS = 20000      # damped steps of the relaxed patch test (the stress th
                          # less than 1e-4 per 5000 steps on a 30 d tile)
 DAMP = 0.7               # fix dlsm/damp coefficient of the relaxation
 DT_FRACTION = 0.3        # time step as a fraction of the pair style's measured critical step
+SKIN = 0.2               # neighbor skin / rbond (LAMMPS's default skin is in absolute units)
 
 
-def tile_script(size, fraction, seed, d, out):
+def tile_script(size, fraction, seed, d, out, units="lj"):
     n = round(fraction * size * size / (math.sqrt(3) / 2))
     L = size * d
-    return f"""units lj
+    return f"""units {units}
 dimension 2
 boundary p p p
 atom_modify map array
@@ -58,8 +59,10 @@ region box prism 0 {L!r} 0 {L!r} -0.5 0.5 0 0 0
 create_box 1 box
 create_atoms 1 random {n} {seed} NULL overlap {0.6 * d!r} maxtry 200
 mass 1 1.0
+neighbor {0.3 * d!r} bin
 pair_style soft {d!r}
 pair_coeff * * 20.0
+min_modify dmax {0.1 * d!r}
 minimize 0 1e-10 20000 200000
 write_data {out} nocoeff
 """
@@ -100,13 +103,14 @@ def alpha(xy, box, rbond, thickness=1.0):
     return float((dv ** 2).sum() / (len(xy) * vp)), vp, 2 * len(pairs) / len(xy)
 
 
-def patch_script(data, style, nu, deform, relax, steps):
+def patch_script(data, style, rbond, nu, deform, relax, steps):
     body = f"""units lj
 dimension 2
 boundary p p p
 atom_modify map array
 read_data {data}
 mass 1 1.0
+neighbor {SKIN * rbond!r} bin
 {style}
 pair_coeff * * 1.0 {nu!r} none
 run 0
@@ -150,12 +154,12 @@ def elastic(lmp, data, rbond, nu, plane="stress", thickness=1.0, relax=True,
     deform = {"xx": f"change_box all x scale {1 + STRAIN!r} remap units box",
               "xy": f"change_box all xy final {box[1] * STRAIN!r} remap units box"}
     # the time step: a fraction of the critical one the pair style measures at set-up
-    probe = run_lammps(lmp, patch_script(Path(data).resolve(), style, nu, "", False, 0), work)
+    probe = run_lammps(lmp, patch_script(Path(data).resolve(), style, rbond, nu, "", False, 0), work)
     dt = DT_FRACTION * critical_dt(probe)
     out = {}
     for mode, cmd in deform.items():
         text = run_lammps(lmp, patch_script(Path(data).resolve(), style + f"\ntimestep {dt!r}",
-                                            nu, cmd, relax, steps), work)
+                                            rbond, nu, cmd, relax, steps), work)
         out[mode] = {k: [float(v) / STRAIN for v in re.search(rf"^{k.upper()} (\S+) (\S+) (\S+)",
                                                                  text, re.M).groups()]
                      for k in (("affine", "relaxed") if relax else ("affine",))}
@@ -184,6 +188,7 @@ def main():
                    help="particles per area over the triangular lattice's")
     t.add_argument("--seed", type=int, default=1)
     t.add_argument("--d", type=float, default=1.0, help="spacing (distance units)")
+    t.add_argument("--units", default="lj", help="LAMMPS units the data file is for")
     m = sub.add_parser("measure", help="alpha, V_p and elastic constants of a tile")
     m.add_argument("data", type=Path)
     m.add_argument("--rbond", type=float, required=True)
@@ -201,7 +206,7 @@ def main():
         out = args.out.resolve()
         work = Path(tempfile.mkdtemp(prefix="dlsm_packing_"))
         run_lammps(args.lmp.resolve(), tile_script(args.size, args.fraction, args.seed, args.d,
-                                                   out), work)
+                                                   out, args.units), work)
         xy, box = read_positions(out)
         print(f"{out}: {len(xy)} particles in {box[0]:g} x {box[1]:g}")
         return

@@ -2,8 +2,8 @@
 counts the cracks around each hole (tools/dlsm_cracks.py), and draws the crack over time, the
 energy budget and the sweep of the second phase's fraction and strength ratio.
 
-    /usr/bin/python3 run_blast.py [--cases NAME ...] [--sweep] [--budget] [--np 1] [--jobs 2]
-                                  [--lmp ../../build/lmp] [--out runs] [--replot]
+    /usr/bin/python3 run_blast.py [--cases NAME ...] [--sweep] [--budget] [--packing] [--np 1]
+                                  [--jobs 2] [--lmp ../../build/lmp] [--out runs] [--replot]
 
 Each case runs in OUT/NAME (blast_NAME.txt, dump.NAME, log.lammps). Figures: OUT/sequence.png
 (the main cases' damage at four times), OUT/energy.png (the budget of the homogeneous plate),
@@ -18,6 +18,7 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -52,6 +53,11 @@ for _s in ("yes", "conservative", "no"):
         CASES[f"budget_{_s}_{_dt:g}"] = ({"shear": _s, "dtfrac": _dt},
                                          f"homogeneous, shear {_s}, dt {_dt:g} d/cp")
 MAIN = ["homogeneous", "two_phase", "middle", "middle_two_phase"]
+# the same plate cut from copies of a random tile (tools/dlsm_packing.py; issue 16, section 5):
+# a 60 d tile of seed 5, rbond 2.5 d, its alpha_relaxed for nu 0.21 and thickness d; Un / d
+# 3.5e-4 (ours: the lattice's 1.5e-4 breaks 1.7 times as many bonds on the packing, whose
+# longer bonds reach Un at smaller strains; no strength calibration for packings yet)
+PACKING = {"size": 60, "seed": 5, "rbond": 2.5, "Unstar": 3.5e-4}
 
 
 def launcher(np_):
@@ -68,6 +74,40 @@ def run_case(lmp, np_, name, variables, out):
     for k, v in variables.items():
         cmd += ["-var", k, repr(v) if isinstance(v, float) else str(v)]
     subprocess.run(cmd + ["-log", "log.lammps", "-screen", "none"], cwd=work, check=True)
+
+
+def packing_case(lmp, out):
+    """The packing case's variables: makes the tile and measures it (OUT/tile.data,
+    OUT/tile.json) unless they exist."""
+    sys.path.insert(0, str(HERE / "../../tools"))
+    import dlsm_packing
+    data, js = out / "tile.data", out / "tile.json"
+    out.mkdir(parents=True, exist_ok=True)
+    if not js.exists():
+        work = Path(tempfile.mkdtemp(prefix="blast_tile_"))
+        dlsm_packing.run_lammps(Path(lmp).resolve(), dlsm_packing.tile_script(
+            PACKING["size"], 0.85, PACKING["seed"], D, data.resolve(), units="si"), work)
+        m = dlsm_packing.elastic(Path(lmp).resolve(), data, PACKING["rbond"] * D, 0.21,
+                                 thickness=D)
+        js.write_text(json.dumps(m, indent=1))
+    m = json.loads(js.read_text())
+    return {"packing": str(data.resolve()), "vp": m["volume_per_particle"] / D,
+            "alpha": m["alpha_relaxed"], "rbond": PACKING["rbond"] * D, "surface": "none",
+            "Unstar": PACKING["Unstar"]}
+
+
+def compare(out, names, png):
+    """The final damage of the lattice's homogeneous and two-phase plates and the packing's."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(len(names), 1, figsize=(7, 3.5 * len(names)), squeeze=False)
+    for ax, name in zip(axes[:, 0], names):
+        x, y, v = final_damage(out / name, name)
+        draw_plate(ax, x, y, v, CASES[name][0], CASES[name][1])
+    fig.tight_layout()
+    fig.savefig(png, dpi=90)
+    plt.close(fig)
 
 
 def holes_of(variables):
@@ -203,6 +243,8 @@ def main():
     ap.add_argument("--cases", nargs="*", choices=sorted(CASES), default=None)
     ap.add_argument("--sweep", action="store_true", help="also the fraction x ratio sweep")
     ap.add_argument("--budget", action="store_true", help="also the time-step and shear study")
+    ap.add_argument("--packing", action="store_true",
+                    help="also the plate on a random packing (and packing.png)")
     ap.add_argument("--np", type=int, default=1, help="MPI ranks per run")
     ap.add_argument("--jobs", type=int, default=2, help="runs at once")
     ap.add_argument("--lmp", default=str(HERE / "../../build/lmp"))
@@ -215,6 +257,10 @@ def main():
         names += [n for n in CASES if n.startswith("sweep_")]
     if args.budget:
         names += [n for n in CASES if n.startswith("budget_")]
+    if args.packing:
+        CASES["packing"] = (packing_case(args.lmp, out),
+                            "two holes, random packing, homogeneous")
+        names += ["packing"]
     if not args.replot:
         with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
             list(pool.map(lambda n: run_case(args.lmp, args.np, n, CASES[n][0], out), names))
@@ -230,6 +276,9 @@ def main():
         energy(out, "homogeneous", out / "energy.png")
     if args.sweep:
         sweep(out, results, out / "sweep.png")
+    if args.packing:
+        compare(out, [n for n in ("homogeneous", "two_phase", "packing") if n in results],
+                out / "packing.png")
     if args.budget:
         text = budget_table(results)
         (out / "budget.md").write_text(text)
