@@ -27,7 +27,7 @@ predicts: alpha_relaxed = alpha * E_relaxed / E is the alpha that restores E aft
 Prints the numbers and the pair_style line; --json for a machine-readable copy.
 
 As a module: tile_script(...), read_positions(path), alpha(xy, box, rbond, thickness),
-elastic(...).
+elastic(...), prepared(...) (a tile made and measured once, for an example's runner).
 """
 import argparse
 import json
@@ -175,6 +175,20 @@ def elastic(lmp, data, rbond, nu, plane="stress", thickness=1.0, relax=True,
     if relax:
         result["alpha_relaxed"] = a * result["relaxed"]["E"]
     return result
+
+
+def prepared(lmp, folder, size, seed, d, rbond, nu, thickness, units="si", fraction=0.85):
+    """A tile made and measured once: FOLDER/tile.data and FOLDER/tile.json (the measure's
+    numbers, plus "data": the tile's path), reused while they exist."""
+    folder = Path(folder)
+    data, js = folder / "tile.data", folder / "tile.json"
+    folder.mkdir(parents=True, exist_ok=True)
+    if not js.exists():
+        work = Path(tempfile.mkdtemp(prefix="dlsm_packing_"))
+        run_lammps(Path(lmp), tile_script(size, fraction, seed, d, data.resolve(), units), work)
+        m = elastic(Path(lmp), data, rbond, nu, thickness=thickness)
+        js.write_text(json.dumps(m, indent=1))
+    return {**json.loads(js.read_text()), "data": str(data.resolve())}
 
 
 def main():

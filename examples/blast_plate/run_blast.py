@@ -18,7 +18,6 @@ import os
 import re
 import subprocess
 import sys
-import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -77,21 +76,11 @@ def run_case(lmp, np_, name, variables, out):
 
 
 def packing_case(lmp, out):
-    """The packing case's variables: makes the tile and measures it (OUT/tile.data,
-    OUT/tile.json) unless they exist."""
-    sys.path.insert(0, str(HERE / "../../tools"))
+    """The packing case's variables (the tile made and measured once, in OUT)."""
     import dlsm_packing
-    data, js = out / "tile.data", out / "tile.json"
-    out.mkdir(parents=True, exist_ok=True)
-    if not js.exists():
-        work = Path(tempfile.mkdtemp(prefix="blast_tile_"))
-        dlsm_packing.run_lammps(Path(lmp).resolve(), dlsm_packing.tile_script(
-            PACKING["size"], 0.85, PACKING["seed"], D, data.resolve(), units="si"), work)
-        m = dlsm_packing.elastic(Path(lmp).resolve(), data, PACKING["rbond"] * D, 0.21,
-                                 thickness=D)
-        js.write_text(json.dumps(m, indent=1))
-    m = json.loads(js.read_text())
-    return {"packing": str(data.resolve()), "vp": m["volume_per_particle"] / D,
+    m = dlsm_packing.prepared(Path(lmp).resolve(), out, PACKING["size"], PACKING["seed"], D,
+                              PACKING["rbond"] * D, 0.21, D)
+    return {"packing": m["data"], "vp": m["volume_per_particle"] / D,
             "alpha": m["alpha_relaxed"], "rbond": PACKING["rbond"] * D, "surface": "none",
             "Unstar": PACKING["Unstar"]}
 

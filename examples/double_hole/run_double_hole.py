@@ -7,7 +7,7 @@ from our cracks.
 
     /usr/bin/python3 run_double_hole.py [--d 3.125e-5] [--rate 0.625] [--strain 3e-4]
                                         [--cases regular turned] [--np 1] [--threads 1]
-                                        [--jobs 2]
+                                        [--jobs 2] [--packing]
                                         [--lmp ../../build/lmp] [--out runs] [--replot]
 
 Each case runs in OUT/NAME (double_hole_NAME.txt, dump.NAME, log.lammps); figures
@@ -29,10 +29,15 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE / "../../tools"))
+import dlsm_packing  # noqa: E402
 from dlsm_cracks import components  # noqa: E402
 from dlsm_pattern import damage_map, draw, snapshots  # noqa: E402
 
 CASES = {"regular": {"turn": 0}, "turned": {"turn": 1}}
+# --packing: the plate cut from copies of a random tile (tools/dlsm_packing.py; issue 16,
+# section 5) of 60 d, seed 7, rbond 2.5 d, its alpha_relaxed for nu 0.3 and thickness 1 mm
+PACKING = {"size": 60, "seed": 7, "rbond": 2.5}
+THICKNESS = 0.001    # in.double_hole's t (m)
 HOLES = ((3.0, 7.0), (17.0, 3.0))            # in.double_hole's holes (mm), radius 2 mm
 RH = 2.0
 TIPS = {"left": ((1.0, 2.85), 1.0), "right": ((19.0, 7.15), -1.0)}   # tip (mm), growth sense
@@ -62,6 +67,15 @@ def run_case(args, name):
     if args.threads > 1:
         cmd += ["-sf", "omp", "-pk", "omp", str(args.threads)]
     subprocess.run(cmd + ["-log", "log.lammps", "-screen", "none"], cwd=work, check=True)
+
+
+def packing_case(args):
+    """The packing case's variables (the tile made and measured once, in OUT)."""
+    m = dlsm_packing.prepared(args.lmp, args.out, PACKING["size"], PACKING["seed"], args.d,
+                              PACKING["rbond"] * args.d, 0.3, THICKNESS)
+    return {"packing": m["data"], "vp": m["volume_per_particle"] / THICKNESS,
+            "alpha": m["alpha_relaxed"], "rbond": PACKING["rbond"] * args.d, "surface": "none",
+            "grip": 1.0}
 
 
 def reference():
@@ -191,7 +205,7 @@ def figures(results, out):
         axes[0].plot(o, load, label=f"{r['name']} (d {r['d_mm']:g} mm)")
         _, x, y, v = r["frames"][-1]
         panel(axes[1 + k], x, y, v, r["d_mm"],
-              f"{r['name']} lattice: end, opening {o[-1]:.2f} um (peak "
+              f"{r['name']}: end, opening {o[-1]:.2f} um (peak "
               f"{r['peak_N_per_mm']:.3g} N/mm at {r['peak_opening_um']:.2f} um)")
         axes[1 + k].legend(fontsize=7, loc="upper center")
     axes[0].set_xlabel("opening (um)")
@@ -249,9 +263,13 @@ def main():
     ap.add_argument("--lmp", type=Path, default=HERE / "../../build/lmp")
     ap.add_argument("--out", type=Path, default=HERE / "runs")
     ap.add_argument("--replot", action="store_true", help="figures from the runs in OUT")
+    ap.add_argument("--packing", action="store_true", help="also the plate on a random packing")
     args = ap.parse_args()
     args.out = args.out.resolve()
     args.lmp = args.lmp.resolve()
+    if args.packing:
+        CASES["packing"] = packing_case(args)
+        args.cases = list(args.cases) + ["packing"]
     if not args.replot:
         with ThreadPoolExecutor(args.jobs) as pool:
             list(pool.map(lambda name: run_case(args, name), args.cases))
