@@ -13,7 +13,6 @@ import sys
 
 import numpy as np
 import pytest
-from scipy.spatial import cKDTree
 
 from lmp import LMP, ROOT, lame, run_ok
 
@@ -38,25 +37,24 @@ write_data pack.data nocoeff
 """
 
 
+def packing_tool():
+    sys.path.insert(0, str(ROOT / "tools"))
+    import dlsm_packing
+    return dlsm_packing
+
+
 @pytest.fixture(scope="module")
 def packing():
     r = run_ok(PACK)
-    text = (r.workdir / "pack.data").read_text()
-    n = int(re.search(r"^(\d+) atoms", text, re.M).group(1))
-    rows = [row for row in text.split("Atoms")[1].split("Velocities")[0].splitlines()[1:]
-            if row.strip()]
-    assert len(rows) == n
-    xy = np.array([[float(v) for v in row.split()[2:4]] for row in rows]) % L
+    xy, box = packing_tool().read_positions(r.workdir / "pack.data")
+    assert np.allclose(box, L)
     return r.workdir / "pack.data", xy
 
 
 def mean_alpha(xy, rbond):
-    """alpha over all particles of the periodic packing (each bond once), and V_p."""
-    pairs = cKDTree(xy, boxsize=L).query_pairs(rbond, output_type="ndarray")
-    dv = xy[pairs[:, 0]] - xy[pairs[:, 1]]
-    dv -= L * np.round(dv / L)
-    vp = L * L / len(xy)
-    return float((dv ** 2).sum() / (len(xy) * vp)), vp, len(pairs)
+    """alpha over all particles of the periodic packing (each bond once), V_p and bonds."""
+    a, vp, per_particle = packing_tool().alpha(xy, np.array([L, L]), rbond)
+    return a, vp, round(per_particle * len(xy) / 2)
 
 
 def affine(data, pair_style, deform):
@@ -142,12 +140,6 @@ print "STRESS $(-pxx:%.15e) $(-pyy:%.15e)"
 
 
 # ---- tools/dlsm_packing.py: a tile, its alpha after relaxing, and a body of copies of it
-
-def packing_tool():
-    sys.path.insert(0, str(ROOT / "tools"))
-    import dlsm_packing
-    return dlsm_packing
-
 
 @pytest.fixture(scope="module")
 def tile(tmp_path_factory):

@@ -26,8 +26,8 @@ the isotropic continuum). A random packing relaxes non-affinely and is softer th
 predicts: alpha_relaxed = alpha * E_relaxed / E is the alpha that restores E after relaxing.
 Prints the numbers and the pair_style line; --json for a machine-readable copy.
 
-As a module: tile_script(...), read_positions(path), alpha(xy, box, rbond, thickness),
-elastic(...), prepared(...) (a tile made and measured once, for an example's runner).
+As a module: tile_script(...), make_tile(...), read_positions(path), alpha(xy, box, rbond,
+thickness), elastic(...), prepared(...) (a tile made and measured once, for an example's runner).
 """
 import argparse
 import json
@@ -66,6 +66,16 @@ min_modify dmax {0.1 * d!r}
 minimize 0 1e-10 20000 200000
 write_data {out} nocoeff
 """
+
+
+def make_tile(lmp, out, size=30.0, fraction=0.85, seed=1, d=1.0, units="lj"):
+    """Write the tile to OUT (a path) with LAMMPS LMP; its positions and box."""
+    if not 0.0 < fraction <= 1.0:
+        raise SystemExit("dlsm_packing: --fraction must be in (0, 1]")
+    out = Path(out).resolve()
+    run_lammps(Path(lmp), tile_script(size, fraction, seed, d, out, units),
+               Path(tempfile.mkdtemp(prefix="dlsm_packing_")))
+    return read_positions(out)
 
 
 def run_lammps(lmp, script, workdir):
@@ -184,8 +194,7 @@ def prepared(lmp, folder, size, seed, d, rbond, nu, thickness, units="si", fract
     data, js = folder / "tile.data", folder / "tile.json"
     folder.mkdir(parents=True, exist_ok=True)
     if not js.exists():
-        work = Path(tempfile.mkdtemp(prefix="dlsm_packing_"))
-        run_lammps(Path(lmp), tile_script(size, fraction, seed, d, data.resolve(), units), work)
+        make_tile(lmp, data, size, fraction, seed, d, units)
         m = elastic(Path(lmp), data, rbond, nu, thickness=thickness)
         js.write_text(json.dumps(m, indent=1))
     return {**json.loads(js.read_text()), "data": str(data.resolve())}
@@ -215,14 +224,9 @@ def main():
         p.add_argument("--lmp", type=Path, default=HERE / "../build/lmp")
     args = ap.parse_args()
     if args.cmd == "tile":
-        if not 0.0 < args.fraction <= 1.0:
-            raise SystemExit("dlsm_packing: --fraction must be in (0, 1]")
-        out = args.out.resolve()
-        work = Path(tempfile.mkdtemp(prefix="dlsm_packing_"))
-        run_lammps(args.lmp.resolve(), tile_script(args.size, args.fraction, args.seed, args.d,
-                                                   out, args.units), work)
-        xy, box = read_positions(out)
-        print(f"{out}: {len(xy)} particles in {box[0]:g} x {box[1]:g}")
+        xy, box = make_tile(args.lmp.resolve(), args.out, args.size, args.fraction, args.seed,
+                            args.d, args.units)
+        print(f"{args.out.resolve()}: {len(xy)} particles in {box[0]:g} x {box[1]:g}")
         return
     r = elastic(args.lmp.resolve(), args.data, args.rbond, args.nu, args.plane, args.thickness,
                 relax=not args.no_relax)
