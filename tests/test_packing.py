@@ -21,22 +21,6 @@ FRACTION = 0.85        # particles per area, as a fraction of the triangular lat
 E, NU = 1.0, 0.2
 STRAIN = 1.0e-6
 
-PACK = f"""
-units lj
-dimension 2
-boundary p p p
-atom_modify map array
-region box prism 0 {L} 0 {L} -0.5 0.5 0 0 0
-create_box 1 box
-create_atoms 1 random {round(FRACTION * L * L / (np.sqrt(3) / 2))} 12345 NULL overlap 0.6 maxtry 200
-mass 1 1.0
-pair_style soft 1.0
-pair_coeff * * 20.0
-minimize 0 1e-10 20000 200000
-write_data pack.data nocoeff
-"""
-
-
 def packing_tool():
     sys.path.insert(0, str(ROOT / "tools"))
     import dlsm_packing
@@ -45,7 +29,8 @@ def packing_tool():
 
 @pytest.fixture(scope="module")
 def packing():
-    r = run_ok(PACK)
+    # the tool's tile: create_atoms random, pair_style soft, minimize (made by LAMMPS here)
+    r = run_ok(packing_tool().tile_script(L, FRACTION, 12345, 1.0, "pack.data"))
     xy, box = packing_tool().read_positions(r.workdir / "pack.data")
     assert np.allclose(box, L)
     return r.workdir / "pack.data", xy
