@@ -68,25 +68,26 @@ print "RESULT broken $(c_b[2]:%.1f)"
 """
 
 
-def count_crossings(pos, rbond, a, b):
-    """Independent count: all pairs closer than rbond whose segment strictly crosses a-b."""
+def crossing_pairs(pos, rbond, a, b):
+    """Independent geometry: the index pairs (i < j) closer than rbond whose segment strictly
+    crosses a-b."""
     def orient(o, u, v):
         return (u[0] - o[0]) * (v[1] - o[1]) - (u[1] - o[1]) * (v[0] - o[0])
-    n = 0
+    pairs = set()
     for i in range(len(pos)):
         d = np.linalg.norm(pos - pos[i], axis=1)
         for j in np.nonzero((d < rbond) & (np.arange(len(pos)) > i))[0]:
             p, q = pos[i], pos[j]
             if orient(a, b, p) * orient(a, b, q) < 0 and orient(p, q, a) * orient(p, q, b) < 0:
-                n += 1
-    return n
+                pairs.add((i, int(j)))
+    return pairs
 
 
 @pytest.mark.parametrize("np_", [1, 4])
 def test_inclined_segment_matches_independent_count(np_):
     r = run_ok(HEX, np=np_)
     pos = np.loadtxt(r.workdir / "atoms.dump", skiprows=9)[:, 1:3]
-    want = count_crossings(pos, 1.1, (3.1, 2.05), (9.3, 8.4))
+    want = len(crossing_pairs(pos, 1.1, (3.1, 2.05), (9.3, 8.4)))
     assert want > 10
     assert r["broken"] == want
 

@@ -93,6 +93,7 @@ void DLSMStrainPass::done(bigint nsing)
 {
   nsing_last = nsing;
   step = update->ntimestep;
+  npass++;
 }
 
 double DLSMStrainPass::memory_usage() const

@@ -59,6 +59,8 @@ class DLSMStrainPass : protected Pointers {
   // whether the strains are those of this step; invalidate(): they are not
   bool current() const;
   void invalidate() { step = -1; }
+  // strain passes made so far (whether the ghosts' strains are those of the last one)
+  bigint passes() const { return npass; }
 
   // the settings of one pass, made by next_mode() once per pass. break_first: an intact bond
   // whose normal deformation is beyond its ultimate value counts in no fit (set-up passes of
@@ -101,8 +103,9 @@ class DLSMStrainPass : protected Pointers {
   int *fitid;                   // the fit entry of each owned atom
   int nfit_rows;
   DLSM::FitTable *fits;
-  bool setup_fits;    // the last pass was a set-up one (see next_mode)
-  bigint step;        // timestep of the last pass (-1: none valid)
+  bool setup_fits;     // the last pass was a set-up one (see next_mode)
+  bigint step;         // timestep of the last pass (-1: none valid)
+  bigint npass = 0;    // passes made
   bigint nsing_last;
 
   // an atom whose fit needs a new entry of the shared table: its fit matrix (Voigt order)

@@ -17,10 +17,12 @@
 #include "library.h"
 #include "version.h"
 
+#include "compute_dlsm_bond_local.h"
 #include "compute_dlsm_damage.h"
 #include "compute_dlsm_strain.h"
 #include "dlsm_crack.h"
 #include "fix_dlsm_bonds.h"
+#include "fix_dlsm_broken.h"
 #include "fix_dlsm_damp.h"
 #include "pair_dlsm.h"
 // the threaded variants only where the host LAMMPS has the OPENMP package (the sanitizer build,
@@ -127,6 +129,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   (*register_plugin)(&plugin, lmp);
 #endif
 
+  plugin.name = "dlsm/broken";
+  plugin.info = "DLSM record of the bonds broken, for dump local";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_creator<FixDLSMBroken>;
+  (*register_plugin)(&plugin, lmp);
+
   plugin.name = "DLSM/BONDS";
   plugin.info = "DLSM persistent bond store (internal)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_creator<FixDLSMBonds>;
@@ -141,6 +148,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "dlsm/damage";
   plugin.info = "DLSM per-atom damage";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_creator<ComputeDLSMDamage>;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "dlsm/bond/local";
+  plugin.info = "DLSM per-bond state, deformations and strength for dump local";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_creator<ComputeDLSMBondLocal>;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "command";

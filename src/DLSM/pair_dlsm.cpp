@@ -28,6 +28,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_dlsm_bonds.h"
+#include "fix_dlsm_broken.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
@@ -51,7 +52,8 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
     Pair(lmp), par(lmp), exclude_bit(0), alpha(0.0), nbond_lattice(0), dsize(0.0), strain_needed(0),
     break_active(0), ereleased(0.0), bonds(nullptr), list(nullptr), partners(lmp),
     strains(lmp, par, partners), first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0),
-    dtcrit_signature(0), measuring_dt(false), normal_break_active(0), nentries(0), nnotintact(0)
+    dtcrit_signature(0), measuring_dt(false), normal_break_active(0), ghost_strain_pass(-1),
+    nentries(0), nnotintact(0)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -133,6 +135,9 @@ void PairDLSM::init_style()
                "keeps its bonds in a fix of that ID: rename the other fix",
                FIX_ID, store->style);
   strains.bind(bonds);
+  recorders.clear();
+  for (Fix *f : modify->get_fix_by_style("^dlsm/broken$"))
+    recorders.push_back(dynamic_cast<FixDLSMBroken *>(f));
 
   // full list, built only once, when the bonds are made
 
@@ -271,8 +276,13 @@ void PairDLSM::compute(int eflag, int vflag)
 {
   begin_compute(eflag, vflag);
   BondTally tally;
+  if (!recorders.empty()) {
+    events.clear();
+    tally.events = &events;
+  }
   force_range(0, atom->nlocal, atom->f[0], tally, nullptr, nullptr);
   finish_force_pass(tally);
+  if (!recorders.empty()) record_breaks(events);
 }
 
 // what a force computation does before the force pass: the tallies' set-up, the partner
@@ -284,6 +294,7 @@ void PairDLSM::begin_compute(int eflag, int vflag)
   if (strain_needed) {
     compute_strain();
     comm->forward_comm(this);
+    ghost_strain_pass = strains.passes();
     if (par.shear == DLSM::SHEAR_CONSERVATIVE) {
       strains.gradients(break_active && !measuring_dt);
       comm_what = COMM_QMAT;
@@ -427,6 +438,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
   const double *_noalias const x = atom->x[0];
   const double *_noalias const eps = strains.strain;
   const int *type = atom->type;
+  const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const double *tab = bonds->dirtab.data();
   constexpr bool mirror = COMPACT == 2;    // (the surface correction: see force_range)
@@ -475,14 +487,18 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
       if (BREAK && intact) {
         // |us|^2, only where a failure check or the energy needs it
         const double us2 = SHEAR ? DLSM::shear2_from_traction(T, Tn, n, l0) : 0.0;
-        if (law.fails(un, us2, bonds->strength_of(i, m))) {
+        const double lambda = bonds->strength_of(i, m);
+        if (law.fails(un, us2, lambda)) {
           intact = false;
+          const double e = law.released_energy(un, us2);
           // with shear springs the strain fit of this step counted the bond (JUST_BROKEN);
           // without, no force depends on a fit
-          erel +=
-              break_bond(i, m, j, jowned, SHEAR ? FixDLSMBonds::JUST_BROKEN : FixDLSMBonds::BROKEN,
-                         law.released_energy(un, us2), log);
+          erel += break_bond(i, m, j, jowned,
+                             SHEAR ? FixDLSMBonds::JUST_BROKEN : FixDLSMBonds::BROKEN, e, log);
           nbreak++;
+          // (fails() tests the normal criterion first)
+          if (tally.events && tag[i] < tag[j])
+            tally.events->push_back({i, j, un > lambda * law.Un, un, std::sqrt(us2), e});
         }
       }
       double F[3];

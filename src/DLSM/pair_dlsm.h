@@ -61,6 +61,29 @@ class PairDLSM : public Pair {
   // (NSTRAIN = 6 values per atom, in local atom order)
   static constexpr int NSTRAIN = DLSMStrainPass::NSTRAIN;
   const double *strain_of_owned();
+  // one bond as compute dlsm/bond/local reports it: bond m of owned atom i, its partner's local
+  // index j (the closest image; -1 where a broken bond's partner is farther than rbond, beyond
+  // the ghost atoms of another rank: the geometric values are then NaN), x_j - x_i, its length, reference length, normal and shear
+  // deformations (distance; the shear one also of a broken bond is 0), its ultimate ones with
+  // its strength factor applied (UNBREAKABLE: never), the factor, and its energy (intact
+  // springs or a broken pair's contact)
+  struct BondReport {
+    int j;
+    bool intact;
+    double dx[3], r, l0, un, us, unmax, usmax, strength, energy;
+  };
+  // collective, before report_bond(): the strains of the owned and ghost atoms and the partner
+  // indices of the current positions
+  void prepare_reports();
+  BondReport report_bond(int i, int m) const;
+  // a bond that broke in a force computation, for fix dlsm/broken: owned atom i, its partner's
+  // local index j (the closest image), the deformations (distance) and whether the normal
+  // criterion was met (else the shear one), the energy the break released (energy units)
+  struct BreakEvent {
+    int i, j;
+    bool normal;
+    double un, us, erel;
+  };
   // the restart file the model was read from, if any (for messages)
   const std::string &restart_file() const { return par.restart_file; }
   // the same for the package's fixes: the one pair_style dlsm recorded, if any
@@ -92,6 +115,7 @@ class PairDLSM : public Pair {
   double dtcrit_measured;            // critical time step from the highest lattice frequency (time)
   std::uint64_t dtcrit_signature;    // DLSMTimestep::signature() when it was measured
   bool measuring_dt;                 // in measure_critical_timestep(): no bond breaks
+  bigint ghost_strain_pass;          // the strain pass whose strains the ghosts hold (-1: none)
   // bond entries of the owned atoms (each bond has one at each end), and those not intact
   bigint nentries, nnotintact;
 
@@ -138,10 +162,12 @@ class PairDLSM : public Pair {
 
   void begin_compute(int eflag, int vflag);
 
-  // pass 2, the forces. Totals of a pass over some owned atoms
+  // pass 2, the forces. Totals of a pass over some owned atoms, and the bonds that broke in it
+  // where a fix dlsm/broken records them (each bond from its end of lower atom ID)
   struct BondTally {
     bigint nbreak = 0;    // bond entries of these atoms that broke
     double ereleased = 0.0;
+    std::vector<BreakEvent> *events = nullptr;    // null: none recorded
   };
   // a bond broken from atom i's end: what changes at its owned partner j
   struct PartnerBreak {
@@ -152,6 +178,10 @@ class PairDLSM : public Pair {
   };
   void force_range(int from, int to, double *f, BondTally &, std::vector<PartnerBreak> *log,
                    ThrData *thr);
+  // the fixes dlsm/broken (init_style); the events of this force computation go to them
+  std::vector<class FixDLSMBroken *> recorders;
+  std::vector<BreakEvent> events;
+  void record_breaks(const std::vector<BreakEvent> &);
   double break_bond(int i, int m, int j, bool jowned, int state, double e,
                     std::vector<PartnerBreak> *log);
   void apply_partner_break(const PartnerBreak &);

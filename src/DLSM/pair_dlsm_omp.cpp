@@ -52,11 +52,13 @@ void PairDLSMOMP::compute(int eflag, int vflag)
   const int nall = nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
   if ((int) partner_breaks.size() < nthreads) partner_breaks.resize(nthreads);
+  if ((int) thread_events.size() < nthreads) thread_events.resize(nthreads);
+  const bool record = !recorders.empty();
   bigint nbreak = 0;
   double erel = 0.0;
 
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag) reduction(+ : nbreak, erel)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, record) reduction(+ : nbreak, erel)
 #endif
   {
     int ifrom, ito, tid;
@@ -67,6 +69,10 @@ void PairDLSMOMP::compute(int eflag, int vflag)
 
     BondTally tally;
     partner_breaks[tid].clear();
+    if (record) {
+      thread_events[tid].clear();
+      tally.events = &thread_events[tid];
+    }
     force_range(ifrom, ito, thr->get_f()[0], tally, &partner_breaks[tid], thr);
     nbreak += tally.nbreak;
     erel += tally.ereleased;
@@ -81,6 +87,12 @@ void PairDLSMOMP::compute(int eflag, int vflag)
   total.nbreak = nbreak;
   total.ereleased = erel;
   finish_force_pass(total);
+  if (record) {    // in the order of the atoms, as one thread would have them
+    events.clear();
+    for (int t = 0; t < nthreads; t++)
+      events.insert(events.end(), thread_events[t].begin(), thread_events[t].end());
+    record_breaks(events);
+  }
 }
 
 /* ---------------------------------------------------------------------- */

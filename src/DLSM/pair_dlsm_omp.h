@@ -37,6 +37,7 @@ class PairDLSMOMP : public PairDLSM, public ThrOMP {
 
  private:
   std::vector<std::vector<PartnerBreak>> partner_breaks;    // per thread: this pass's breaks
+  std::vector<std::vector<BreakEvent>> thread_events;       // per thread: for fix dlsm/broken
 };
 
 }    // namespace LAMMPS_NS
