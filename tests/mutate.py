@@ -84,6 +84,16 @@ MUTANTS = {
                                  "return Un0 * ratio;"),
     "restart-drops-scaling-law": ("src/DLSM/dlsm_params.cpp", "Unscaling[i][j] = v[6] == DLSM::SCALE_ENERGY ? DLSM::SCALE_ENERGY",
                                   "Unscaling[i][j] = false ? DLSM::SCALE_ENERGY"),
+    # per-bond output (issue 18): a report's shear deformation of half the length, a break
+    # recorded from both ends, its mode without the strength factor, the partner's group
+    # ignored, a far partner's stale geometry kept
+    "report-shear-half-length": ("src/DLSM/pair_dlsm_report.cpp", "n, b.l0, us);", "n, 0.5 * b.l0, us);"),
+    "record-from-both-ends": (PAIR, "if (tally.events && tag[i] < tag[j])", "if (tally.events)"),
+    "record-mode-without-strength": (PAIR, "un > lambda * law.Un, un,", "un > law.Un, un,"),
+    "bond-local-partner-group-ignored": ("src/DLSM/compute_dlsm_bond_local.cpp",
+                                         "if (b.j >= 0 && !(mask[b.j] & groupbit)) continue;", ""),
+    "bond-local-far-partner-kept": ("src/DLSM/pair_dlsm_report.cpp",
+                                    "if (DLSM::length2(d) > par.rbond * par.rbond) b.j = -1;", ""),
 }
 
 
