@@ -54,8 +54,8 @@ MUTANTS = {
     "weibull-draw-skipped": (SETUP, "  return DLSM::weibull_from_uniform(", "  return 1.0 + 0.0 * DLSM::weibull_from_uniform("),
     "shear-one-end-strain": (PAIR, "Tn = DLSM::bond_traction(epsi, epsj, n, T);",
                              "Tn = DLSM::bond_traction(epsi, epsi, n, T);"),
-    "un-10-percent-low": (PAIR, "if (law.fails(un, us2, bonds->strength_of(i, m))) {",
-                          "if (law.fails(un, us2, 0.9 * bonds->strength_of(i, m))) {"),
+    "un-10-percent-low": (PAIR, "if (law.fails(un, us2, lambda)) {",
+                          "if (law.fails(un, us2, 0.9 * lambda)) {"),
     # the robustness fixes of issue 12 undone, one at a time
     "timestep-never-renewed": (PAIR, "if (dtcrit_measured <= 0.0 || signature != dtcrit_signature) {",
                                "if (dtcrit_measured <= 0.0) {"),
