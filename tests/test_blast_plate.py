@@ -82,7 +82,13 @@ def test_energy_created_at_breaks_is_first_order_in_dt():
     assert 1.5 < excess[0] / excess[1] < 3.0, excess
 
 
-def test_homogeneous_cracks_follow_the_lattice():
+@pytest.fixture(scope="module")
+def lattice_100us():
+    """The homogeneous lattice plate at 100 us."""
+    return blast(tend=100e-6)
+
+
+def test_homogeneous_cracks_follow_the_lattice(lattice_100us):
     """The paper's Fig. 16b: on the regular lattice the blast's cracks follow the lattice's
     directions. A radial crack opens under the hoop tension around its hole, and the lattice
     is weakest in tension along a bond (tools/dlsm_strength.py: uniaxial strength E (Un/d)
@@ -93,7 +99,7 @@ def test_homogeneous_cracks_follow_the_lattice():
     four of them, and the left and right holes have the same count (the plate is
     mirror-symmetric). At 100 us: a crack along the holes' axis, joining them, arrives at
     about 150 us (a seventh arc, at 0 and 180 degrees)."""
-    (t, W, pe, ke, rel, broken), r = blast(tend=100e-6)
+    (t, W, pe, ke, rel, broken), r = lattice_100us
     frames = list(snapshots(str(r.workdir / "dump.t")))
     step, cols, rows = frames[-1]
     x, y, v = damage_map(rows, cols, spacing=D)
@@ -129,21 +135,56 @@ def test_second_phase_hides_the_lattice():
     assert np.sqrt(np.mean(off ** 2)) > 5.0, off
 
 
-def test_packing_plate_stores_the_blast_work(tmp_path):
+@pytest.fixture(scope="module")
+def packing(tmp_path_factory):
+    """A 30 d random tile (tools/dlsm_packing.py) at 2 mm and the in.blast_plate variables of
+    the plate cut from its copies: rbond 2.5 d, the tile's alpha_relaxed and area per particle."""
+    sys.path.insert(0, str(ROOT / "tools"))
+    import dlsm_packing
+    work = tmp_path_factory.mktemp("tile")
+    run_ok(dlsm_packing.tile_script(30, 0.85, 3, D, work / "tile.data", units="si"),
+           workdir=work)
+    rbond = 2.5 * D
+    m = dlsm_packing.elastic(LMP, work / "tile.data", rbond, 0.21, thickness=D)
+    return {"packing": work / "tile.data", "rbond": rbond, "vp": m["volume_per_particle"] / D,
+            "alpha": m["alpha_relaxed"], "surface": "none"}
+
+
+def test_packing_plate_stores_the_blast_work(packing):
     """The plate cut from copies of a random tile (tools/dlsm_packing.py, -var packing: issue
     16, section 5) with the tile's alpha_relaxed and area per particle: without breaking, the
     blast's work is stored as on the lattice, within 1e-3 (shear conservative; measured
     3.7e-4), so the packing path of the input (read_data, replicate, cut, masses rho V_p t,
     the forces on the wall particles it finds) is consistent."""
-    sys.path.insert(0, str(ROOT / "tools"))
-    import dlsm_packing
-    run_ok(dlsm_packing.tile_script(30, 0.85, 3, D, tmp_path / "tile.data", units="si"),
-           workdir=tmp_path)
-    rbond = 2.5 * D
-    m = dlsm_packing.elastic(LMP, tmp_path / "tile.data", rbond, 0.21, thickness=D)
-    (t, W, pe, ke, rel, broken), _ = blast(packing=tmp_path / "tile.data", rbond=rbond,
-                                           vp=m["volume_per_particle"] / D,
-                                           alpha=m["alpha_relaxed"], surface="none",
-                                           Unstar=1.0, tend=40e-6, shear="conservative")
+    (t, W, pe, ke, rel, broken), _ = blast(**packing, Unstar=1.0, tend=40e-6,
+                                           shear="conservative")
     assert broken[-1] == 0 and W.max() > 0
     assert np.max(np.abs(pe + ke - W)) < 1e-3 * W.max()
+
+
+def test_packing_breaks_bonds_without_a_preferred_direction(packing, lattice_100us):
+    """Issue 16, section 5 (c): the packing's broken bonds keep no memory of the lattice's
+    directions. The bond directions (mod 180 degrees, 18 bins of 10 centred on 0, 10, ...)
+    from the example's bonds_NAME.txt (compute dlsm/bond/local dx0 dy0 state at the end), the
+    broken ones' count per bin over the count breaking without a preferred direction would
+    give (the broken total times the bin's share of all the plate's bonds). The homogeneous
+    lattice plate has every broken bond in the 3 bins of its directions (0, 60, 120 degrees,
+    where all its bonds are); the packing's ratio in those 3 bins together is within 15 % of 1
+    (measured 1.04), and in every bin within 30 % (measured 0.80 to 1.19: at 2 mm the
+    two-hole geometry itself favours bonds near the y axis, broken by cracks along x; the
+    chi-square against the packing's bonds is 35.9 / 17, against 23 / 17 at 1 mm)."""
+    def ratios(workdir):
+        a = np.loadtxt(workdir / "bonds_t.txt", skiprows=9)
+        ang = (np.degrees(np.arctan2(a[:, 1], a[:, 0])) + 5.0) % 180.0
+        h_all = np.histogram(ang, 18, (0.0, 180.0))[0].astype(float)
+        h_brk = np.histogram(ang[a[:, 2] == 1], 18, (0.0, 180.0))[0].astype(float)
+        assert h_brk.sum() > 500
+        expected = h_brk.sum() * h_all / h_all.sum()
+        lattice_bins = [0, 6, 12]
+        return h_brk, expected, h_brk[lattice_bins].sum() / expected[lattice_bins].sum()
+    h, expected, in_lattice_bins = ratios(lattice_100us[1].workdir)
+    assert h[[0, 6, 12]].sum() == h.sum()    # the lattice: only its 3 directions break
+    _, r = blast(**packing, Unstar=3.5e-4, tend=100e-6)
+    h, expected, in_lattice_bins = ratios(r.workdir)
+    assert abs(in_lattice_bins - 1.0) < 0.15, in_lattice_bins
+    assert np.all(np.abs(h / expected - 1.0) < 0.30), h / expected

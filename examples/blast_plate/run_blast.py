@@ -5,9 +5,11 @@ energy budget and the sweep of the second phase's fraction and strength ratio.
     /usr/bin/python3 run_blast.py [--cases NAME ...] [--sweep] [--budget] [--packing] [--np 1]
                                   [--jobs 2] [--lmp ../../build/lmp] [--out runs] [--replot]
 
-Each case runs in OUT/NAME (blast_NAME.txt, dump.NAME, log.lammps). Figures: OUT/sequence.png
+Each case runs in OUT/NAME (blast_NAME.txt, dump.NAME, bonds_NAME.txt: every bond's reference
+vector and state at the end, log.lammps). Figures: OUT/sequence.png
 (the main cases' damage at four times), OUT/energy.png (the budget of the homogeneous plate),
-OUT/sweep.png (--sweep: fraction x ratio, with and without the middle hole); tables:
+OUT/sweep.png (--sweep: fraction x ratio, with and without the middle hole), OUT/packing.png and
+OUT/directions.png (--packing: the plates' final damage, the broken bonds' directions); tables:
 OUT/table.md (cracks of every case run), OUT/budget.md (--budget: the energy balance against
 the time step and the shear form); OUT/results.json has every number. The main four cases take
 about a minute on 2 cores, the sweep 18 more runs (3 minutes), the budget 6 (3 minutes).
@@ -126,7 +128,101 @@ def result(out, name):
             "broken": int(broken[-1]), "work_J": W[-1], "released_J": rel[-1],
             "balance": (pe[-1] + ke[-1] + rel[-1]) / W[-1],
             "largest_gap_over_work": float(np.max(np.abs(gap)) / W[-1]),
-            "holes": holes[:2], "linked": [list(p) for p in linked]}
+            "holes": holes[:2], "linked": [list(p) for p in linked],
+            "directions": directions(work, name)}
+
+
+DIR_BIN = 10.0    # bond-direction bins (degrees), centred on 0, 10, ..., 170
+
+
+def directions(work, name):
+    """The reference directions of the bonds, as axes (mod 180 degrees) in bins of DIR_BIN
+    centred on multiples of it, from bonds_NAME.txt (compute dlsm/bond/local dx0 dy0 state at
+    the end): the counts of all bonds and of the broken ones, and the broken ones' Pearson
+    chi-square against two distributions: uniform, and that of all the model's bonds (what
+    breaking without a preferred direction would give on this packing or lattice). Bins no
+    bond has are left out of the second (a lattice's). The p-values assume independent bonds;
+    bonds broken along one crack are not quite, so they are a guide, not a test."""
+    from scipy.stats import chi2
+    a = np.loadtxt(work / f"bonds_{name}.txt", skiprows=9, ndmin=2)
+    ang = (np.degrees(np.arctan2(a[:, 1], a[:, 0])) + 0.5 * DIR_BIN) % 180.0
+    nbin = int(round(180.0 / DIR_BIN))
+    h_all = np.histogram(ang, nbin, (0.0, 180.0))[0]
+    h_brk = np.histogram(ang[a[:, 2] == 1], nbin, (0.0, 180.0))[0]
+    n = int(h_brk.sum())
+    out = {"bin_deg": DIR_BIN, "all": h_all.tolist(), "broken": h_brk.tolist(), "n_broken": n}
+    for key, ref in (("uniform", np.full(nbin, 1.0 / nbin)), ("bonds", h_all / h_all.sum())):
+        use = ref > 0
+        exp = n * ref[use]
+        x2 = float(np.sum((h_brk[use] - exp) ** 2 / exp)) if n else 0.0
+        dof = int(use.sum()) - 1
+        out[key] = {"chi2": x2, "dof": dof, "p": float(chi2.sf(x2, dof)) if n else 1.0,
+                    "max_rel_dev": float(np.max(np.abs(h_brk[use] / exp - 1.0))) if n else 0.0}
+    return out
+
+
+def direction_figure(results, names, png):
+    """The broken bonds' direction histograms as shares of the uniform one: the lattice's plates
+    (all in its three directions), and the packing's beside the direction distribution of all
+    its bonds, with the Poisson band (2 sigma) of its count about the latter."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    lattice = [n for n in names if n != "packing"]
+    fig, axes = plt.subplots(1 + ("packing" in names), 1, figsize=(7, 6), squeeze=False)
+    axes = axes[:, 0]
+
+    def shares(h):
+        h = np.asarray(h, float)
+        return h / (h.sum() / len(h))
+    for k, name in enumerate(lattice):
+        d = results[name]["directions"]
+        centres = np.arange(len(d["broken"])) * d["bin_deg"]
+        width = d["bin_deg"] / (len(lattice) + 1)
+        axes[0].bar(centres + (k - 0.5 * (len(lattice) - 1)) * width, shares(d["broken"]), width,
+                    label=f"{name} ({d['n_broken']} broken)")
+    axes[0].axhline(1.0, color="k", lw=0.8, ls=":")
+    axes[0].set_title("lattice: every broken bond in one of its three directions", fontsize=9)
+    if "packing" in names:
+        d = results["packing"]["directions"]
+        centres = np.arange(len(d["broken"])) * d["bin_deg"]
+        n, nbin = d["n_broken"], len(d["broken"])
+        ref = shares(d["all"])
+        sig = np.sqrt(ref * n / nbin) / (n / nbin)
+        ax = axes[1]
+        ax.fill_between(np.append(centres, 180.0) - 0.5 * d["bin_deg"], np.append(ref - 2 * sig, 0),
+                        np.append(ref + 2 * sig, 0), step="post", color="0.85",
+                        label="all its bonds +- 2 sigma (Poisson, the broken count)")
+        ax.step(np.append(centres, 180.0) - 0.5 * d["bin_deg"], np.append(ref, ref[-1]),
+                where="post", color="0.4", label="all its bonds")
+        ax.step(np.append(centres, 180.0) - 0.5 * d["bin_deg"],
+                np.append(shares(d["broken"]), shares(d["broken"])[-1]), where="post",
+                color="C2", label=f"broken ({n}); chi2 / dof against all bonds "
+                                  f"{d['bonds']['chi2']:.0f} / {d['bonds']['dof']}")
+        ax.axhline(1.0, color="k", lw=0.8, ls=":")
+        ax.set_ylim(0.7, 1.3)
+        ax.set_title("random packing, homogeneous", fontsize=9)
+    for ax in axes:
+        ax.set_xlim(-0.5 * DIR_BIN, 180.0 - 0.5 * DIR_BIN)
+        ax.set_ylabel("share / uniform share")
+        ax.legend(fontsize=7)
+    axes[-1].set_xlabel(f"bond direction (degrees, mod 180; bins of {DIR_BIN:g})")
+    fig.tight_layout()
+    fig.savefig(png, dpi=90)
+    plt.close(fig)
+
+
+def direction_table(results, names):
+    rows = ["| plate | broken bonds | chi2 / dof against uniform (p) | largest bin off uniform | "
+            "chi2 / dof against the model's bonds (p) | largest bin off them |",
+            "|---|---|---|---|---|---|"]
+    for n in names:
+        d = results[n]["directions"]
+        u, b = d["uniform"], d["bonds"]
+        rows.append(f"| {n} | {d['n_broken']} | {u['chi2']:.0f} / {u['dof']} ({u['p']:.2g}) | "
+                    f"{u['max_rel_dev']:.0%} | {b['chi2']:.0f} / {b['dof']} ({b['p']:.2g}) | "
+                    f"{b['max_rel_dev']:.0%} |")
+    return "\n".join(rows) + "\n"
 
 
 def table(results, names):
@@ -266,8 +362,10 @@ def main():
     if args.sweep:
         sweep(out, results, out / "sweep.png")
     if args.packing:
-        compare(out, [n for n in ("homogeneous", "two_phase", "packing") if n in results],
-                out / "packing.png")
+        shown = [n for n in ("homogeneous", "two_phase", "packing") if n in results]
+        compare(out, shown, out / "packing.png")
+        direction_figure(results, shown, out / "directions.png")
+        print(direction_table(results, shown))
     if args.budget:
         text = budget_table(results)
         (out / "budget.md").write_text(text)
