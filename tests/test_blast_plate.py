@@ -165,7 +165,7 @@ def test_packing_plate_stores_the_blast_work(packing):
 def test_packing_breaks_bonds_without_a_preferred_direction(packing, lattice_100us):
     """Issue 16, section 5 (c): the packing's broken bonds keep no memory of the lattice's
     directions. The bond directions (mod 180 degrees, 18 bins of 10 centred on 0, 10, ...)
-    from the example's bonds_NAME.txt (compute dlsm/bond/local dx0 dy0 state at the end), the
+    from the example's bonds_NAME.txt (compute dlsm/bond/local ... dx0 dy0 state at the end), the
     broken ones' count per bin over the count breaking without a preferred direction would
     give (the broken total times the bin's share of all the plate's bonds). The homogeneous
     lattice plate has every broken bond in the 3 bins of its directions (0, 60, 120 degrees,
@@ -175,9 +175,9 @@ def test_packing_breaks_bonds_without_a_preferred_direction(packing, lattice_100
     chi-square against the packing's bonds is 35.9 / 17, against 23 / 17 at 1 mm)."""
     def ratios(workdir):
         a = np.loadtxt(workdir / "bonds_t.txt", skiprows=9)
-        ang = (np.degrees(np.arctan2(a[:, 1], a[:, 0])) + 5.0) % 180.0
+        ang = (np.degrees(np.arctan2(a[:, 3], a[:, 2])) + 5.0) % 180.0
         h_all = np.histogram(ang, 18, (0.0, 180.0))[0].astype(float)
-        h_brk = np.histogram(ang[a[:, 2] == 1], 18, (0.0, 180.0))[0].astype(float)
+        h_brk = np.histogram(ang[a[:, 4] == 1], 18, (0.0, 180.0))[0].astype(float)
         assert h_brk.sum() > 500
         expected = h_brk.sum() * h_all / h_all.sum()
         lattice_bins = [0, 6, 12]
@@ -188,3 +188,38 @@ def test_packing_breaks_bonds_without_a_preferred_direction(packing, lattice_100
     h, expected, in_lattice_bins = ratios(r.workdir)
     assert abs(in_lattice_bins - 1.0) < 0.15, in_lattice_bins
     assert np.all(np.abs(h / expected - 1.0) < 0.30), h / expected
+
+
+def test_crack_front_slower_than_the_rayleigh_wave(lattice_100us):
+    """The record of the breaks (fix dlsm/broken in the example: time and midpoint of each):
+    the crack front about the blast holes, the farthest break from the nearer hole so far,
+    advances from 15 to 40 mm below the plate's Rayleigh speed (plane stress, c_R = 2202 m/s:
+    a mode I crack's limit, Freund 1990), on every 5 mm step, and faster than 0.3 c_R on
+    average (measured at 2 mm: 0.67 c_R, its 5 mm steps 0.56 to 0.86; at 1 mm 0.75). Breaking by the P wave alone, ahead
+    of the cracks, would move it at c_p = 1.76 c_R."""
+    from scipy.optimize import brentq
+    E, nu, rho = 35.0e9, 0.21, 2450.0
+    cp2, cs2 = E / (rho * (1 - nu * nu)), E / (2 * rho * (1 + nu))
+    cR = math.sqrt(cs2 * brentq(lambda x: (2 - x) ** 2 - 4 * math.sqrt(1 - x * cs2 / cp2)
+                                * math.sqrt(1 - x), 0.5, 0.9999))
+    assert abs(cR - 2202) < 1
+    lines = (lattice_100us[1].workdir / "broken_t.txt").read_text().splitlines()
+    rows, k = [], 0
+    while k < len(lines):
+        n = int(lines[k + 3])
+        rows += [[float(v) for v in line.split()] for line in lines[k + 9:k + 9 + n]]
+        k += 9 + n
+    a = np.array(rows)
+    t, x, y = a[:, 1], a[:, 2], a[:, 3]
+    assert np.allclose(t, a[:, 0] * t.max() / a[:, 0].max(), rtol=1e-5)    # time = step dt
+    r = np.min([np.hypot(x - hx, y - hy) for hx, hy, _ in HOLES], axis=0)
+    order = np.argsort(t, kind="stable")
+    t, r = t[order], np.where(r[order] < 0.08, r[order], 0.0)
+    front = np.maximum.accumulate(r)
+    radii = np.arange(0.015, 0.0401, 0.005)
+    arrival = np.array([t[np.argmax(front >= q)] for q in radii])
+    assert front[-1] >= radii[-1]
+    step_speed = np.diff(radii) / np.diff(arrival)
+    mean_speed = (radii[-1] - radii[0]) / (arrival[-1] - arrival[0])
+    assert np.all(step_speed < cR), step_speed / cR
+    assert mean_speed > 0.3 * cR

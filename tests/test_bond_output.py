@@ -51,14 +51,26 @@ def test_affine_stretch_gives_the_deformations_of_each_bond():
     deformed affinely, F = diag(1 + exx, 1 + eyy, 1)). Then, for every bond: x_j - x_i = F dX0
     to round-off; un = |F dX0| - |dX0| to round-off; and the strain fit is exact, so the shear
     deformation is l0 |eps n - (n.eps.n) n| with the small strain eps = diag(exx, eyy, 0), up
-    to terms of relative size e (1e-4): within 1e-3 of the largest us."""
+    to terms of relative size e (1e-4): within 1e-3 of the largest us. On 2 ranks; a compute of
+    a group lists exactly the bonds with both atoms in it."""
     exx, eyy = 1e-4, -4e-5
     r = run_ok(sc() + f"""
+region half block INF 2.5 INF INF INF INF
+group half region half
+compute bh half dlsm/bond/local batom1 batom2
 run 0
 change_box all x scale {1 + exx} y scale {1 + eyy} remap
 run 0
-""" + dump_bonds())
+write_dump all custom atoms.dump id x modify sort id
+write_dump all local half.dump c_bh[*]
+""" + dump_bonds(), np=2)
     b = rows(r)
+    # a group lists the bonds with both atoms in it (here every partner is present)
+    x = np.loadtxt(r.workdir / "atoms.dump", skiprows=9)
+    inside = set(x[x[:, 1] < 2.5, 0].astype(int))
+    want = {(int(p), int(q)) for p, q in b[:, :2] if p in inside and q in inside}
+    got = {(int(p), int(q)) for p, q in np.loadtxt(r.workdir / "half.dump", skiprows=9)}
+    assert len(want) > 100 and got == want
     n = 125
     assert len(b) == n * 18 // 2    # each of the 18 bonds per site once
     assert np.all(b[:, COL["batom1"]] < b[:, COL["batom2"]])

@@ -129,26 +129,100 @@ def result(out, name):
             "balance": (pe[-1] + ke[-1] + rel[-1]) / W[-1],
             "largest_gap_over_work": float(np.max(np.abs(gap)) / W[-1]),
             "holes": holes[:2], "linked": [list(p) for p in linked],
-            "directions": directions(work, name)}
+            "directions": directions(work, name), "front": crack_front(work, name)}
 
 
 DIR_BIN = 10.0    # bond-direction bins (degrees), centred on 0, 10, ..., 170
+E, NU, RHO = 35.0e9, 0.21, 2450.0    # the plate (in.blast_plate's defaults: rock.dlsm plate)
+FRONT_RADII = np.arange(0.010, 0.0801, 0.005)    # radii of the crack front's arrival times (m)
+FRONT_FIT = (0.015, 0.040)    # the front's speed: the fit of its arrival times between (m)
+FRONT_MAX = 0.080             # breaks farther from both blast holes are not the holes' cracks
+
+
+def rayleigh_speed(E, nu, rho):
+    """Rayleigh wave speed of a plane-stress plate (m/s): the root of the Rayleigh equation
+    (2 - x)^2 = 4 sqrt(1 - x cs^2/cp^2) sqrt(1 - x), x = (c / cs)^2, with the plate's P and S
+    speeds cp^2 = E / (rho (1 - nu^2)), cs^2 = E / (2 rho (1 + nu))."""
+    from scipy.optimize import brentq
+    cp2, cs2 = E / (rho * (1 - nu * nu)), E / (2 * rho * (1 + nu))
+    x = brentq(lambda x: (2 - x) ** 2 - 4 * np.sqrt(1 - x * cs2 / cp2) * np.sqrt(1 - x), 0.5, 0.9999)
+    return float(np.sqrt(x * cs2))
+
+
+def local_rows(path):
+    """The rows of all snapshots of a dump local file."""
+    lines, rows, k = Path(path).read_text().splitlines(), [], 0
+    while k < len(lines):
+        n = int(lines[k + 3])
+        rows += [[float(v) for v in line.split()] for line in lines[k + 9:k + 9 + n]]
+        k += 9 + n
+    return np.array(rows).reshape(-1, 5)
+
+
+def crack_front(work, name):
+    """The crack front about the blast holes from the record of the breaks (fix dlsm/broken:
+    step, time, midpoint x, y, mode; broken_NAME.txt): the distance of each break from the
+    nearer blast hole's centre, the front R(t) the farthest break so far (within FRONT_MAX), its
+    arrival time at FRONT_RADII, and its speed: the slope of radius against arrival time between
+    the FRONT_FIT radii, against the plate's Rayleigh speed."""
+    a = local_rows(work / f"broken_{name}.txt")
+    if not len(a):
+        return {"radii_m": [], "arrival_s": [], "speed": None}
+    t, x, y = a[:, 1], a[:, 2], a[:, 3]
+    r = np.min([np.hypot(x - hx, y - hy) for hx, hy, _ in HOLES], axis=0)
+    order = np.argsort(t, kind="stable")
+    t, r = t[order], np.where(r[order] < FRONT_MAX, r[order], 0.0)
+    front = np.maximum.accumulate(r)
+    arrival = [float(t[np.argmax(front >= q)]) if front[-1] >= q else None for q in FRONT_RADII]
+    fit = [(q, ta) for q, ta in zip(FRONT_RADII, arrival)
+           if ta is not None and FRONT_FIT[0] - 1e-9 <= q <= FRONT_FIT[1] + 1e-9]
+    speed = float(np.polyfit([ta for _, ta in fit], [q for q, _ in fit], 1)[0]) if len(fit) > 2 else None
+    cR = rayleigh_speed(E, NU, RHO)
+    return {"radii_m": FRONT_RADII.tolist(), "arrival_s": arrival, "speed": speed,
+            "rayleigh": cR, "speed_over_rayleigh": speed / cR if speed else None,
+            "fit_points": len(fit)}
+
+
+def front_figure(results, names, png):
+    """The crack fronts' radius against time, with the Rayleigh speed's slope."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for name in names:
+        f = results[name]["front"]
+        pts = [(ta * 1e6, q * 1e3) for q, ta in zip(f["radii_m"], f["arrival_s"]) if ta is not None]
+        if not pts:
+            continue
+        lab = name + (f" ({f['speed']:.0f} m/s, {f['speed_over_rayleigh']:.2f} c_R)" if f["speed"] else "")
+        ax.plot(*zip(*pts), "o-", ms=3, label=lab)
+    f = results[names[0]]["front"]
+    t0 = next(ta for q, ta in zip(f["radii_m"], f["arrival_s"]) if ta is not None)
+    tt = np.array([t0, t0 + 30e-6])
+    ax.plot(tt * 1e6, (f["radii_m"][0] + f["rayleigh"] * (tt - t0)) * 1e3, "k:",
+            label=f"Rayleigh speed c_R = {f['rayleigh']:.0f} m/s")
+    ax.set_xlabel("time (us)")
+    ax.set_ylabel("crack front: farthest break from a blast hole (mm)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(png, dpi=90)
+    plt.close(fig)
 
 
 def directions(work, name):
     """The reference directions of the bonds, as axes (mod 180 degrees) in bins of DIR_BIN
-    centred on multiples of it, from bonds_NAME.txt (compute dlsm/bond/local dx0 dy0 state at
-    the end): the counts of all bonds and of the broken ones, and the broken ones' Pearson
+    centred on multiples of it, from bonds_NAME.txt (compute dlsm/bond/local batom1 batom2 dx0
+    dy0 state at the end): the counts of all bonds and of the broken ones, and the broken ones' Pearson
     chi-square against two distributions: uniform, and that of all the model's bonds (what
     breaking without a preferred direction would give on this packing or lattice). Bins no
     bond has are left out of the second (a lattice's). The p-values assume independent bonds;
     bonds broken along one crack are not quite, so they are a guide, not a test."""
     from scipy.stats import chi2
     a = np.loadtxt(work / f"bonds_{name}.txt", skiprows=9, ndmin=2)
-    ang = (np.degrees(np.arctan2(a[:, 1], a[:, 0])) + 0.5 * DIR_BIN) % 180.0
+    ang = (np.degrees(np.arctan2(a[:, 3], a[:, 2])) + 0.5 * DIR_BIN) % 180.0
     nbin = int(round(180.0 / DIR_BIN))
     h_all = np.histogram(ang, nbin, (0.0, 180.0))[0]
-    h_brk = np.histogram(ang[a[:, 2] == 1], nbin, (0.0, 180.0))[0]
+    h_brk = np.histogram(ang[a[:, 4] == 1], nbin, (0.0, 180.0))[0]
     n = int(h_brk.sum())
     out = {"bin_deg": DIR_BIN, "all": h_all.tolist(), "broken": h_brk.tolist(), "n_broken": n}
     for key, ref in (("uniform", np.full(nbin, 1.0 / nbin)), ("bonds", h_all / h_all.sum())):
@@ -225,10 +299,17 @@ def direction_table(results, names):
     return "\n".join(rows) + "\n"
 
 
+def speed_text(front):
+    if not front.get("speed"):
+        return "-"
+    return f"{front['speed']:.0f} ({front['speed_over_rayleigh']:.2f})"
+
+
 def table(results, names):
     rows = ["| case | what | broken bonds | cracks leaving 20 mm (left, right) | their rms angle "
             "from the lattice's crack directions (deg) | crossings at 40 / 80 mm | longest reach "
-            "(mm) | branched | holes linked |", "|---|---|---|---|---|---|---|---|---|"]
+            "(mm) | branched | holes linked | crack front speed 15-40 mm (m/s, / c_R) |",
+            "|---|---|---|---|---|---|---|---|---|---|"]
     for n in names:
         r = results[n]
         h = r["holes"]
@@ -236,7 +317,7 @@ def table(results, names):
         link = ", ".join(f"{i}-{j}" for i, j in r["linked"]) or "no"
         rows.append(f"| {n} | {r['what']} | {r['broken']} | {h[0]['count']}, {h[1]['count']} | "
                     f"{r['lattice_offset_rms_deg']:.1f} | {cross} | {h[0]['longest'] * 1e3:.0f}, {h[1]['longest'] * 1e3:.0f} | "
-                    f"{h[0]['branched']}, {h[1]['branched']} | {link} |")
+                    f"{h[0]['branched']}, {h[1]['branched']} | {link} | {speed_text(r['front'])} |")
     return "\n".join(rows) + "\n"
 
 
@@ -365,6 +446,7 @@ def main():
         shown = [n for n in ("homogeneous", "two_phase", "packing") if n in results]
         compare(out, shown, out / "packing.png")
         direction_figure(results, shown, out / "directions.png")
+        front_figure(results, shown, out / "front.png")
         print(direction_table(results, shown))
     if args.budget:
         text = budget_table(results)
