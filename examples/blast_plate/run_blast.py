@@ -129,7 +129,7 @@ def result(out, name):
             "balance": (pe[-1] + ke[-1] + rel[-1]) / W[-1],
             "largest_gap_over_work": float(np.max(np.abs(gap)) / W[-1]),
             "holes": holes[:2], "linked": [list(p) for p in linked],
-            "directions": directions(work, name), "front": crack_front(work, name)}
+            "directions": directions(work, name), "front": crack_front(work, name) if not variables.get("middle") else {}}
 
 
 DIR_BIN = 10.0    # bond-direction bins (degrees), centred on 0, 10, ..., 170
@@ -164,7 +164,8 @@ def crack_front(work, name):
     step, time, midpoint x, y, mode; broken_NAME.txt): the distance of each break from the
     nearer blast hole's centre, the front R(t) the farthest break so far (within FRONT_MAX), its
     arrival time at FRONT_RADII, and its speed: the slope of radius against arrival time between
-    the FRONT_FIT radii, against the plate's Rayleigh speed."""
+    the FRONT_FIT radii, against the plate's Rayleigh speed. Not for the plates with the middle
+    hole, whose own cracks lie within FRONT_MAX of the blast holes."""
     a = local_rows(work / f"broken_{name}.txt")
     if not len(a):
         return {"radii_m": [], "arrival_s": [], "speed": None}
