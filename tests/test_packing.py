@@ -211,3 +211,47 @@ def test_p_wave_speed_of_the_packing(tile, axis):
     period = 2 * np.mean(np.diff(zeros))
     c = 30.0 * 10 / period
     assert c == pytest.approx(np.sqrt(E / (1 - NU ** 2)), rel=0.01)
+
+
+@pytest.mark.parametrize("ultimate", ["deformation", "strain"])
+def test_ultimate_law_breaks_exactly_the_bonds_beyond_it(tile, ultimate):
+    """pair_style dlsm ... ultimate: under an affine stretch (change_box remap of the periodic
+    tile, exx 2.4e-3, eyy -1.0e-3) the force computation breaks exactly the bonds whose normal
+    deformation |F dX0| - |dX0|, worked out here from each bond's reference vector, exceeds
+    Un (deformation: the paper's) or Un l0 / d (strain: d the shortest bond; a critical bond
+    strain Un / d for every length). The two sets differ: under deformation the long bonds
+    along x break first, under strain the bonds along x of every length. No bond lies within
+    1e-6 of its threshold (asserted), so round-off decides none."""
+    tool, data, _ = tile
+    Un, exx, eyy = 2.0e-3, 2.4e-3, -1.0e-3
+    r = run_ok(f"""
+units lj
+dimension 2
+boundary p p p
+atom_modify map array
+read_data {data}
+mass 1 1.0
+pair_style dlsm 2.5 volume 1.0 alpha 3.0 ultimate {ultimate}
+pair_coeff * * {E} {NU} {Un}
+compute b all dlsm/bond/local dx0 dy0 state strength
+run 0
+change_box all x scale {1 + exx} y scale {1 + eyy} remap
+run 0
+write_dump all local bonds.dump c_b[*] modify format float %.17g
+""")
+    b = np.loadtxt(r.workdir / "bonds.dump", skiprows=9)
+    dX = b[:, :2]
+    l0 = np.linalg.norm(dX, axis=1)
+    d = l0.min()
+    un = np.linalg.norm(dX * [1 + exx, 1 + eyy], axis=1) - l0
+    limit = Un * (l0 / d if ultimate == "strain" else 1.0)
+    assert np.min(np.abs(un - limit) / limit) > 1e-6
+    broken = b[:, 2] == 1
+    assert 20 < broken.sum() < 0.5 * len(b)
+    assert np.array_equal(broken, un > limit)
+    # the bonds' strength factors: l0 / d under strain, 1 otherwise
+    assert np.allclose(b[:, 3], l0 / d if ultimate == "strain" else 1.0, rtol=1e-12, atol=0)
+    other = Un * (1.0 if ultimate == "strain" else l0 / d)
+    assert not np.array_equal(un > limit, un > other)
+    if ultimate == "strain":
+        assert "breakable at the strain Un / d" in r.output

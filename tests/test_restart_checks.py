@@ -52,13 +52,13 @@ print "RESULT pe $(pe:%.17g)"
 """
 
 NTYPES = 2
-PAIR_FORMAT = struct.pack("<i", 20261222)
+PAIR_FORMAT = struct.pack("<i", 20261223)
 PAIR_COEFFS = 7                         # doubles per set type pair: E nu Un Us Unref dref law
 STORE_FORMAT = struct.pack("<d", 20261216.0)
 STORE_SIZE = 6 + 4 * 256 + 1            # doubles of the bond store's global record
-PAIR_SETTINGS = 68                      # bytes: rbond, shear, failure, model, thick, vuser,
-                                        # vpart, weibull m, seed, surface, alpha
-                                        # (8+4+4+4+8+8+8+8+4+4+8)
+PAIR_SETTINGS = 72                      # bytes: rbond, shear, failure, model, thick, vuser,
+                                        # vpart, weibull m, seed, surface, alpha, ultimate
+                                        # (8+4+4+4+8+8+8+8+4+4+8+4)
 HANG_S = 120                            # s: a read-back takes 1 to 2 s
 EXCLUDE = b"top"                        # then the surface/exclude group ID: length, characters
 
@@ -153,7 +153,7 @@ def test_flipped_pair_settings(restart):
     r = read_back(workdir, flipped(data, L.pair[0] + 3))    # a byte of rbond
     assert "the settings in restart file c.restart fail their checksum" in (r.error() or "")
     r = read_back(workdir, flipped(data, L.pair[0] - 4))    # the format tag
-    assert "restart file c.restart holds no dlsm settings of format 20261222" in (r.error() or "")
+    assert "restart file c.restart holds no dlsm settings of format 20261223" in (r.error() or "")
     r = read_back(workdir, flipped(data, L.exclude + 4))    # a character of the group ID
     assert "the settings in restart file c.restart fail their checksum" in (r.error() or "")
 
@@ -191,6 +191,14 @@ def test_edited_pair_values(restart):
     # a reference size for a Un that is 0 (each bond would break at once)
     c = bytearray(data)
     c[law_at - 8:law_at] = struct.pack("<d", 1.0e-3)
+    r = read_back(workdir, with_checksum(c, *L.pair))
+    assert "restart file c.restart holds values no input could give" in (r.error() or "")
+    # an ultimate law that is none of the two (DLSM::Ultimate: 0 deformation, 1 strain), the
+    # last of the settings
+    c = bytearray(data)
+    ult_at = L.pair[0] + PAIR_SETTINGS - 4
+    assert struct.unpack_from("<i", c, ult_at)[0] == 0
+    c[ult_at:ult_at + 4] = struct.pack("<i", 2)
     r = read_back(workdir, with_checksum(c, *L.pair))
     assert "restart file c.restart holds values no input could give" in (r.error() or "")
     # a group ID longer than any the input takes (and than the file)

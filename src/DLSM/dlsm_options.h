@@ -23,6 +23,11 @@ enum Shear : int { SHEAR_OFF = 0, SHEAR_PAPER = 1, SHEAR_CONSERVATIVE = 2 };
 // the failure law (failure normal|normal/shear): DLSM::BondLaw::fails()
 enum Failure : int { FAIL_NORMAL = 0, FAIL_NORMAL_SHEAR = 1 };
 
+// the ultimate deformations of a bond (ultimate deformation|strain): Un and Us of its type pair
+// for every bond (the paper's), or for a bond of the particle size dsize, the others' scaled by
+// their reference length l0 / dsize (a critical bond strain): DLSM::ultimate_length_factor()
+enum Ultimate : int { ULTIMATE_DEFORMATION = 0, ULTIMATE_STRAIN = 1 };
+
 // the correction of free surfaces (surface none|mirror): DLSM::surface_factor()
 enum Surface : int { SURFACE_NONE = 0, SURFACE_MIRROR = 1 };
 // its codes of a bond, 0 .. NSURFACE_CODES - 1 (DLSM::surface_code())

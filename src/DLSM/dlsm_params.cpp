@@ -103,7 +103,7 @@ void DLSMParams::settings(int narg, char **arg)
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style dlsm " + key, error);
     const std::string val = arg[iarg + 1];
     if (choice_keyword(key, val, dim)) {
-      // (shear, failure, plane, surface: set)
+      // (shear, failure, plane, ultimate, surface: set)
     } else if (key == "thickness") {
       if (dim != 2) error->all(FLERR, "Pair style dlsm: keyword thickness requires dimension 2");
       thick = positive_value(FLERR, "thickness", val, lmp);
@@ -126,7 +126,7 @@ void DLSMParams::settings(int narg, char **arg)
     } else {
       error->all(FLERR,
                  "Pair style dlsm: unknown keyword {} (allowed: shear, failure, plane, thickness, "
-                 "volume, alpha, weibull, surface, surface/exclude)",
+                 "volume, alpha, weibull, ultimate, surface, surface/exclude)",
                  key);
     }
     iarg += 2;
@@ -148,11 +148,12 @@ void DLSMParams::default_settings(int dim)
   auser = 0.0;
   weibull_m = 0.0;
   weibull_seed = 0;
+  ultimate = DLSM::ULTIMATE_DEFORMATION;
   surface = DLSM::SURFACE_NONE;
   surface_exclude.clear();
 }
 
-// the keywords that pick one of a few choices (shear, failure, plane, surface); false where key
+// the keywords that pick one of a few choices (shear, failure, plane, ultimate, surface); false where key
 // is none of them
 bool DLSMParams::choice_keyword(const std::string &key, const std::string &val, int dim)
 {
@@ -183,6 +184,14 @@ bool DLSMParams::choice_keyword(const std::string &key, const std::string &val, 
       model = DLSM::PLANE_STRAIN;
     else
       error->all(FLERR, "Pair style dlsm: unknown plane value {} (allowed: stress, strain)", val);
+  } else if (key == "ultimate") {
+    if (val == "deformation")
+      ultimate = DLSM::ULTIMATE_DEFORMATION;
+    else if (val == "strain")
+      ultimate = DLSM::ULTIMATE_STRAIN;
+    else
+      error->all(FLERR, "Pair style dlsm: unknown ultimate value {} (allowed: deformation, strain)",
+                 val);
   } else if (key == "surface") {
     if (val == "none")
       surface = DLSM::SURFACE_NONE;
@@ -498,13 +507,14 @@ void DLSMParams::symmetrize(int i, int j)
 ------------------------------------------------------------------------- */
 
 static constexpr int RESTART_FORMAT =
-    20261222;    // the format's tag (a date, raised at each change)
+    20261223;    // the format's tag (a date, raised at each change)
 
 // per type pair: E, nu, Un, Us, Unref, dref, Unscaling
 static constexpr int NRESTART_COEFFS = 7;
 // (the restart record holds each choice as an int)
 static_assert(sizeof(DLSM::Shear) == sizeof(int) && sizeof(DLSM::Failure) == sizeof(int) &&
-                  sizeof(DLSM::Model) == sizeof(int) && sizeof(DLSM::Surface) == sizeof(int),
+                  sizeof(DLSM::Model) == sizeof(int) && sizeof(DLSM::Surface) == sizeof(int) &&
+                  sizeof(DLSM::Ultimate) == sizeof(int),
               "DLSM's options are ints");
 
 // the settings in their restart order: their addresses and sizes (one list for write and read)
@@ -513,7 +523,7 @@ std::vector<std::pair<void *, size_t>> DLSMParams::restart_settings()
   return {{&rbond, sizeof(double)}, {&shear, sizeof(int)},        {&failure, sizeof(int)},
           {&model, sizeof(int)},    {&thick, sizeof(double)},     {&vuser, sizeof(double)},
           {&vpart, sizeof(double)}, {&weibull_m, sizeof(double)}, {&weibull_seed, sizeof(int)},
-          {&surface, sizeof(int)},  {&auser, sizeof(double)}};
+          {&surface, sizeof(int)},  {&auser, sizeof(double)},     {&ultimate, sizeof(int)}};
 }
 
 void DLSMParams::write_restart_settings(FILE *fp, std::uint64_t &h)
@@ -659,6 +669,7 @@ void DLSMParams::check_restart_values(int **setflag) const
       std::isfinite(auser) && vpart >= 0.0 && std::isfinite(vpart) && weibull_m >= 0.0 &&
       std::isfinite(weibull_m) && weibull_seed >= 0 &&
       (surface == DLSM::SURFACE_NONE || surface == DLSM::SURFACE_MIRROR) &&
+      (ultimate == DLSM::ULTIMATE_DEFORMATION || ultimate == DLSM::ULTIMATE_STRAIN) &&
       (surface_exclude.empty() || surface == DLSM::SURFACE_MIRROR);
   for (int i = 1; i <= atom->ntypes && ok; i++)
     for (int j = i; j <= atom->ntypes && ok; j++)

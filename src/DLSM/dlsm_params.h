@@ -62,7 +62,8 @@ class DLSMParams : protected Pointers {
   double auser = 0.0;        // geometry coefficient alpha given by the user (1/distance), 0 if none
   double weibull_m = 0.0;    // Weibull shape of the bond strengths, 0 = homogeneous
   int weibull_seed = 0;      // seed of the bond strengths
-  DLSM::Surface surface = DLSM::SURFACE_NONE;    // the correction of free surfaces
+  DLSM::Ultimate ultimate = DLSM::ULTIMATE_DEFORMATION;    // the bonds' ultimate deformations
+  DLSM::Surface surface = DLSM::SURFACE_NONE;              // the correction of free surfaces
   std::string surface_exclude;    // the group ID of the particles it leaves out ("": none)
   // the longest such ID (a bound for reading restart files, whose length field may be corrupt)
   static constexpr std::size_t MAX_GROUP_ID = 4096;

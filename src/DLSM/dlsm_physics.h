@@ -393,6 +393,18 @@ inline double scaled_ultimate(double Un0, double d0, double d, UnScaling law)
   return Un0 * (law == SCALE_ENERGY ? std::sqrt(ratio) : ratio);
 }
 
+/* the factor on a bond's ultimate deformations Un, Us for its reference length l0 and the
+   particle size dsize (lengths in one unit): 1 under ULTIMATE_DEFORMATION (every bond breaks at
+   the same deformation, so under a uniform strain the longest bonds of a direction break first:
+   on a random packing, whose bonds range over 0.9 to 2.5 particle sizes, a weakness of the long
+   ones), l0 / dsize under ULTIMATE_STRAIN (every bond breaks at the same normal strain Un / dsize,
+   whatever its length)                                                                     */
+
+inline double ultimate_length_factor(Ultimate u, double l0, double dsize)
+{
+  return u == ULTIMATE_STRAIN ? l0 / dsize : 1.0;
+}
+
 /* local non-viscous damping (paper Eq. 12): the force added to a force
    component f with velocity component v, -chi |f| sgn(v), sgn(0) = 0     */
 

@@ -122,6 +122,7 @@ class PairDLSM : public Pair {
   void allocate();
   void grow_work();
   void build_bonds();
+  double shortest_pair() const;
   void derive_constants();
   void volume_per_particle();
   // what coordination() finds: the most bonds of a particle, the model's bond entries, and

@@ -73,10 +73,15 @@ double PairDLSM::measure_critical_timestep()
 void PairDLSM::build_bonds()
 {
   neighbor->build_one(list);
+  // each bond's strength factor: its Weibull draw, times its length factor under ultimate
+  // strain (l0 over the particle size: the shortest pair within rbond, the shortest reference
+  // bond that derive_constants() finds)
+  const double d0 = par.ultimate == DLSM::ULTIMATE_STRAIN ? shortest_pair() : 0.0;
   std::function<double(const double *, const double *)> strength;    // (none: all 1)
-  if (par.weibull_m > 0.0)
-    strength = [this](const double *xi, const double *d) {
-      return weibull_strength(xi, d);
+  if (par.weibull_m > 0.0 || par.ultimate == DLSM::ULTIMATE_STRAIN)
+    strength = [this, d0](const double *xi, const double *d) {
+      return weibull_strength(xi, d) *
+          DLSM::ultimate_length_factor(par.ultimate, std::sqrt(DLSM::length2(d)), d0);
     };
   bonds->make_bonds(list, par.rbond, strength);
   dtcrit_measured = 0.0;    // new bonds: the critical time step is measured again
@@ -97,6 +102,26 @@ void PairDLSM::build_bonds()
                                      bonds->dirtab.size() / 4)
                        : std::string("pair dlsm: reference vectors stored per bond (more "
                                      "distinct ones than a lattice has)\n"));
+}
+
+// the shortest distance of two particles closer than rbond, from the full list (collective)
+double PairDLSM::shortest_pair() const
+{
+  double **x = atom->x;
+  const double rbsq = par.rbond * par.rbond;
+  double r2min = BIG;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double r2 = DLSM::length2(d);
+      if (r2 < rbsq) r2min = MIN(r2min, r2);
+    }
+  }
+  double all = BIG;
+  MPI_Allreduce(&r2min, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+  return std::sqrt(all);
 }
 
 /* ----------------------------------------------------------------------
@@ -315,7 +340,10 @@ void PairDLSM::print_summary(const Coordination &c, int shear_springs, const std
                  par.auser > 0.0 ? " (given)"
                      : c.thin ? fmt::format(" (of the lattice's {} bonds per site)", nbond_lattice)
                               : "",
-                 shear_springs ? "on" : "off", break_active ? "breakable" : "unbreakable",
+                 shear_springs ? "on" : "off",
+                 !break_active                               ? "unbreakable"
+                     : par.ultimate == DLSM::ULTIMATE_STRAIN ? "breakable at the strain Un / d"
+                                                             : "breakable",
                  par.surface == DLSM::SURFACE_MIRROR ? "mirror" : "none", pairs);
 }
 

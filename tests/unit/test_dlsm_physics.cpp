@@ -730,6 +730,21 @@ TEST(Failure, SizeScalingOfTheUltimateDeformation)
   }
 }
 
+// ultimate deformation: one Un for every bond; ultimate strain: a bond of length l0 stretched
+// along its axis by the strain e (un = e l0) fails at e = Un / d whatever l0
+TEST(Failure, UltimateLengthFactor)
+{
+  const double Un = 2.0e-4, d = 1.0e-3;
+  for (double l0 : {0.9e-3, 1.0e-3, 1.7e-3, 2.5e-3}) {
+    EXPECT_EQ(ultimate_length_factor(ULTIMATE_DEFORMATION, l0, d), 1.0);
+    const double limit = Un * ultimate_length_factor(ULTIMATE_STRAIN, l0, d);
+    EXPECT_NEAR(limit / l0, Un / d, 1e-15 * Un / d);
+    EXPECT_FALSE(normal_fails(l0 * (1.0 + 0.999 * Un / d), l0, limit));
+    EXPECT_TRUE(normal_fails(l0 * (1.0 + 1.001 * Un / d), l0, limit));
+  }
+  EXPECT_EQ(ultimate_length_factor(ULTIMATE_STRAIN, d, d), 1.0);
+}
+
 TEST(Contact, CompressionOnly)
 {
   EXPECT_EQ(contact_deformation(0.3), 0.0);
