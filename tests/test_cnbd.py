@@ -129,3 +129,40 @@ def test_damage_map_takes_the_largest_damage_of_a_column():
                      [3, 0.001, 0.0, 0.0005, 0.2]])
     x, y, v = dlsm_pattern.damage_map(rows, columns, "c_dmg", 0.001)
     assert sorted(zip(x, v)) == [(0.0, 0.4), (0.001, 0.2)]
+
+
+def split_fraction(res, R):
+    """The share of the cracked particles (damage > 0.15) at the end within 0.2 R of the loaded
+    diameter (x = 0)."""
+    columns, rows = res["frames"][res["end_frame"]]
+    x, v = rows[:, columns.index("x")], rows[:, columns.index("c_dmg")]
+    cracked = v > 0.15
+    assert cracked.sum() > 50
+    return float(np.mean(np.abs(x[cracked]) < 0.2 * R))
+
+
+def test_packing_disc_splits_along_the_load_at_any_turn(tmp_path_factory):
+    """Issue 16, section 5 (d): the intact disc cut from copies of a random tile (60 d, seed 5,
+    rbond 2.5 d, the tile's alpha_relaxed, ultimate strain; in.cnbd -var lattice packing) splits
+    along the loaded diameter turned 0 or 90 degrees: at the end (platen approach 0.2 mm, past
+    the peak) at least 70 % of its cracked particles lie within 0.2 R of the diameter (measured
+    0.80 and 0.80; 0.86 and 1.00 at 30 and 60 degrees), where the triangular lattice turned 30
+    degrees grows the diamond-shaped zones of one broken bond family instead (asserted below
+    0.4; measured 0.24). The two turns' peaks agree within 20 % (measured 1.35 and 1.58 MPa,
+    over four turns a spread of 16 %: issue 16's goal of 3 % is not reached at 2 mm)."""
+    import dlsm_packing
+    from lmp import LMP
+    work = tmp_path_factory.mktemp("cnbd_packing")
+    t = 2 * D
+    m = dlsm_packing.prepared(LMP, work / "tile", 60, 5, D, 2.5 * D, 0.21, t)
+    pv = {"lattice": "packing", "packing": m["data"], "vp": m["volume_per_particle"] / t,
+          "alpha": m["alpha_relaxed"], "rbond": 2.5 * D, "ultimate": "strain", "maxdisp": 2.0e-4}
+    R = 0.05
+    peaks = []
+    for tilt in (0, 90):
+        res = cnbd(work / f"tilt{tilt}", tilt=tilt, **pv)
+        assert split_fraction(res, R) > 0.7, tilt
+        peaks.append(res["max_MPa"])
+    assert max(peaks) / min(peaks) < 1.2, peaks
+    lattice = cnbd(work / "hex30", tilt=30, maxdisp=2.0e-4)
+    assert split_fraction(lattice, R) < 0.4

@@ -47,7 +47,7 @@ pair_style dlsm {rb} plane stress thickness {t}""",
 }
 
 
-def ramp(lattice, angle):
+def ramp(lattice, angle, ultimate="deformation"):
     """Run the uniaxial-stress strain path along angle (degrees from x); returns the rows
     (step, sigma_n, sigma_perp, sigma_xy-part, broken bonds) and the strain per step."""
     c, s = math.cos(math.radians(angle)), math.sin(math.radians(angle))
@@ -60,7 +60,7 @@ def ramp(lattice, angle):
     zpart = f"z erate {ezz:.12e}" if lattice == "sc" else ""
     script = f"""units si
 atom_modify map array
-{CELLS[lattice].format(d=D, rb=rb, t=T)}
+{CELLS[lattice].format(d=D, rb=rb, t=T)} ultimate {ultimate}
 mass 1 1.0
 pair_coeff * * {E} {NU} {UN}
 compute b all pair dlsm
@@ -86,16 +86,18 @@ run {STEPS}
     return rows, rate
 
 
-@pytest.mark.parametrize("lattice,angle,tilt", [
-    ("sc", 0.0, 0.0),        # a bond of length d along the tension: R = 1
-    ("sc", 45.0, 0.0),       # a bond of length sqrt(2) d along it: R = sqrt(2)
-    ("hex", 0.0, 0.0),       # hex has a bond along x: R = 1
-    ("hex", 90.0, 0.0),      # none along y: the bonds at 30 degrees from it, R = 3/4 - nu/4
+@pytest.mark.parametrize("lattice,angle,tilt,ultimate", [
+    ("sc", 0.0, 0.0, "deformation"),     # a bond of length d along the tension: R = 1
+    ("sc", 45.0, 0.0, "deformation"),    # a bond of length sqrt(2) d along it: R = sqrt(2)
+    ("sc", 45.0, 0.0, "strain"),         # the same at Un sqrt(2): R = 1 (the bond's strain)
+    ("hex", 0.0, 0.0, "deformation"),    # hex has a bond along x: R = 1
+    ("hex", 90.0, 0.0, "deformation"),   # none along y: the bonds at 30 degrees, R = 3/4 - nu/4
 ])
-def test_first_break_at_the_tools_strength(lattice, angle, tilt):
-    R, _, _ = dlsm_strength.ratio("uniaxial", NU, lattice, tilt, "stress", angle=angle)
+def test_first_break_at_the_tools_strength(lattice, angle, tilt, ultimate):
+    R, _, _ = dlsm_strength.ratio("uniaxial", NU, lattice, tilt, "stress", angle=angle,
+                                  ultimate=ultimate)
     predicted = E * (UN / D) / R
-    rows, rate = ramp(lattice, angle)
+    rows, rate = ramp(lattice, angle, ultimate)
     first = next(i for i, row in enumerate(rows) if row[3] > 0)
     step, sn, sp, _ = rows[first - 1]          # the last intact state
     # the stress is uniaxial with the input's E (exact bulk elasticity; 1e-3 covers the

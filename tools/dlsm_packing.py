@@ -4,6 +4,8 @@
                                      [--d 1.0] [--units lj] [--lmp ../build/lmp]
     /usr/bin/python3 dlsm_packing.py measure TILE.data --rbond 2.5 --nu 0.2
                                      [--plane stress|strain] [--thickness 1.0] [--lmp ...]
+    /usr/bin/python3 dlsm_packing.py strength TILE.data --rbond 2.5 --nu 0.2
+                                     [--ultimate deformation|strain] [--axis x|y] [--lmp ...]
 
 tile: a periodic square of side SIZE d holding FRACTION times the particles of the triangular
 lattice of spacing d (2 / sqrt(3) / d^2 per area), placed at random by LAMMPS's create_atoms
@@ -26,8 +28,15 @@ the isotropic continuum). A random packing relaxes non-affinely and is softer th
 predicts: alpha_relaxed = alpha * E_relaxed / E is the alpha that restores E after relaxing.
 Prints the numbers and the pair_style line; --json for a machine-readable copy.
 
-As a module: tile_script(...), make_tile(...), read_positions(path), alpha(xy, box, rbond,
-thickness), elastic(...), prepared(...) (a tile made and measured once, for an example's runner).
+strength: the peak stress of the periodic tile under a slowly growing uniaxial strain along
+--axis (fix deform at STRENGTH_RATE per unit time, the other side fixed, fix dlsm/damp), with
+E = 1, the nu asked, alpha_relaxed and a critical bond strain Un / d = STRENGTH_EPS (the tile's
+d: its shortest pair), in units of E: the tensile strength it gives relative to the lattice's
+E Un / d (tools/README.md has the numbers for a few tiles).
+
+As a module: tile_script(...), make_tile(...), read_positions(path), bond_vectors(xy, box, rbond),
+alpha(xy, box, rbond, thickness), elastic(...), strength(...), prepared(...) (a tile made and
+measured once, for an example's runner).
 """
 import argparse
 import json
@@ -102,15 +111,24 @@ def read_positions(path):
     return (xy - [lo_hi["x"][0], lo_hi["y"][0]]) % box, box
 
 
-def alpha(xy, box, rbond, thickness=1.0):
-    """alpha (1/distance, the thickness included), V_p and bonds per particle (each bond at
-    both ends) of the periodic packing."""
+def bond_vectors(xy, box, rbond):
+    """The vectors of the periodic packing's pairs closer than rbond (each once, nearest image)."""
     from scipy.spatial import cKDTree
     pairs = cKDTree(xy, boxsize=box).query_pairs(rbond, output_type="ndarray")
     dv = xy[pairs[:, 0]] - xy[pairs[:, 1]]
-    dv -= box * np.round(dv / box)
+    return dv - box * np.round(dv / box)
+
+
+def pair_distances(xy, box, rbond):
+    return np.linalg.norm(bond_vectors(xy, box, rbond), axis=1)
+
+
+def alpha(xy, box, rbond, thickness=1.0):
+    """alpha (1/distance, the thickness included), V_p and bonds per particle (each bond at
+    both ends) of the periodic packing."""
+    dv = bond_vectors(xy, box, rbond)
     vp = box[0] * box[1] * thickness / len(xy)
-    return float((dv ** 2).sum() / (len(xy) * vp)), vp, 2 * len(pairs) / len(xy)
+    return float((dv ** 2).sum() / (len(xy) * vp)), vp, 2 * len(dv) / len(xy)
 
 
 def patch_script(data, style, rbond, nu, deform, relax, steps):
@@ -187,6 +205,47 @@ def elastic(lmp, data, rbond, nu, plane="stress", thickness=1.0, relax=True,
     return result
 
 
+STRENGTH_EPS = 1.0e-3     # critical bond strain Un / d of the strength run (E = 1)
+STRENGTH_RATE = 1.0e-6    # its strain rate (1 / time unit): quasi-static for 60 d tiles
+STRENGTH_STEPS = 60000    # its steps (of dt 0.05): a strain of 3 STRENGTH_EPS
+STRENGTH_EVERY = 500      # steps between its stress samples
+
+
+def strength(lmp, data, rbond, nu, ultimate="strain", axis="x", measured=None):
+    """Peak stress (units of E) and the strain at it, and the strain of the first break, of the
+    tile under uniaxial strain along axis (lj units, E = 1, Un / d = STRENGTH_EPS). measured:
+    elastic()'s result, made if not given (for alpha_relaxed and V_p)."""
+    m = measured or elastic(lmp, data, rbond, nu)
+    d = float(np.min(pair_distances(*read_positions(data), rbond)))
+    script = f"""units lj
+dimension 2
+boundary p p p
+atom_modify map array
+read_data {Path(data).resolve()}
+mass * 1.0
+pair_style dlsm {rbond!r} plane stress thickness 1.0 volume {m['volume_per_particle']!r} alpha {m['alpha_relaxed']!r} ultimate {ultimate}
+pair_coeff * * 1.0 {nu!r} {STRENGTH_EPS * d!r}
+timestep 0.05
+fix nve all nve
+fix damp all dlsm/damp {DAMP}
+compute b all pair dlsm
+variable s equal -p{axis}{axis}
+variable l0 equal $(l{axis})
+variable e equal (l{axis}-v_l0)/v_l0
+run 0
+fix def all deform 1 {axis} erate {STRENGTH_RATE!r} remap x
+fix out all print {STRENGTH_EVERY} "$(v_e:%.8e) $(v_s:%.8e) $(c_b[2]:%.0f)" file curve.txt screen no
+run {STRENGTH_STEPS}
+"""
+    work = Path(tempfile.mkdtemp(prefix="dlsm_strength_"))
+    run_lammps(lmp, script, work)
+    a = np.loadtxt(work / "curve.txt", skiprows=1)
+    k = int(np.argmax(a[:, 1]))
+    return {"peak": float(a[k, 1]), "strain_at_peak": float(a[k, 0]),
+            "first_break_strain": float(a[np.argmax(a[:, 2] > 0), 0]), "axis": axis,
+            "ultimate": ultimate, "critical_bond_strain": STRENGTH_EPS}
+
+
 def prepared(lmp, folder, size, seed, d, rbond, nu, thickness, units="si", fraction=0.85):
     """A tile made and measured once: FOLDER/tile.data and FOLDER/tile.json (the measure's
     numbers, plus "data": the tile's path), reused while they exist."""
@@ -220,13 +279,25 @@ def main():
     m.add_argument("--thickness", type=float, default=1.0)
     m.add_argument("--no-relax", action="store_true", help="the affine constants only")
     m.add_argument("--json", type=Path)
-    for p in (t, m):
+    s = sub.add_parser("strength", help="peak stress of a tile under uniaxial strain")
+    s.add_argument("data", type=Path)
+    s.add_argument("--rbond", type=float, required=True)
+    s.add_argument("--nu", type=float, required=True)
+    s.add_argument("--ultimate", choices=("deformation", "strain"), default="strain")
+    s.add_argument("--axis", choices=("x", "y"), default="x")
+    for p in (t, m, s):
         p.add_argument("--lmp", type=Path, default=HERE / "../build/lmp")
     args = ap.parse_args()
     if args.cmd == "tile":
         xy, box = make_tile(args.lmp.resolve(), args.out, args.size, args.fraction, args.seed,
                             args.d, args.units)
         print(f"{args.out.resolve()}: {len(xy)} particles in {box[0]:g} x {box[1]:g}")
+        return
+    if args.cmd == "strength":
+        r = strength(args.lmp.resolve(), args.data, args.rbond, args.nu, args.ultimate, args.axis)
+        print(f"peak stress {r['peak']:.4g} E at strain {r['strain_at_peak']:.4g} (first break at "
+              f"{r['first_break_strain']:.4g}; critical bond strain {STRENGTH_EPS:g}, ultimate "
+              f"{args.ultimate}, along {args.axis})")
         return
     r = elastic(args.lmp.resolve(), args.data, args.rbond, args.nu, args.plane, args.thickness,
                 relax=not args.no_relax)

@@ -99,31 +99,35 @@ def stress_state(state, angle=0.0, ratio_yy=0.0):
     return s
 
 
-def ratio_of(stress, nu, lattice="sc", tilt=0.0, plane="stress", which=False):
+def ratio_of(stress, nu, lattice="sc", tilt=0.0, plane="stress", which=False,
+             ultimate="deformation"):
     """R = max over the bonds of (l / d) n . (E eps) . n for the stress per unit sigma
-    (with which=True also the bond vector, in units of d, that attains it)."""
+    (with which=True also the bond vector, in units of d, that attains it); with ultimate
+    "strain" (pair_style dlsm ... ultimate strain: a bond of length l breaks at Un l / d) the
+    max of n . (E eps) . n, the bond strain whatever its length."""
     eps = strain(stress, 1.0, nu, plane)
     b = bonds(lattice, tilt)
     length = np.linalg.norm(b, axis=1)
     n = b / length[:, None]
-    vals = length * np.einsum("bi,ij,bj->b", n, eps, n)
+    vals = (length if ultimate == "deformation" else 1.0) * np.einsum("bi,ij,bj->b", n, eps, n)
     k = int(np.argmax(vals))
     return (float(vals[k]), b[k]) if which else float(vals[k])
 
 
 def ratio(state, nu, lattice="sc", tilt=0.0, plane="stress", angle=0.0, ratio_yy=0.0, arc=0.0,
-          rho_max=0.95):
+          rho_max=0.95, ultimate="deformation"):
     """(R, rho, bond) for a named state: rho is the place of the first break along the loaded
     diameter of the Brazilian disc with an arc, searched for rho <= rho_max (0 otherwise), bond
     the vector of the bond that breaks first (units of d)."""
     if state == "brazilian" and arc > 0:
         rhos = np.linspace(0.0, rho_max, 1000)
         sxx, syy = hondros(rhos, arc)
-        vals = [ratio_of(np.diag([a, b, 0.0]), nu, lattice, tilt, plane, which=True)
-                for a, b in zip(sxx, syy)]
+        vals = [ratio_of(np.diag([a, b, 0.0]), nu, lattice, tilt, plane, which=True,
+                         ultimate=ultimate) for a, b in zip(sxx, syy)]
         k = int(np.argmax([v[0] for v in vals]))
         return vals[k][0], float(rhos[k]), vals[k][1]
-    R, bond = ratio_of(stress_state(state, angle, ratio_yy), nu, lattice, tilt, plane, True)
+    R, bond = ratio_of(stress_state(state, angle, ratio_yy), nu, lattice, tilt, plane, True,
+                       ultimate)
     return R, 0.0, bond
 
 
@@ -137,6 +141,8 @@ def main():
     ap.add_argument("--lattice", choices=LATTICES, default="sc")
     ap.add_argument("--tilt", type=float, default=0.0, help="lattice turned about z (degrees)")
     ap.add_argument("--plane", choices=("stress", "strain"), default="stress")
+    ap.add_argument("--ultimate", choices=("deformation", "strain"), default="deformation",
+                    help="pair_style dlsm's ultimate keyword (strain: Un l / d per bond)")
     ap.add_argument("--angle", type=float, default=0.0, help="uniaxial: direction (degrees)")
     ap.add_argument("--ratio", type=float, default=0.0, help="biaxial: sigma_yy / sigma_xx")
     ap.add_argument("--arc", type=float, default=0.0,
@@ -154,7 +160,7 @@ def main():
     if not 0 <= args.rho_max < 1:
         raise SystemExit(f"--rho-max {args.rho_max}: must be in [0, 1)")
     R, rho, bond = ratio(args.state, args.nu, args.lattice, args.tilt, args.plane, args.angle,
-                         args.ratio, args.arc, args.rho_max)
+                         args.ratio, args.arc, args.rho_max, args.ultimate)
     if R <= 0:
         raise SystemExit(f"no bond is stretched under this stress (R = {R:.4g}): the normal "
                          "springs never break")

@@ -19,6 +19,8 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+import numpy as np
+
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import plot_cnbd  # noqa: E402
@@ -52,6 +54,29 @@ CASES = {
     "sc_beta30": ({"lattice": "sc", "cracks": 1, "beta": 30}, "beta = 30, two sc layers"),
 }
 DEFAULT_SKIP = {"size0.5"}
+# the intact disc cut from copies of a random tile (tools/dlsm_packing.py; issue 16, section 5),
+# turned by 0, 30, 60, 90 degrees (--packing): a 60 d tile of seed 5, rbond 2.5 d, the tile's
+# alpha_relaxed for nu 0.21 and the disc's thickness, ultimate strain (a critical bond strain:
+# the long bonds of a packing are not the weak ones); beside it the hex lattice turned 30 (= 90)
+PACKING = {"size": 60, "seed": 5, "rbond": 2.5}
+PACKING_TILTS = (0, 30, 60, 90)
+for _t in PACKING_TILTS:
+    CASES[f"packing_tilt{_t}"] = ({"lattice": "packing", "tilt": _t, "ultimate": "strain"},
+                                  f"intact disc on a random packing turned {_t} degrees")
+CASES["intact_tilt30"] = ({"tilt": 30}, "intact disc, hex lattice turned 30 degrees (= 90)")
+PACKING_CASES = [f"packing_tilt{_t}" for _t in PACKING_TILTS] + ["intact_tilt30"]
+DEFAULT_SKIP |= set(PACKING_CASES)
+
+
+def packing_variables(lmp, out, d):
+    """in.cnbd's variables of the packing (the tile made and measured once, in OUT/tile)."""
+    sys.path.insert(0, str(HERE / "../../tools"))
+    import dlsm_packing
+    t = 2 * d    # in.cnbd's plane-stress thickness (layers 2)
+    m = dlsm_packing.prepared(Path(lmp).resolve(), Path(out) / "tile", PACKING["size"],
+                              PACKING["seed"], d, PACKING["rbond"] * d, 0.21, t)
+    return {"packing": m["data"], "vp": m["volume_per_particle"] / t,
+            "alpha": m["alpha_relaxed"], "rbond": PACKING["rbond"] * d}
 
 
 def run_case(lmp, np_, variables, workdir):
@@ -88,14 +113,24 @@ def main():
     ap.add_argument("--jobs", type=int, default=2, help="runs at once")
     ap.add_argument("--lmp", default=str(HERE / "../../build/lmp"))
     ap.add_argument("--out", default=str(HERE / "runs"))
+    ap.add_argument("--packing", action="store_true",
+                    help="the intact disc on a random packing at four turns, and the hex lattice "
+                         "turned 30 degrees (OUT/packing.png, OUT/packing.md)")
     ap.add_argument("--replot", action="store_true",
                     help="do not run: remake the figures, table and gallery from OUT's runs")
     args = ap.parse_args()
-    names = args.cases or [n for n in CASES if n not in DEFAULT_SKIP]
+    names = args.cases or ([] if args.packing else [n for n in CASES if n not in DEFAULT_SKIP])
+    if args.packing:
+        names += [n for n in PACKING_CASES + ["intact"] if n not in names]
     out = Path(args.out)
+    pvars = (packing_variables(args.lmp, out, args.d)
+             if any(CASES[n][0].get("lattice") == "packing" for n in names) and not args.replot
+             else {})
 
     def one(name):
         variables = {"d": args.d, **CASES[name][0]}
+        if variables.get("lattice") == "packing":
+            variables.update(pvars)
         if args.replot:
             res = plot_cnbd.analyse(out / name)
         else:
@@ -112,7 +147,33 @@ def main():
     rows += [table_row(n, CASES[n][1], results[n]) for n in names]
     (out / "table.md").write_text("\n".join(rows) + "\n")
     print("\n".join(rows))
-    gallery(results, names, out / "gallery.png")
+    if args.packing:
+        gallery(results, PACKING_CASES + ["intact"], out / "packing.png")
+        text = packing_table(results)
+        (out / "packing.md").write_text(text)
+        print(text)
+    else:
+        gallery(results, names, out / "gallery.png")
+
+
+def packing_table(results):
+    """The packing's peaks at its four turns: their spread against the lattice's two."""
+    rows = ["| disc | first break (MPa) | first peak (MPa) | largest (MPa) |", "|---|---|---|---|"]
+    peaks = []
+    for n in PACKING_CASES + ["intact"]:
+        if n not in results:
+            continue
+        r = results[n]
+        first = f"{r['init_MPa']:.2f}" if "init_MPa" in r else "-"
+        fp = f"{r['first_peak_MPa']:.2f}" if r["dropped"] else "no 5 % drop"
+        rows.append(f"| {n} | {first} | {fp} | {r['max_MPa']:.2f} |")
+        if n.startswith("packing"):
+            peaks.append(r["max_MPa"])
+    if peaks:
+        p = np.array(peaks)
+        rows.append(f"\npacking, largest stress over its {len(p)} turns: mean {p.mean():.3f} MPa, "
+                    f"(max - min) / mean {(p.max() - p.min()) / p.mean():.1%}")
+    return "\n".join(rows) + "\n"
 
 
 def gallery(results, names, png):
