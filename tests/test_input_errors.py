@@ -369,3 +369,34 @@ run 0
 """)
     assert "intact bond of atoms 2 and 1 is longer than the ghost cutoff across a periodic boundary" \
         in (r.error() or ""), r.output[-1500:]
+
+
+MINIMIZE_SI = """
+units si
+atom_modify map array
+boundary s s s
+lattice sc 0.001
+region box block 0 4 0 4 0 4
+create_box 1 box
+create_atoms 1 box
+mass 1 2.5e-6
+pair_style dlsm 0.0015
+pair_coeff * * 10.0e9 0.2 none
+neighbor 0.0005 bin
+run 0
+displace_atoms all random 1e-5 1e-5 1e-5 123 units box
+{dmax}
+minimize 0 1e-12 100 1000
+"""
+
+
+def test_minimize_with_the_default_dmax_in_si_names_min_modify():
+    """The trap of issue 18: 1 mm particles in units si, minimized with LAMMPS's default step
+    limit dmax 0.1 (m): the first line search moves atoms beyond their partners' ghost atoms.
+    The error names min_modify dmax, not the ghost cutoff; with dmax a hundredth of the
+    particle size the same minimization runs."""
+    r = run(MINIMIZE_SI.format(dmax=""), np=2)
+    assert ("is longer than the ghost cutoff 0.002 during minimize: the minimizer moved atoms "
+            "farther than a bond in one step; limit its steps with min_modify dmax") in (r.error() or "")
+    assert "comm_modify cutoff" not in r.error()
+    run_ok(MINIMIZE_SI.format(dmax="min_modify dmax 1.0e-5"), np=2)

@@ -15,6 +15,7 @@
 #include "fix_dlsm_bonds.h"
 #include "memory.h"
 #include "neighbor.h"
+#include "update.h"
 
 using namespace LAMMPS_NS;
 
@@ -134,6 +135,14 @@ void DLSMPartnerIndex::missing_partner_error(const FixDLSMBonds *bonds)
                "Pair style dlsm: intact bond partner {} of atom {} does not exist any more "
                "(deleted by delete_atoms?); fix {} keeps the bonds of every atom",
                first[1], first[0], FixDLSMBonds::ID);
+  // under minimize the likely cause is a line-search step longer than the bonds
+  if (update->whichflag == 2)
+    error->all(FLERR,
+               "Pair style dlsm: intact bond of atoms {} and {} is longer than the ghost cutoff "
+               "{} during minimize: the minimizer moved atoms farther than a bond in one step; "
+               "limit its steps with min_modify dmax, a fraction of the particle size "
+               "(LAMMPS's default 0.1 distance units is 0.1 m in units si)",
+               first[0], first[1], neighbor->cutneighmax);
   error->all(FLERR,
              "Pair style dlsm: intact bond of atoms {} and {} is longer than the ghost cutoff "
              "{}: for an unbreakable bond stretched that far, increase it with comm_modify "
