@@ -400,3 +400,22 @@ def test_minimize_with_the_default_dmax_in_si_names_min_modify():
             "farther than a bond in one step; limit its steps with min_modify dmax") in (r.error() or "")
     assert "comm_modify cutoff" not in r.error()
     run_ok(MINIMIZE_SI.format(dmax="min_modify dmax 1.0e-5"), np=2)
+
+
+def test_damping_moved_atoms_is_warned_of():
+    """The trap of issue 18: platen particles moved by fix move inside the fix dlsm/damp group
+    read a load up to (1 + chi) times too high. Warned of with the count and the fix; not when
+    the damping group leaves them out."""
+    base = BASE + GOOD_PAIR + """
+region top block INF INF 2.5 INF INF INF
+group top region top
+group mobile subtract all top
+fix 1 mobile nve
+fix pull top move linear 0 0 0.001 units box
+timestep 0.01
+"""
+    r = run_ok(base + "fix d all dlsm/damp 0.7\nrun 5\n")
+    assert ("Fix dlsm/damp: 16 atoms of its group are moved by fix pull (style move), which "
+            "ignores their forces") in r.output
+    r = run_ok(base + "fix d mobile dlsm/damp 0.7\nrun 5\n")
+    assert "moved by fix" not in r.output

@@ -21,6 +21,7 @@
 #include "dlsm_physics.h"
 #include "error.h"
 #include "memory.h"
+#include "modify.h"
 #include "pair_dlsm.h"
 #include "update.h"
 
@@ -87,6 +88,29 @@ FixDLSMDamp::~FixDLSMDamp()
 int FixDLSMDamp::setmask()
 {
   return POST_FORCE | MIN_POST_FORCE;
+}
+
+/* ----------------------------------------------------------------------
+   a trap: atoms whose motion fix move prescribes take no heed of their forces, so damping them
+   only changes the forces a load is read from (by up to chi |f|: a platen's load 1 + chi times
+   too high); said once per run where the groups share atoms
+------------------------------------------------------------------------- */
+
+void FixDLSMDamp::init()
+{
+  const int *mask = atom->mask;
+  for (Fix *f : modify->get_fix_by_style("^move$")) {
+    bigint nboth = 0, nall = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((mask[i] & groupbit) && (mask[i] & f->groupbit)) nboth++;
+    MPI_Allreduce(&nboth, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (nall && comm->me == 0)
+      error->warning(FLERR,
+                     "Fix dlsm/damp: {} atoms of its group are moved by fix {} (style move), "
+                     "which ignores their forces: damping them only changes the forces a load "
+                     "is read from (up to a factor 1 + chi); leave them out of the damping group",
+                     nall, f->id);
+  }
 }
 
 /* ----------------------------------------------------------------------

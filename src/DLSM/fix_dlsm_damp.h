@@ -27,6 +27,7 @@ class FixDLSMDamp : public Fix {
   FixDLSMDamp(class LAMMPS *, int, char **);
   ~FixDLSMDamp() override;
   int setmask() override;
+  void init() override;
   void setup(int) override;
   void min_setup(int) override;
   void post_force(int) override;
