@@ -167,12 +167,8 @@ run 40
     assert np.abs(one[finite] - two[finite]).max() < 1e-9
 
 
-def test_intact_bonds_lie_within_their_strength_after_breaking():
-    """A Weibull-heterogeneous block pulled apart at its ends: at the dump's step the force pass
-    has broken every bond beyond lambda Un, so each intact bond has un <= unmax; each row's
-    unmax is its strength factor times the material's Un."""
-    Un = 0.01
-    r = run_ok(sc(n=8, bnd="s s s", pstyle="weibull 6 7291", Un=str(Un)) + """
+# the block's ends pulled apart
+PULL = """
 region lo block INF 0.5 INF INF INF INF
 region hi block 6.5 INF INF INF INF INF
 group lo region lo
@@ -180,8 +176,17 @@ group hi region hi
 velocity lo set -0.02 0 0
 velocity hi set 0.02 0 0
 fix 1 all nve
-run 300
-""" + dump_bonds())
+compute p all pair dlsm
+"""
+
+
+def test_intact_bonds_lie_within_their_strength_after_breaking():
+    """A Weibull-heterogeneous block pulled apart at its ends: at the dump's step the force pass
+    has broken every bond beyond lambda Un, so each intact bond has un <= unmax; each row's
+    unmax is its strength factor times the material's Un."""
+    Un = 0.01
+    r = run_ok(sc(n=8, bnd="s s s", pstyle="weibull 6 7291", Un=str(Un)) + PULL + "run 300\n"
+               + dump_bonds())
     b = rows(r)
     intact = b[:, COL["state"]] == 0
     assert 0 < (~intact).sum() < len(b)
@@ -274,16 +279,6 @@ def test_requires_pair_dlsm():
     assert "Compute dlsm/bond/local requires pair_style dlsm" in (r.error() or "")
 
 
-PULL = """
-region lo block INF 0.5 INF INF INF INF
-region hi block 6.5 INF INF INF INF INF
-group lo region lo
-group hi region hi
-velocity lo set -0.02 0 0
-velocity hi set 0.02 0 0
-fix 1 all nve
-compute p all pair dlsm
-"""
 RECORD = "batom1 batom2 step time x y z mode erel un us".split()
 REC = {v: k for k, v in enumerate(RECORD)}
 
