@@ -88,6 +88,10 @@ CASES = {
                              "fix ID DLSM_BONDS is taken by a fix of style nve"),
     "bond store fix with arguments": ("fix store all DLSM/BONDS 3\n",
                                       "Illegal fix DLSM/BONDS command: takes no arguments"),
+    "damage/atom compute with args": (GOOD_PAIR + "compute 1 all dlsm/damage/atom 3\n",
+                                      "Illegal compute dlsm/damage/atom command: takes no arguments"),
+    "strain/atom compute without pair": ("pair_style zero 1.5\npair_coeff * *\ncompute 1 all dlsm/strain/atom\n"
+                                         "run 0\n", "Compute dlsm/strain/atom requires pair_style dlsm"),
     "damage compute with args": (GOOD_PAIR + "compute 1 all dlsm/damage 3\n",
                                  "Illegal compute dlsm/damage command: takes no arguments"),
     "damage compute without pair": ("pair_style zero 1.5\npair_coeff * *\ncompute 1 all dlsm/damage\n"
@@ -419,3 +423,27 @@ timestep 0.01
             "ignores their forces") in r.output
     r = run_ok(base + "fix d mobile dlsm/damp 0.7\nrun 5\n")
     assert "moved by fix" not in r.output
+
+
+def test_old_compute_names_are_the_same_styles():
+    """compute dlsm/strain/atom and dlsm/damage/atom (LAMMPS's names for per-atom computes) and
+    their old names dlsm/strain and dlsm/damage give the same values, bit for bit."""
+    r = run_ok(BASE + """pair_style dlsm 1.5
+pair_coeff * * 1.0 0.2 0.02
+compute e1 all dlsm/strain/atom
+compute e2 all dlsm/strain
+compute d1 all dlsm/damage/atom
+compute d2 all dlsm/damage
+run 0
+displace_atoms all random 0.03 0.03 0.03 881 units box
+run 0
+variable de atom abs(c_e1[1]-c_e2[1])+abs(c_e1[4]-c_e2[4])+abs(c_d1-c_d2)
+variable dd atom c_d1
+compute maxdiff all reduce max v_de
+compute maxd all reduce max v_dd
+thermo_style custom step c_maxdiff c_maxd
+run 0
+print "RESULT diff $(c_maxdiff:%.17g)"
+print "RESULT damage $(c_maxd:%.17g)"
+""")
+    assert r["diff"] == 0.0 and r["damage"] > 0.0

@@ -29,7 +29,7 @@ using namespace LAMMPS_NS;
 ComputeDLSMDamage::ComputeDLSMDamage(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), nmax(0), damage(nullptr), fix(nullptr)
 {
-  if (narg != 3) error->all(FLERR, "Illegal compute dlsm/damage command: takes no arguments");
+  if (narg != 3) error->all(FLERR, "Illegal compute {} command: takes no arguments", style);
   peratom_flag = 1;
   size_peratom_cols = 0;
 }
@@ -46,7 +46,7 @@ ComputeDLSMDamage::~ComputeDLSMDamage()
 void ComputeDLSMDamage::init()
 {
   fix = dynamic_cast<FixDLSMBonds *>(modify->get_fix_by_id(FixDLSMBonds::ID));
-  if (!fix) error->all(FLERR, "Compute dlsm/damage requires pair_style dlsm");
+  if (!fix) error->all(FLERR, "Compute {} requires pair_style dlsm", style);
 }
 
 /* ---------------------------------------------------------------------- */

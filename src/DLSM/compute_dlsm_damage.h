@@ -9,6 +9,8 @@
 
 #ifdef COMPUTE_CLASS
 // clang-format off
+// LAMMPS's name for a per-atom compute, and the name it had before 2026-12-22
+ComputeStyle(dlsm/damage/atom,ComputeDLSMDamage);
 ComputeStyle(dlsm/damage,ComputeDLSMDamage);
 // clang-format on
 #else

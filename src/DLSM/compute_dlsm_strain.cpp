@@ -31,7 +31,7 @@ static constexpr int NCOL = 6;
 ComputeDLSMStrain::ComputeDLSMStrain(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), nmax(0), strain(nullptr), pair(nullptr)
 {
-  if (narg != 3) error->all(FLERR, "Illegal compute dlsm/strain command: takes no arguments");
+  if (narg != 3) error->all(FLERR, "Illegal compute {} command: takes no arguments", style);
   peratom_flag = 1;
   size_peratom_cols = NCOL;
 }
@@ -48,7 +48,7 @@ ComputeDLSMStrain::~ComputeDLSMStrain()
 void ComputeDLSMStrain::init()
 {
   pair = dynamic_cast<PairDLSM *>(force->pair_match("^dlsm", 0));
-  if (!pair) error->all(FLERR, "Compute dlsm/strain requires pair_style dlsm");
+  if (!pair) error->all(FLERR, "Compute {} requires pair_style dlsm", style);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -35,6 +35,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
 
 using namespace LAMMPS_NS;
 
@@ -140,15 +141,19 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";
-  plugin.name = "dlsm/strain";
-  plugin.info = "DLSM per-atom strain";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_creator<ComputeDLSMStrain>;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.name = "dlsm/damage";
-  plugin.info = "DLSM per-atom damage";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_creator<ComputeDLSMDamage>;
-  (*register_plugin)(&plugin, lmp);
+  // the per-atom computes by their LAMMPS names, and by the names they had before (aliases)
+  for (const char *name : {"dlsm/strain/atom", "dlsm/strain"}) {
+    plugin.name = name;
+    plugin.info = "DLSM per-atom strain";
+    plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_creator<ComputeDLSMStrain>;
+    (*register_plugin)(&plugin, lmp);
+  }
+  for (const char *name : {"dlsm/damage/atom", "dlsm/damage"}) {
+    plugin.name = name;
+    plugin.info = "DLSM per-atom damage";
+    plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_creator<ComputeDLSMDamage>;
+    (*register_plugin)(&plugin, lmp);
+  }
 
   plugin.name = "dlsm/bond/local";
   plugin.info = "DLSM per-bond state, deformations and strength for dump local";
