@@ -427,6 +427,12 @@ def test_dump_round_trip_and_cli(tmp_path, capsys):
     assert np.allclose(out["r_points"], api["r_points"], rtol=1e-12, atol=0)
     out0 = _cli_json(capsys, args + ["--step", "0"])     # the undeformed frame
     assert out0["KI"] == 0 and out0["KII"] == 0 and out0["ucod_tip"] == 0  # exact zeros
+    # which the tool says may be a mistake (a dump of step 0, wrong columns); the loaded
+    # frame draws no such warning
+    dlsm_sif.main(args + ["--step", "0"])
+    assert "warning: every displacement in" in capsys.readouterr().err
+    dlsm_sif.main(args)
+    assert "warning" not in capsys.readouterr().err
     # the text report prints the same extrapolated values
     assert dlsm_sif.main(args) == 0
     text = capsys.readouterr().out

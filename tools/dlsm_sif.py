@@ -577,6 +577,11 @@ def main(argv=None):
     except SIFError as e:
         print(f"dlsm_sif.py: error: {e}", file=sys.stderr)
         return 2
+    # a dump of the reference state (step 0) or the wrong columns gives K = 0 without a fault
+    if not np.any(np.asarray(disp)[:, :2]):
+        print(f"dlsm_sif.py: warning: every displacement in {args.dump} at timestep {ts} is "
+              "zero (a dump of the reference state, e.g. step 0, or the wrong --ux/--uy "
+              "columns?): K_I and K_II are 0", file=sys.stderr)
     if args.json:
         out = _jsonable(res)
         out.update(dump=args.dump, timestep=ts, tip=list(args.tip), theta_deg=args.theta)
