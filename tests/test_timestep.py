@@ -7,7 +7,7 @@ import re
 import numpy as np
 import pytest
 
-from lmp import run
+from lmp import run, run_ok
 
 E, N = 2.5, 8
 
@@ -107,3 +107,35 @@ run 0
     assert moved[0] == at_rest[0]
     # printed to 6 digits (7.8e-7 here); leaving out an f0 of this size moves the step by 4e-5
     assert abs(moved[1] / at_rest[1] - 1) < 2e-6
+
+
+@pytest.mark.parametrize("np_", [1, 2])
+def test_measured_critical_step_is_available_to_the_input(np_):
+    """compute pair dlsm's 5th value is the critical time step the set-up measured and prints,
+    once on any number of ranks (compute pair sums over them), and an input can set its step
+    from it after a run 0, as doc/pair_dlsm.rst shows."""
+    r = run_ok("""
+units lj
+atom_modify map array
+boundary p p p
+lattice sc 1.0
+region box block 0 4 0 4 0 4
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm 1.5
+pair_coeff * * 2.5 0.19 none
+compute bonds all pair dlsm
+thermo_style custom step pe c_bonds[5]
+timestep 1.0e-12
+run 0
+print "RESULT dt $(c_bonds[5]:%.17g)"
+timestep $(0.3*c_bonds[5])
+velocity all create 1.0e-4 1234 loop geom
+fix 1 all nve
+run 20
+print "RESULT step $(dt:%.17g)"
+""", np=np_)
+    printed = float(re.search(r"pair dlsm: critical time step (\S+)", r.output).group(1))
+    assert abs(r["dt"] / printed - 1) < 1e-5    # (the summary prints 6 digits)
+    assert r["step"] == pytest.approx(0.3 * r["dt"], rel=1e-14)

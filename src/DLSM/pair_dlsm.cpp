@@ -64,7 +64,9 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
 
   // extra quantities for compute pair: intact bonds, broken bonds, singular strain fits,
   // energy released by broken bonds
-  nextra = 4;
+  // compute pair's values: intact and broken bonds, singular fits, energy released, the
+  // measured critical time step (compute pair sums them over the ranks: rank 0 holds it)
+  nextra = 5;
   pvector = new double[nextra];
   for (int i = 0; i < nextra; i++) pvector[i] = 0.0;
 }
@@ -409,6 +411,7 @@ void PairDLSM::finish_force_pass(const BondTally &tally)
   pvector[1] = 0.5 * nnotintact;
   pvector[2] = strains.nsingular();
   pvector[3] = ereleased;
+  pvector[4] = comm->me == 0 ? dtcrit_measured : 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -634,6 +637,7 @@ void *PairDLSM::extract(const char *name, int &dim)
   dim = 0;
   if (strcmp(name, "alpha") == 0) return (void *) &alpha;
   if (strcmp(name, "rbond") == 0) return (void *) &par.rbond;
+  if (strcmp(name, "dtcrit") == 0) return (void *) &dtcrit_measured;
   return nullptr;
 }
 
