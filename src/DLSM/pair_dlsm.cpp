@@ -62,10 +62,9 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
   one_coeff = 0;
   comm_forward = MAX(MAX(NSTRAIN, DIRWORDS), NMAT3);
 
-  // extra quantities for compute pair: intact bonds, broken bonds, singular strain fits,
-  // energy released by broken bonds
-  // compute pair's values: intact and broken bonds, singular fits, energy released, the
-  // measured critical time step (compute pair sums them over the ranks: rank 0 holds it)
+  // compute pair's values: intact and broken bonds, singular strain fits, energy released by
+  // broken bonds, the measured critical time step (compute pair sums them over the ranks:
+  // rank 0 holds the time step)
   nextra = 5;
   pvector = new double[nextra];
   for (int i = 0; i < nextra; i++) pvector[i] = 0.0;
