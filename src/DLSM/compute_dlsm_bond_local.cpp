@@ -18,6 +18,7 @@
 #include "compute_dlsm_bond_local.h"
 
 #include "atom.h"
+#include "dlsm_keywords.h"
 #include "error.h"
 #include "fix_dlsm_bonds.h"
 #include "force.h"
@@ -38,13 +39,6 @@ static const char *const KEYWORDS[] = {"batom1", "batom2", "state", "dist",     
                                        "us",     "unmax",  "usmax", "strength", "engpot"};
 static_assert(sizeof(KEYWORDS) / sizeof(KEYWORDS[0]) == ComputeDLSMBondLocal::NVALUE_KINDS,
               "one keyword per value");
-// the value keywords as an error message lists them
-static std::string allowed_values()
-{
-  std::string s;
-  for (const char *k : KEYWORDS) s += (s.empty() ? "" : ", ") + std::string(k);
-  return s;
-}
 
 /* ---------------------------------------------------------------------- */
 
@@ -55,16 +49,15 @@ ComputeDLSMBondLocal::ComputeDLSMBondLocal(LAMMPS *lmp, int narg, char **arg) :
   int iarg = 3;
   for (; iarg < narg; iarg++) {
     if (strcmp(arg[iarg], "bonds") == 0) break;
-    int v = 0;
-    while (v < NVALUE_KINDS && strcmp(arg[iarg], KEYWORDS[v]) != 0) v++;
-    if (v == NVALUE_KINDS)
+    const int v = DLSM::keyword_index(KEYWORDS, arg[iarg]);
+    if (v < 0)
       error->all(FLERR, "Compute dlsm/bond/local: unknown value {} (allowed: {}; keyword: bonds)",
-                 arg[iarg], allowed_values());
+                 arg[iarg], DLSM::keyword_list(KEYWORDS));
     values.push_back(v);
   }
   if (values.empty())
     error->all(FLERR, "Illegal compute dlsm/bond/local command: expected at least one value ({})",
-               allowed_values());
+               DLSM::keyword_list(KEYWORDS));
   while (iarg < narg) {
     if (strcmp(arg[iarg], "bonds") != 0)
       error->all(FLERR, "Compute dlsm/bond/local: unknown keyword {} (allowed: bonds)", arg[iarg]);

@@ -18,12 +18,12 @@
 #include "fix_dlsm_broken.h"
 
 #include "atom.h"
+#include "dlsm_keywords.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
 #include "update.h"
 
-#include <cstring>
 #include <string>
 
 using namespace LAMMPS_NS;
@@ -41,8 +41,7 @@ static_assert(sizeof(KEYWORDS) / sizeof(KEYWORDS[0]) == FixDLSMBroken::NVALUE_KI
 FixDLSMBroken::FixDLSMBroken(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), published_step(-1), nmax(0), vlocal(nullptr), alocal(nullptr)
 {
-  std::string allowed;
-  for (const char *k : KEYWORDS) allowed += (allowed.empty() ? "" : ", ") + std::string(k);
+  const std::string allowed = DLSM::keyword_list(KEYWORDS);
   if (narg < 5)
     error->all(
         FLERR,
@@ -51,9 +50,8 @@ FixDLSMBroken::FixDLSMBroken(LAMMPS *lmp, int narg, char **arg) :
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
   if (nevery <= 0) error->all(FLERR, "Fix dlsm/broken: N must be > 0, got {}", arg[3]);
   for (int iarg = 4; iarg < narg; iarg++) {
-    int v = 0;
-    while (v < NVALUE_KINDS && strcmp(arg[iarg], KEYWORDS[v]) != 0) v++;
-    if (v == NVALUE_KINDS)
+    const int v = DLSM::keyword_index(KEYWORDS, arg[iarg]);
+    if (v < 0)
       error->all(FLERR, "Fix dlsm/broken: unknown value {} (allowed: {})", arg[iarg], allowed);
     values.push_back(v);
   }
