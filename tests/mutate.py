@@ -94,6 +94,10 @@ MUTANTS = {
                                          "if (b.j >= 0 && !(mask[b.j] & groupbit)) continue;", ""),
     "bond-local-far-partner-kept": ("src/DLSM/pair_dlsm_report.cpp",
                                     "if (DLSM::length2(d) > par.rbond * par.rbond) b.j = -1;", ""),
+    # the load ratio (compute pair's 6th value): the shear criterion left out, one rank's own
+    "load-ratio-normal-only": ("src/DLSM/dlsm_bond_law.h", "if (failure != FAIL_NORMAL_SHEAR) return rn;",
+                               "return rn;"),
+    "load-ratio-own-rank": (PAIR, "MPI_Allreduce(&tally.load_ratio, &lr, 1, MPI_DOUBLE, MPI_MAX, world);", ""),
 }
 
 

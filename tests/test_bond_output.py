@@ -195,6 +195,45 @@ def test_intact_bonds_lie_within_their_strength_after_breaking():
     assert np.abs(b[:, COL["unmax"]] - Un * b[:, COL["strength"]]).max() < 1e-15
 
 
+
+def test_load_ratio_of_compute_pair():
+    """compute pair dlsm's 6th value, the largest load ratio of the intact bonds. Under an
+    affine stretch exx of a periodic block the most loaded bonds are those along x, with
+    un = exx l0 (l0 = 1): the ratio is exx / Un to round-off (here 0.1); 0 where no bond can
+    break. In a Weibull block pulled apart under the normal and shear criteria it is the
+    largest of un / unmax and us / usmax over the intact rows of compute dlsm/bond/local
+    (1e-12), below 1 (the force pass broke every bond beyond); the same on 2 ranks and on
+    2 threads, to the round-off by which their positions differ."""
+    exx, Un = 1e-4, 1e-3
+    stretch = f"""
+compute p all pair dlsm
+thermo_style custom step c_p[6]
+run 0
+change_box all x scale {1 + exx} remap
+run 0
+print "RESULT ratio $(c_p[6]:%.17g)"
+"""
+    r = run_ok(sc(Un=str(Un)) + stretch, np=2)
+    assert abs(r["ratio"] - exx / Un) < 1e-9 * exx / Un
+    assert run_ok(sc() + stretch)["ratio"] == 0.0
+    script = sc(n=8, bnd="s s s", pstyle="weibull 6 7291 failure normal/shear",
+                Un="0.01 0.006") + PULL + """
+thermo_style custom step c_p[6]
+run 150
+print "RESULT ratio $(c_p[6]:%.17g)"
+""" + dump_bonds()
+    one = run_ok(script)
+    b = rows(one)
+    intact = b[:, COL["state"]] == 0
+    assert 0 < (~intact).sum() < len(b)
+    want = np.max(np.maximum(b[intact, COL["un"]] / b[intact, COL["unmax"]],
+                             b[intact, COL["us"]] / b[intact, COL["usmax"]]))
+    assert 0.5 < want < 1 and abs(one["ratio"] - want) < 1e-12
+    two = run_ok(script, np=2)
+    threads = run_ok("package omp 2\nsuffix omp\n" + script)
+    for other in (two, threads):
+        assert abs(other["ratio"] - want) < 1e-9
+
 def test_a_crack_lists_exactly_the_bonds_it_crosses_as_broken():
     """dlsm_crack on the 2d hex plate of test_crack: the broken rows are the pairs whose
     segment crosses the crack by independent geometry, selection by `bonds` splits the rows."""

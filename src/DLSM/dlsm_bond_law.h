@@ -18,6 +18,7 @@
 
 #include "dlsm_options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -175,6 +176,15 @@ struct BondLaw {
   {
     if (un > lambda * Un) return true;
     return failure == FAIL_NORMAL_SHEAR && std::sqrt(us2) > lambda * Us;
+  }
+  // how near the bond of strength factor lambda is to breaking at (un, us2): the largest of
+  // its criteria's deformations over their ultimate values (1 at failure; 0 if unbreakable,
+  // negative for a compressed bond under the normal criterion alone)
+  double load_ratio(double un, double us2, double lambda) const
+  {
+    const double rn = un / (lambda * Un);
+    if (failure != FAIL_NORMAL_SHEAR) return rn;
+    return std::max(rn, std::sqrt(us2) / (lambda * Us));
   }
   // the energy of the intact springs
   double intact_energy(double un, double us2) const

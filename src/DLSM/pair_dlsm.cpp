@@ -65,7 +65,7 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
   // compute pair's values: intact and broken bonds, singular strain fits, energy released by
   // broken bonds, the measured critical time step (compute pair sums them over the ranks:
   // rank 0 holds the time step)
-  nextra = 5;
+  nextra = 6;
   pvector = new double[nextra];
   for (int i = 0; i < nextra; i++) pvector[i] = 0.0;
 }
@@ -411,6 +411,12 @@ void PairDLSM::finish_force_pass(const BondTally &tally)
   pvector[2] = strains.nsingular();
   pvector[3] = ereleased;
   pvector[4] = comm->me == 0 ? dtcrit_measured : 0.0;
+  // the largest over the ranks, on the energy steps that compute pair reads (rank 0's again)
+  if (eflag_global) {
+    double lr = tally.load_ratio;
+    MPI_Allreduce(&tally.load_ratio, &lr, 1, MPI_DOUBLE, MPI_MAX, world);
+    pvector[5] = comm->me == 0 ? lr : 0.0;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -451,6 +457,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
   const bool fit_drops_overstretched = strain_break_first() && update->setupflag;
   bigint nbreak = 0;    // entries of the atoms [from, to) that broke
   double erel = 0.0;
+  double lratio = 0.0;    // energy steps: the largest load ratio of the bonds left intact
 
   for (int i = from; i < to; i++) {
     const DLSM::LawRows rows = par.law_rows(type[i]);
@@ -501,7 +508,8 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
           // (fails() tests the normal criterion first)
           if (tally.events && tag[i] < tag[j])
             tally.events->push_back({i, j, un > lambda * law.Un, un, std::sqrt(us2), e});
-        }
+        } else if (EVFLAG)
+          lratio = std::max(lratio, law.load_ratio(un, us2, lambda));
       }
       double F[3];
       law.force<shear>(intact, un, n, r, l0, epsi, epsj, T, Tn, F);
@@ -522,6 +530,7 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
 
   tally.nbreak += nbreak;
   tally.ereleased += erel;
+  tally.load_ratio = std::max(tally.load_ratio, lratio);
 }
 
 // the energy and virial of one bond (dx = x_j - x_i): a thread's tallies (/omp), or this

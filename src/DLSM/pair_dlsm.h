@@ -168,6 +168,7 @@ class PairDLSM : public Pair {
   struct BondTally {
     bigint nbreak = 0;    // bond entries of these atoms that broke
     double ereleased = 0.0;
+    double load_ratio = 0.0;    // on energy steps: the largest of the intact bonds' (BondLaw)
     std::vector<BreakEvent> *events = nullptr;    // null: none recorded
   };
   // a bond broken from atom i's end: what changes at its owned partner j

@@ -33,6 +33,8 @@
 
 #include "omp_compat.h"
 
+#include <algorithm>
+
 using namespace LAMMPS_NS;
 
 /* ---------------------------------------------------------------------- */
@@ -55,10 +57,10 @@ void PairDLSMOMP::compute(int eflag, int vflag)
   if ((int) thread_events.size() < nthreads) thread_events.resize(nthreads);
   const bool record = !recorders.empty();
   bigint nbreak = 0;
-  double erel = 0.0;
+  double erel = 0.0, lratio = 0.0;
 
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, record) reduction(+ : nbreak, erel)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, record) reduction(+ : nbreak, erel) reduction(max : lratio)
 #endif
   {
     int ifrom, ito, tid;
@@ -76,6 +78,7 @@ void PairDLSMOMP::compute(int eflag, int vflag)
     force_range(ifrom, ito, thr->get_f()[0], tally, &partner_breaks[tid], thr);
     nbreak += tally.nbreak;
     erel += tally.ereleased;
+    lratio = std::max(lratio, tally.load_ratio);
 
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);
@@ -86,6 +89,7 @@ void PairDLSMOMP::compute(int eflag, int vflag)
   BondTally total;
   total.nbreak = nbreak;
   total.ereleased = erel;
+  total.load_ratio = lratio;
   finish_force_pass(total);
   if (record) {    // in the order of the atoms, as one thread would have them
     events.clear();
