@@ -63,6 +63,70 @@ def test_mode_one_crack_path(scb):
     assert y[cracked].max() > A + 0.6 * (R - A)         # runs most of the ligament
 
 
+VFAST, VNEAR, UFAST, NADAPT = 0.01, 0.0025, 0.8, 100    # in.scb's adaptive loading, README
+
+
+@pytest.fixture(scope="module")
+def scb_adaptive(tmp_path_factory):
+    work = tmp_path_factory.mktemp("scb_adaptive")
+    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
+    head = (f"variable adapt index yes\nvariable vfast index {VFAST}\nvariable vnear index {VNEAR}\n"
+            f"variable ufast index {UFAST}\nvariable nadapt index {NADAPT}\n"
+            "variable python index true\n")
+    return run_ok(head + script, np=2, workdir=work, timeout=1200)
+
+
+def thermo_rows(output):
+    """in.scb's thermo lines (step time disp load intact broken ratio vpin) by step; a step
+    printed twice (the end of one segment and the start of the next, after the commands
+    between them) keeps the second."""
+    rows = {}
+    for line in output.splitlines():
+        f = line.split()
+        try:
+            if len(f) == 8 and f[0].isdigit():
+                rows[int(f[0])] = [float(v) for v in f]
+        except ValueError:    # a line of another kind
+            pass
+    return rows
+
+
+def test_adaptive_loading(scb, scb_adaptive):
+    """-var adapt yes: after each segment of NADAPT steps the pin's speed is 0 if bonds broke
+    in it, else VFAST while the load ratio (compute pair dlsm's 6th value) is below UFAST, else
+    VNEAR: checked on every segment of the run from its thermo lines. The loading does not
+    change the response before the first break: over the last tenth of the load before it the
+    load at a displacement is the constant-speed run's within 0.5 % (the pin's start and its
+    change of speed ring, 15 % at a tenth of that load, 1 % at 0.8 of it, damped away by the
+    first break: measured 0.4 %), the first break comes at its load within 1 %, and the peak
+    within 8 % (the two branches of the 2 mm peak, 185 and 200 N, README), in under a third of
+    its steps."""
+    rows = thermo_rows(scb_adaptive.output)
+    ends = sorted(k for k in rows if k % NADAPT == 0 and k > 0)
+    assert len(ends) > 50
+    speeds = set()
+    for prev, k in zip(ends, ends[1:]):
+        broke = rows[k][5] > rows[prev][5]
+        want = 0.0 if broke else VFAST if rows[k][6] < UFAST else VNEAR
+        assert rows[k][7] == pytest.approx(want, rel=1e-12, abs=1e-15), (k, rows[k])
+        speeds.add(want)
+    assert speeds == {0.0, VFAST, VNEAR}
+    slow = np.loadtxt(scb.workdir / "scb_load.txt")
+    fast = np.loadtxt(scb_adaptive.workdir / "scb_load.txt")
+
+    def first_break(a):
+        return a[np.argmax(a[:, 2] > 0)]
+    fb_slow, fb_fast = first_break(slow), first_break(fast)
+    assert abs(fb_fast[1] / fb_slow[1] - 1) < 0.01, (fb_fast, fb_slow)
+    elastic = (fast[:, 2] == 0) & (fast[:, 1] > 0.9 * fb_slow[1]) & (fast[:, 0] < fb_slow[0])
+    want = np.interp(fast[elastic, 0], slow[:, 0], slow[:, 1])
+    assert elastic.sum() > 10
+    assert np.abs(fast[elastic, 1] / want - 1).max() < 0.005
+    assert abs(scb_adaptive["peak_load_N"] / scb["peak_load_N"] - 1) < 0.08
+    steps = [max(thermo_rows(r.output)) for r in (scb, scb_adaptive)]
+    assert steps[1] < steps[0] / 3, steps
+
+
 BETA = 54    # degrees from the load line: mode II at s/R = 0.5 (Table 3's third angle)
 
 

@@ -670,6 +670,27 @@ TEST(Failure, NormalAndShearCriteria)
   EXPECT_EQ(normal_fails(2.1, 1.0, 1.0), normal.fails(normal_deformation(2.1, 1.0), 0.0, 1.0));
 }
 
+// the load ratio is 1 exactly where the failure test turns (the larger of the criteria's
+// ratios, both scaled by the strength factor), 0 for an unbreakable bond
+TEST(Failure, LoadRatioIsOneAtFailure)
+{
+  const BondLaw normal = {2.0, 1.0, 0.5, 2.0, FAIL_NORMAL}, both = {2.0, 1.0, 0.5, 2.0, FAIL_NORMAL_SHEAR};
+  EXPECT_DOUBLE_EQ(normal.load_ratio(0.25, 9.0, 1.0), 0.5);    // shear ignored by default
+  EXPECT_DOUBLE_EQ(normal.load_ratio(0.25, 0.0, 2.0), 0.25);
+  EXPECT_DOUBLE_EQ(normal.load_ratio(-0.25, 0.0, 1.0), -0.5);    // compressed
+  EXPECT_DOUBLE_EQ(both.load_ratio(0.25, 3.0 * 3.0, 1.0), 1.5);
+  EXPECT_DOUBLE_EQ(both.load_ratio(0.45, 1.0 * 1.0, 1.0), 0.9);
+  EXPECT_DOUBLE_EQ(both.load_ratio(0.25, 3.0 * 3.0, 2.0), 0.75);
+  for (double lambda : {0.5, 1.0, 1.7})
+    for (double un : {0.1, 0.4, 0.9})
+      for (double us : {0.5, 1.5, 3.5}) {
+        const double r = both.load_ratio(un, us * us, lambda);
+        EXPECT_EQ(r > 1.0, both.fails(un, us * us, lambda)) << un << " " << us << " " << lambda;
+      }
+  const BondLaw never = {2.0, 1.0, UNBREAKABLE, UNBREAKABLE, FAIL_NORMAL_SHEAR};
+  EXPECT_EQ(never.load_ratio(1.0e3, 1.0e6, 1.0), 0.0);
+}
+
 // a break releases the springs' energy less the contact's: all of it in tension, none of the
 // normal spring's in compression (the contact keeps it), the shear spring's always; the
 // contact's force is the derivative of its energy, and nothing in tension
