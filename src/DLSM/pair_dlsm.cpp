@@ -63,8 +63,8 @@ PairDLSM::PairDLSM(LAMMPS *lmp) :
   comm_forward = MAX(MAX(NSTRAIN, DIRWORDS), NMAT3);
 
   // compute pair's values: intact and broken bonds, singular strain fits, energy released by
-  // broken bonds, the measured critical time step (compute pair sums them over the ranks:
-  // rank 0 holds the time step)
+  // broken bonds, the measured critical time step, the load ratio (compute pair sums them
+  // over the ranks: rank 0 holds the time step and the ratio)
   nextra = 6;
   pvector = new double[nextra];
   for (int i = 0; i < nextra; i++) pvector[i] = 0.0;
