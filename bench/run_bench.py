@@ -12,14 +12,23 @@ initial state, nothing breaks:
   dlsm           pair_style dlsm, shear springs on (build/lmp)
   dlsm-noshear   pair_style dlsm shear no
   dlsm-hex2d     pair_style dlsm on a 2D triangular lattice (6 bonds, 3 unique per particle)
+  dlsm-scalar    pair_style dlsm, shear springs on, on the scalar path (DLSM_KERNEL=scalar:
+                 the kernels' code without the AVX2+FMA copy that dlsm runs where the CPU has it)
+  dlsm-noshear-scalar  the same with shear no
   peri/pmb       pair_style peri/pmb, horizon 1.5 a (build/lmp_plain, PERI package)
+  peri/lps       pair_style peri/lps (state-based, a dilatation pass before the forces, any nu)
   bond/harmonic  bond_style harmonic on the same bonds (create_bonds), pair_style zero
   bpm/spring     bond_style bpm/spring on the same bonds, pair_style zero
+  bpm/rotational bond_style bpm/rotational on the same bonds (normal, shear, twist and bending
+                 springs on particles with rotational degrees of freedom, fix nve/bpm/sphere)
   lj/cut         pair_style lj/cut 2.5 sigma, fcc at reduced density 0.8442: a machine
                  reference (its "bonds" are its neighbour pairs within the cutoff)
 
 The dlsm models also run as pair_style dlsm/omp (-sf omp -pk omp T) on 1 and T threads of one
 rank (--threads), at the largest size up to 1e5: the thread speed-up.
+
+The serial runs go in rounds (every model and size once per round, --repeat rounds), and the
+fastest run of each is kept, so that a slow spell of the machine falls on all models alike.
 
 For each model and size: particle-steps per second and unique bond-updates per second (per
 core: the loop time of the run, times the number of ranks), the share of the loop spent in
@@ -48,6 +57,16 @@ units lj
 boundary p p p
 lattice sc 1.0
 region box block 0 {n} 0 {n} 0 {n}
+"""
+
+# the peridynamic models' particles: unit volume and density
+PERI_BOX = SC_BOX + """
+atom_style peri
+atom_modify map array
+create_box 1 box
+create_atoms 1 box
+set group all volume 1.0
+set group all density 1.0
 """
 
 MODELS = {
@@ -80,13 +99,11 @@ mass 1 1.0
 pair_style dlsm 1.2 plane stress
 pair_coeff * * 2.5 0.19 none
 """),
-    "peri/pmb": dict(binary=LMP_PLAIN, dim=3, unique_bonds=9, script=SC_BOX + """
-atom_style peri
-atom_modify map array
-create_box 1 box
-create_atoms 1 box
-set group all volume 1.0
-set group all density 1.0
+    "peri/lps": dict(binary=LMP_PLAIN, dim=3, unique_bonds=9, script=PERI_BOX + """
+pair_style peri/lps
+pair_coeff * * 1.0 1.0 1.5 10.0 0.0
+"""),
+    "peri/pmb": dict(binary=LMP_PLAIN, dim=3, unique_bonds=9, script=PERI_BOX + """
 pair_style peri/pmb
 pair_coeff * * 1.0 1.5 10.0 0.0
 """),
@@ -119,6 +136,22 @@ special_bonds lj 0.0 1.0 1.0 coul 1.0 1.0 1.0
 bond_style bpm/spring
 bond_coeff 1 0.4 10.0 0.0
 """),
+    "bpm/rotational": dict(binary=LMP_PLAIN, dim=3, unique_bonds=9, integrator="nve/bpm/sphere",
+                           script=SC_BOX + """
+atom_style bpm/sphere
+newton on off
+comm_modify vel yes
+special_bonds lj 0.0 1.0 1.0 coul 0.0 1.0 1.0
+create_box 1 box bond/types 1 extra/bond/per/atom 18 extra/special/per/atom 20
+create_atoms 1 box
+set group all density 1.0
+pair_style zero 1.5
+pair_coeff * *
+create_bonds many all all 1 0.5 1.5
+special_bonds lj 0.0 1.0 1.0 coul 1.0 1.0 1.0
+bond_style bpm/rotational
+bond_coeff 1 0.4 0.2 0.02 0.02 10.0 10.0 10.0 10.0 0.0 0.0 0.0 0.0
+"""),
     "lj/cut": dict(binary=LMP_PLAIN, dim=3, unique_bonds=None, script="""
 units lj
 boundary p p p
@@ -132,12 +165,16 @@ pair_coeff 1 1 1.0 1.0 2.5
 """),
 }
 
+# the dlsm models on the scalar path
+for _m in ("dlsm", "dlsm-noshear"):
+    MODELS[_m + "-scalar"] = dict(MODELS[_m], env={"DLSM_KERNEL": "scalar"})
+
 RUN = """
 neighbor 0.3 bin
 neigh_modify every 1 delay 0 check yes
 velocity all create 1.0e-4 12345 mom yes rot no
 timestep {dt}
-fix 1 all nve
+fix 1 all {integrator}
 thermo_modify norm no
 thermo {steps}
 run 0
@@ -175,7 +212,8 @@ def run_one(model, N, ranks, steps, threads=0):
     spec = MODELS[model]
     script = spec["script"].format(**lattice_counts(model, N))
     # a time step well below the critical one of each model (lattice spacing 1, mass 1)
-    script += RUN.format(dt=0.005 if model == "lj/cut" else 0.05, steps=steps)
+    script += RUN.format(dt=0.005 if model == "lj/cut" else 0.05, steps=steps,
+                         integrator=spec.get("integrator", "nve"))
     work = Path(tempfile.mkdtemp(prefix="dlsm_bench_"))
     (work / "in.bench").write_text(script)
     cmd = [str(spec["binary"]), "-in", "in.bench", "-log", "log.lammps", "-screen", "none", "-nocite"]
@@ -189,7 +227,7 @@ def run_one(model, N, ranks, steps, threads=0):
     wrapper = ("import resource, subprocess, sys; rc = subprocess.call(sys.argv[1:]); "
                "print('MAXRSS', resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss, file=sys.stderr); "
                "sys.exit(rc)")
-    env = dict(os.environ, OMP_NUM_THREADS=str(max(threads, 1)))
+    env = dict(os.environ, OMP_NUM_THREADS=str(max(threads, 1)), **spec.get("env", {}))
     p = subprocess.run([sys.executable, "-c", wrapper] + cmd, cwd=work, capture_output=True, text=True, env=env)
     text = (work / "log.lammps").read_text() if (work / "log.lammps").exists() else ""
     if p.returncode != 0:
@@ -231,12 +269,22 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
 
     results = []
+    # serial: in rounds over all models and sizes, the fastest of each kept
+    serial = {}
+    for k in range(args.repeat):
+        for model in models:
+            for N in sizes:
+                r = run_one(model, N, 1, steps_for(N))
+                print(f"round {k + 1}: {model:14s} N={r['atoms']:8d} np=1 loop {r['loop']:.3g} s", flush=True)
+                if (model, N) not in serial or r["loop"] < serial[model, N]["loop"]:
+                    serial[model, N] = r
     for model in models:
         for N in sizes:
-            r = min((run_one(model, N, 1, steps_for(N)) for _ in range(args.repeat)), key=lambda r: r["loop"])
+            r = serial[model, N]
             results.append(r)
             print(f"{model:14s} N={r['atoms']:8d} np=1 {r['particle_steps_per_s_per_core']:.3g} p-s/s "
                   f"{(r['bond_updates_per_s_per_core'] or 0):.3g} bonds/s maxrss {r['maxrss_kb']} kB", flush=True)
+    for model in models:
         # parallel: strong scaling at the largest size up to 1e5, weak scaling at N per rank
         Np = min(max(sizes), 100000)
         for nr in ranks:

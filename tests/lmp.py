@@ -78,9 +78,9 @@ def mpi_command(np):
     return cmd
 
 
-def run(script, np=1, binary=LMP, workdir=None, timeout=900, files=None, sanitize=None):
+def run(script, np=1, binary=LMP, workdir=None, timeout=900, files=None, sanitize=None, env=None):
     """Run script (text) on np MPI ranks; returns a Run. sanitize (default: DLSM_SANITIZE)
-    runs it in lmp_plain with the sanitizer build of the plugin."""
+    runs it in lmp_plain with the sanitizer build of the plugin; env: variables set for it."""
     sanitize = SANITIZE if sanitize is None else sanitize
     extra_env = {}
     if sanitize:
@@ -97,7 +97,7 @@ def run(script, np=1, binary=LMP, workdir=None, timeout=900, files=None, sanitiz
     # two-second wait after an error exit
     launcher = mpi_command(np) if np > 1 else []
     cmd = launcher + [str(binary), "-in", "in.test", "-log", "log.lammps", "-nocite"]
-    env = dict(os.environ, OMPI_MCA_rmaps_base_oversubscribe="1", **extra_env)
+    env = {**os.environ, "OMPI_MCA_rmaps_base_oversubscribe": "1", **extra_env, **(env or {})}
     p = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout, env=env)
     out = p.stdout + p.stderr
     if sanitize:

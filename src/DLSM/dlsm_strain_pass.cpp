@@ -12,6 +12,7 @@
 #include "atom.h"
 #include "dlsm_bond_law.h"
 #include "dlsm_fit_table.h"
+#include "dlsm_kernel.h"
 #include "dlsm_params.h"
 #include "dlsm_partner_index.h"
 #include "dlsm_physics.h"
@@ -136,10 +137,27 @@ bigint DLSMStrainPass::range(const Mode &mode, int from, int to, const int *ids,
                              std::vector<DeferredFit> *defer)
 {
   if (bonds->compact)
-    return mode.break_first ? range<1, 1>(mode, from, to, ids, defer)
-                            : range<1, 0>(mode, from, to, ids, defer);
-  return mode.break_first ? range<0, 1>(mode, from, to, ids, defer)
-                          : range<0, 0>(mode, from, to, ids, defer);
+    return mode.break_first ? range_on_path<1, 1>(mode, from, to, ids, defer)
+                            : range_on_path<1, 0>(mode, from, to, ids, defer);
+  return mode.break_first ? range_on_path<0, 1>(mode, from, to, ids, defer)
+                          : range_on_path<0, 0>(mode, from, to, ids, defer);
+}
+
+template <int COMPACT, int BREAK_FIRST>
+bigint DLSMStrainPass::range_on_path(const Mode &mode, int from, int to, const int *ids,
+                                     std::vector<DeferredFit> *defer)
+{
+  if (DLSM_HAVE_AVX2_PATH && kernel == DLSM::KERNEL_AVX2)
+    return range_avx2<COMPACT, BREAK_FIRST>(mode, from, to, ids, defer);
+  return range<COMPACT, BREAK_FIRST>(mode, from, to, ids, defer);
+}
+
+// the AVX2 path: range's body compiled for AVX2 with FMA (dlsm_kernel.h)
+template <int COMPACT, int BREAK_FIRST>
+DLSM_TARGET_AVX2 bigint DLSMStrainPass::range_avx2(const Mode &mode, int from, int to,
+                                                   const int *ids, std::vector<DeferredFit> *defer)
+{
+  return range<COMPACT, BREAK_FIRST>(mode, from, to, ids, defer);
 }
 
 // COMPACT: reference vectors are entries of the shared direction table, else full per bond.
@@ -152,8 +170,8 @@ bigint DLSMStrainPass::range(const Mode &mode, int from, int to, const int *ids,
 // what a continued run's set-up recomputes (the step's JUST_BROKEN bonds are not tested again,
 // its intact ones passed the test at the same positions)
 template <int COMPACT, int BREAK_FIRST>
-bigint DLSMStrainPass::range(const Mode &mode, int from, int to, const int *ids,
-                             std::vector<DeferredFit> *defer)
+DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int to, const int *ids,
+                                                std::vector<DeferredFit> *defer)
 {
   // per-atom rows of LAMMPS's arrays are contiguous: flat views, one load less per partner
   const double *_noalias const x = atom->x[0];

@@ -88,6 +88,7 @@ class DLSMStrainPass : protected Pointers {
   // failure test, made here without changing states), then its Q, for the ghosts
   void gradients(bool brk);
 
+  int kernel = 0;    // the kernel's path (DLSM::KernelPath), chosen by the pair
   double *strain;    // NSTRAIN per atom, owned and ghost rows
   double *qmat;      // shear conservative: Q of each fit, NMAT3 per atom (owned and ghost)
   bigint nsingular() const { return nsing_last; }    // owned atoms without a strain (last pass)
@@ -125,6 +126,13 @@ class DLSMStrainPass : protected Pointers {
   bigint range(const Mode &, int from, int to, const int *ids, std::vector<DeferredFit> *defer);
   template <int COMPACT, int BREAK_FIRST>
   bigint range(const Mode &, int from, int to, const int *ids, std::vector<DeferredFit> *defer);
+  // the same compiled for AVX2 with FMA (dlsm_kernel.h)
+  template <int COMPACT, int BREAK_FIRST>
+  bigint range_avx2(const Mode &, int from, int to, const int *ids,
+                    std::vector<DeferredFit> *defer);
+  template <int COMPACT, int BREAK_FIRST>
+  bigint range_on_path(const Mode &, int from, int to, const int *ids,
+                       std::vector<DeferredFit> *defer);
   template <int COMPACT> void strain_work_range(bool brk, int from, int to);
 };
 

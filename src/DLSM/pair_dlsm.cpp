@@ -22,6 +22,7 @@
 #include "comm.h"
 #include "dlsm_bond_law.h"
 #include "dlsm_checksum.h"
+#include "dlsm_kernel.h"
 #include "dlsm_params.h"
 #include "dlsm_physics.h"
 #include "dlsm_timestep.h"
@@ -51,9 +52,9 @@ static const char *const FIX_ID = FixDLSMBonds::ID;
 PairDLSM::PairDLSM(LAMMPS *lmp) :
     Pair(lmp), par(lmp), exclude_bit(0), alpha(0.0), nbond_lattice(0), dsize(0.0), strain_needed(0),
     break_active(0), ereleased(0.0), bonds(nullptr), list(nullptr), partners(lmp),
-    strains(lmp, par, partners), first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0),
-    dtcrit_signature(0), measuring_dt(false), normal_break_active(0), ghost_strain_pass(-1),
-    nentries(0), nnotintact(0)
+    strains(lmp, par, partners), first_setup(1), kernel(DLSM::KERNEL_SCALAR), dtcrit_bound(0.0),
+    dtcrit_measured(0.0), dtcrit_signature(0), measuring_dt(false), normal_break_active(0),
+    ghost_strain_pass(-1), nentries(0), nnotintact(0)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -136,6 +137,7 @@ void PairDLSM::init_style()
                "keeps its bonds in a fix of that ID: rename the other fix",
                FIX_ID, store->style);
   strains.bind(bonds);
+  choose_kernel();
   recorders.clear();
   for (Fix *f : modify->get_fix_by_style("^dlsm/broken$"))
     recorders.push_back(dynamic_cast<FixDLSMBroken *>(f));
@@ -365,8 +367,12 @@ void PairDLSM::force_range(int from, int to, double *f, BondTally &tally,
     CompiledFor<3>::call(shear, [&](auto sh) {
       CompiledFor<2>::call(brk, [&](auto bk) {
         CompiledFor<3>::call(storage, [&](auto st) {
-          eval<decltype(ev)::value, decltype(sh)::value, decltype(bk)::value, decltype(st)::value>(
-              from, to, f, tally, log, thr);
+          constexpr int EV = decltype(ev)::value, SH = decltype(sh)::value;
+          constexpr int BK = decltype(bk)::value, ST = decltype(st)::value;
+          if (DLSM_HAVE_AVX2_PATH && kernel == DLSM::KERNEL_AVX2)
+            eval_avx2<EV, SH, BK, ST>(from, to, f, tally, log, thr);
+          else
+            eval<EV, SH, BK, ST>(from, to, f, tally, log, thr);
         });
       });
     });
@@ -438,9 +444,10 @@ inline bool PairDLSM::in_strain_fit(int i, int m, int s, double r, double l0, do
   return update->setupflag && s == FixDLSMBonds::JUST_BROKEN;
 }
 
+// (the body of both paths: see eval_avx2)
 template <int EVFLAG, int SHEAR, int BREAK, int COMPACT>
-void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally,
-                    std::vector<PartnerBreak> *log, ThrData *thr)
+DLSM_ALWAYS_INLINE void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally,
+                                       std::vector<PartnerBreak> *log, ThrData *thr)
 {
   // per-atom rows of LAMMPS's arrays are contiguous: flat views, one load less per partner
   const double *_noalias const x = atom->x[0];
@@ -531,6 +538,15 @@ void PairDLSM::eval(int from, int to, double *_noalias const f, BondTally &tally
   tally.nbreak += nbreak;
   tally.ereleased += erel;
   tally.load_ratio = std::max(tally.load_ratio, lratio);
+}
+
+// the force pass's AVX2 path: eval's body compiled for AVX2 with FMA (dlsm_kernel.h)
+template <int EVFLAG, int SHEAR, int BREAK, int COMPACT>
+DLSM_TARGET_AVX2 void PairDLSM::eval_avx2(int from, int to, double *_noalias const f,
+                                          BondTally &tally, std::vector<PartnerBreak> *log,
+                                          ThrData *thr)
+{
+  eval<EVFLAG, SHEAR, BREAK, COMPACT>(from, to, f, tally, log, thr);
 }
 
 // the energy and virial of one bond (dx = x_j - x_i): a thread's tallies (/omp), or this

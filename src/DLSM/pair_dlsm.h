@@ -110,7 +110,9 @@ class PairDLSM : public Pair {
   DLSMPartnerIndex partners;
   // pass 1: the strains, their fits and (shear conservative) the fit gradients
   DLSMStrainPass strains;
-  int first_setup;                   // 1 until the set-up summary was printed
+  int first_setup;    // 1 until the set-up summary was printed
+  int kernel;         // the kernels' path (DLSM::KernelPath, choose_kernel())
+  void choose_kernel();
   double dtcrit_bound;               // Gershgorin lower bound of the critical time step (time)
   double dtcrit_measured;            // critical time step from the highest lattice frequency (time)
   std::uint64_t dtcrit_signature;    // DLSMTimestep::signature() when it was measured
@@ -197,6 +199,9 @@ class PairDLSM : public Pair {
   [[noreturn]] void non_finite_force_error(int i);
   template <int EVFLAG, int SHEAR, int BREAK, int COMPACT>
   void eval(int from, int to, double *f, BondTally &, std::vector<PartnerBreak> *, ThrData *);
+  // the same compiled for AVX2 with FMA (dlsm_kernel.h)
+  template <int EVFLAG, int SHEAR, int BREAK, int COMPACT>
+  void eval_avx2(int from, int to, double *f, BondTally &, std::vector<PartnerBreak> *, ThrData *);
 };
 
 }    // namespace LAMMPS_NS

@@ -20,6 +20,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "dlsm_geometry.h"
+#include "dlsm_kernel.h"
 #include "dlsm_physics.h"
 #include "dlsm_timestep.h"
 #include "domain.h"
@@ -35,6 +36,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <string>
 #include <vector>
@@ -317,6 +319,23 @@ std::string PairDLSM::spring_constants(int &shear_springs)
   return summary;
 }
 
+/* ----------------------------------------------------------------------
+   the kernels' path (dlsm_kernel.h): the environment variable DLSM_KERNEL (auto, scalar) on a
+   CPU with or without AVX2 and FMA; the same on every rank, the one all ranks' CPUs run
+------------------------------------------------------------------------- */
+
+void PairDLSM::choose_kernel()
+{
+  const char *value = std::getenv(DLSM::KERNEL_ENV);
+  const int local = DLSM::kernel_for_request(value, DLSM::cpu_has_avx2_fma());
+  int path = local;
+  MPI_Allreduce(&local, &path, 1, MPI_INT, MPI_MIN, world);
+  if (path < 0)
+    error->all(FLERR, "Pair style dlsm: unknown {} value {} (allowed: auto, scalar)",
+               DLSM::KERNEL_ENV, local < 0 && value ? value : "(on another rank)");
+  strains.kernel = kernel = path;
+}
+
 // the set-up summary (rank 0, at the first set-up), and a mass that is not density * volume
 void PairDLSM::print_summary(const Coordination &c, int shear_springs, const std::string &pairs)
 {
@@ -331,20 +350,20 @@ void PairDLSM::print_summary(const Coordination &c, int shear_springs, const std
                        "Pair style dlsm: mass {:.6g} of type {} differs from density * volume "
                        "per particle = {:.6g}",
                        mass[i], i, par.density[i] * par.vpart);
-  utils::logmesg(lmp,
-                 "pair dlsm: {} bonds, {:.4g} bonds per particle (max {}), particle size {:.6g}, "
-                 "volume per particle {:.6g}, alpha {:.6g}{}, shear springs {}, "
-                 "{}, surface {}\n{}",
-                 c.nbond_all / 2, (double) c.nbond_all / atom->natoms, c.nbfull, dsize, par.vpart,
-                 alpha,
-                 par.auser > 0.0 ? " (given)"
-                     : c.thin ? fmt::format(" (of the lattice's {} bonds per site)", nbond_lattice)
-                              : "",
-                 shear_springs ? "on" : "off",
-                 !break_active                               ? "unbreakable"
-                     : par.ultimate == DLSM::ULTIMATE_STRAIN ? "breakable at the strain Un / d"
-                                                             : "breakable",
-                 par.surface == DLSM::SURFACE_MIRROR ? "mirror" : "none", pairs);
+  utils::logmesg(
+      lmp,
+      "pair dlsm: {} bonds, {:.4g} bonds per particle (max {}), particle size {:.6g}, "
+      "volume per particle {:.6g}, alpha {:.6g}{}, shear springs {}, "
+      "{}, surface {}, kernels {}\n{}",
+      c.nbond_all / 2, (double) c.nbond_all / atom->natoms, c.nbfull, dsize, par.vpart, alpha,
+      par.auser > 0.0 ? " (given)"
+          : c.thin    ? fmt::format(" (of the lattice's {} bonds per site)", nbond_lattice)
+                      : "",
+      shear_springs ? "on" : "off",
+      !break_active                               ? "unbreakable"
+          : par.ultimate == DLSM::ULTIMATE_STRAIN ? "breakable at the strain Un / d"
+                                                  : "breakable",
+      par.surface == DLSM::SURFACE_MIRROR ? "mirror" : "none", DLSM::kernel_name(kernel), pairs);
 }
 
 /* ----------------------------------------------------------------------

@@ -6,6 +6,7 @@
 #include "dlsm_checksum.h"
 #include "dlsm_fit_table.h"
 #include "dlsm_geometry.h"
+#include "dlsm_kernel.h"
 #include "dlsm_physics.h"
 
 #include <gtest/gtest.h>
@@ -946,4 +947,19 @@ TEST(Checksum, SetChecksumIgnoresOrderAndSplit)
   std::uint64_t changed = 0;
   for (auto h : rec) changed += DLSM::set_term(h);
   EXPECT_NE(all, changed);
+}
+
+// DLSM_KERNEL's values: auto (or none) picks the AVX2 path only where the CPU has it, scalar
+// always the scalar one, anything else is refused
+TEST(Kernel, RequestPicksAPathTheCpuRuns)
+{
+  EXPECT_EQ(DLSM::kernel_for_request(nullptr, true), DLSM::KERNEL_AVX2);
+  EXPECT_EQ(DLSM::kernel_for_request("auto", true), DLSM::KERNEL_AVX2);
+  EXPECT_EQ(DLSM::kernel_for_request(nullptr, false), DLSM::KERNEL_SCALAR);
+  EXPECT_EQ(DLSM::kernel_for_request("auto", false), DLSM::KERNEL_SCALAR);
+  EXPECT_EQ(DLSM::kernel_for_request("scalar", true), DLSM::KERNEL_SCALAR);
+  EXPECT_EQ(DLSM::kernel_for_request("scalar", false), DLSM::KERNEL_SCALAR);
+  EXPECT_EQ(DLSM::kernel_for_request("avx2", true), -1);
+  EXPECT_EQ(DLSM::kernel_for_request("", true), -1);
+  EXPECT_EQ(DLSM::kernel_for_request("Scalar", false), -1);
 }
