@@ -88,7 +88,7 @@ class DLSMStrainPass : protected Pointers {
   // failure test, made here without changing states), then its Q, for the ghosts
   void gradients(bool brk);
 
-  int kernel = 0;    // the kernel's path (DLSM::KernelPath), chosen by the pair
+  int kernel = 0;    // both passes' path (DLSM::KernelPath), chosen by the pair
   double *strain;    // NSTRAIN per atom, owned and ghost rows
   double *qmat;      // shear conservative: Q of each fit, NMAT3 per atom (owned and ghost)
   bigint nsingular() const { return nsing_last; }    // owned atoms without a strain (last pass)

@@ -52,9 +52,9 @@ static const char *const FIX_ID = FixDLSMBonds::ID;
 PairDLSM::PairDLSM(LAMMPS *lmp) :
     Pair(lmp), par(lmp), exclude_bit(0), alpha(0.0), nbond_lattice(0), dsize(0.0), strain_needed(0),
     break_active(0), ereleased(0.0), bonds(nullptr), list(nullptr), partners(lmp),
-    strains(lmp, par, partners), first_setup(1), kernel(DLSM::KERNEL_SCALAR), dtcrit_bound(0.0),
-    dtcrit_measured(0.0), dtcrit_signature(0), measuring_dt(false), normal_break_active(0),
-    ghost_strain_pass(-1), nentries(0), nnotintact(0)
+    strains(lmp, par, partners), first_setup(1), dtcrit_bound(0.0), dtcrit_measured(0.0),
+    dtcrit_signature(0), measuring_dt(false), normal_break_active(0), ghost_strain_pass(-1),
+    nentries(0), nnotintact(0)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -369,7 +369,7 @@ void PairDLSM::force_range(int from, int to, double *f, BondTally &tally,
         CompiledFor<3>::call(storage, [&](auto st) {
           constexpr int EV = decltype(ev)::value, SH = decltype(sh)::value;
           constexpr int BK = decltype(bk)::value, ST = decltype(st)::value;
-          if (DLSM_HAVE_AVX2_PATH && kernel == DLSM::KERNEL_AVX2)
+          if (DLSM_HAVE_AVX2_PATH && strains.kernel == DLSM::KERNEL_AVX2)
             eval_avx2<EV, SH, BK, ST>(from, to, f, tally, log, thr);
           else
             eval<EV, SH, BK, ST>(from, to, f, tally, log, thr);

@@ -110,9 +110,7 @@ class PairDLSM : public Pair {
   DLSMPartnerIndex partners;
   // pass 1: the strains, their fits and (shear conservative) the fit gradients
   DLSMStrainPass strains;
-  int first_setup;    // 1 until the set-up summary was printed
-  int kernel;         // the kernels' path (DLSM::KernelPath, choose_kernel())
-  void choose_kernel();
+  int first_setup;                   // 1 until the set-up summary was printed
   double dtcrit_bound;               // Gershgorin lower bound of the critical time step (time)
   double dtcrit_measured;            // critical time step from the highest lattice frequency (time)
   std::uint64_t dtcrit_signature;    // DLSMTimestep::signature() when it was measured
@@ -180,6 +178,8 @@ class PairDLSM : public Pair {
     signed char state;
     double erel;    // j's share of the released energy
   };
+  // the kernels' path (dlsm_kernel.h), kept by the strain pass (strains.kernel) for both passes
+  void choose_kernel();
   void force_range(int from, int to, double *f, BondTally &, std::vector<PartnerBreak> *log,
                    ThrData *thr);
   // the fixes dlsm/broken (init_style); the events of this force computation go to them

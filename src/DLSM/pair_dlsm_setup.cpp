@@ -333,7 +333,7 @@ void PairDLSM::choose_kernel()
   if (path < 0)
     error->all(FLERR, "Pair style dlsm: unknown {} value {} (allowed: auto, scalar)",
                DLSM::KERNEL_ENV, local < 0 && value ? value : "(on another rank)");
-  strains.kernel = kernel = path;
+  strains.kernel = path;
 }
 
 // the set-up summary (rank 0, at the first set-up), and a mass that is not density * volume
@@ -350,20 +350,21 @@ void PairDLSM::print_summary(const Coordination &c, int shear_springs, const std
                        "Pair style dlsm: mass {:.6g} of type {} differs from density * volume "
                        "per particle = {:.6g}",
                        mass[i], i, par.density[i] * par.vpart);
-  utils::logmesg(
-      lmp,
-      "pair dlsm: {} bonds, {:.4g} bonds per particle (max {}), particle size {:.6g}, "
-      "volume per particle {:.6g}, alpha {:.6g}{}, shear springs {}, "
-      "{}, surface {}, kernels {}\n{}",
-      c.nbond_all / 2, (double) c.nbond_all / atom->natoms, c.nbfull, dsize, par.vpart, alpha,
-      par.auser > 0.0 ? " (given)"
-          : c.thin    ? fmt::format(" (of the lattice's {} bonds per site)", nbond_lattice)
-                      : "",
-      shear_springs ? "on" : "off",
-      !break_active                               ? "unbreakable"
-          : par.ultimate == DLSM::ULTIMATE_STRAIN ? "breakable at the strain Un / d"
-                                                  : "breakable",
-      par.surface == DLSM::SURFACE_MIRROR ? "mirror" : "none", DLSM::kernel_name(kernel), pairs);
+  utils::logmesg(lmp,
+                 "pair dlsm: {} bonds, {:.4g} bonds per particle (max {}), particle size {:.6g}, "
+                 "volume per particle {:.6g}, alpha {:.6g}{}, shear springs {}, "
+                 "{}, surface {}, kernels {}\n{}",
+                 c.nbond_all / 2, (double) c.nbond_all / atom->natoms, c.nbfull, dsize, par.vpart,
+                 alpha,
+                 par.auser > 0.0 ? " (given)"
+                     : c.thin ? fmt::format(" (of the lattice's {} bonds per site)", nbond_lattice)
+                              : "",
+                 shear_springs ? "on" : "off",
+                 !break_active                               ? "unbreakable"
+                     : par.ultimate == DLSM::ULTIMATE_STRAIN ? "breakable at the strain Un / d"
+                                                             : "breakable",
+                 par.surface == DLSM::SURFACE_MIRROR ? "mirror" : "none",
+                 DLSM::kernel_name(strains.kernel), pairs);
 }
 
 /* ----------------------------------------------------------------------
