@@ -2,7 +2,10 @@
 #
 # Targets (all written to the top of the build directory):
 #   lmp            LAMMPS with MPI, PLUGIN and the DLSM styles built in
-#   dlsmplugin.so  the same styles as a plugin for any LAMMPS of the same version built with PLUGIN
+#   dlsmplugin.so  the same styles as a plugin for any LAMMPS of the same version built with PLUGIN:
+#                  a loader that checks the host and loads dlsmplugin_styles.so and, where the
+#                  host has the OPENMP package, dlsmplugin_omp.so (the /omp styles);
+#                  cmake/plugin builds the same three files against a LAMMPS source tree alone
 #   lmp_plain      (LAMMPS's own target lmp) the same LAMMPS without the DLSM styles (host for the plugin test and for the
 #                  peer benchmarks: it has the MOLECULE, PERI and BPM packages)
 #
@@ -10,6 +13,7 @@
 #   LAMMPS_SOURCE_DIR  top of a LAMMPS source tree (the one with src/ and cmake/); cmake/setup.sh
 #                      fetches and unpacks the pinned release when none is given
 #   DLSM_SOURCE_DIR    the package sources (src/DLSM of this repository)
+#   DLSM_PLUGIN_DIR    the plugin entry files (cmake/plugin of this repository)
 #
 # The styles are built in without patching the LAMMPS tree: LAMMPS is added as a sub-project
 # (giving liblammps_plain.a and lmp_plain), and lmp recompiles only the LAMMPS files that
@@ -22,8 +26,9 @@ project(dlsm CXX C)
 
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "Top of the LAMMPS source tree")
 set(DLSM_SOURCE_DIR "${CMAKE_CURRENT_LIST_DIR}/../src/DLSM" CACHE PATH "The DLSM package sources")
+set(DLSM_PLUGIN_DIR "${CMAKE_CURRENT_LIST_DIR}/plugin" CACHE PATH "The plugin entry files")
 set(DLSM_TESTS_DIR "${CMAKE_CURRENT_LIST_DIR}/../tests/unit" CACHE PATH "Unit tests of the package")
-foreach(_var LAMMPS_SOURCE_DIR DLSM_SOURCE_DIR)
+foreach(_var LAMMPS_SOURCE_DIR DLSM_SOURCE_DIR DLSM_PLUGIN_DIR)
   if(NOT IS_DIRECTORY "${${_var}}")
     message(FATAL_ERROR "${_var} must name a directory (got '${${_var}}')")
   endif()
@@ -56,10 +61,9 @@ set(LAMMPS_SRC ${LAMMPS_SOURCE_DIR}/src)
 set(LAMMPS_STYLES ${CMAKE_BINARY_DIR}/lammps/styles)
 
 file(GLOB DLSM_SOURCES CONFIGURE_DEPENDS ${DLSM_SOURCE_DIR}/[^.]*.cpp)
-list(FILTER DLSM_SOURCES EXCLUDE REGEX "dlsmplugin\\.cpp$")
-# the OPENMP variants (*_omp.cpp) build on LAMMPS's OPENMP package: built into lmp only, so the
-# plugin loads into any LAMMPS of the same version built with OpenMP, with or without the
-# OPENMP package
+# the OPENMP variants (*_omp.cpp) build on LAMMPS's OPENMP package: in the plugin they go to the
+# companion file, so that dlsmplugin.so loads into any LAMMPS of the same version built with
+# OpenMP, with or without the OPENMP package
 set(DLSM_OMP_SOURCES ${DLSM_SOURCES})
 list(FILTER DLSM_OMP_SOURCES INCLUDE REGEX "_omp\\.cpp$")
 list(FILTER DLSM_SOURCES EXCLUDE REGEX "_omp\\.cpp$")
@@ -111,61 +115,88 @@ target_compile_definitions(lmp_dlsm PRIVATE ${_lmp_defs})
 target_link_libraries(lmp_dlsm PRIVATE lammps OpenMP::OpenMP_CXX)
 set_target_properties(lmp_dlsm PROPERTIES OUTPUT_NAME lmp ENABLE_EXPORTS TRUE)
 
-add_library(dlsmplugin MODULE ${DLSM_SOURCE_DIR}/dlsmplugin.cpp $<TARGET_OBJECTS:dlsm_objects>)
-target_include_directories(dlsmplugin PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC} ${LAMMPS_STYLES})
-target_compile_definitions(dlsmplugin PRIVATE ${_lmp_defs})
-target_link_libraries(dlsmplugin PRIVATE MPI::MPI_CXX OpenMP::OpenMP_CXX)
-set_target_properties(dlsmplugin PROPERTIES PREFIX "" SUFFIX ".so")
-add_dependencies(dlsmplugin lammps)
-
-# test fixture: the same plugin, claiming to be built for another LAMMPS version (it must refuse
-# to load: tests/test_input_errors.py)
-add_library(dlsmplugin_mismatch MODULE ${DLSM_SOURCE_DIR}/dlsmplugin.cpp $<TARGET_OBJECTS:dlsm_objects>)
-target_include_directories(dlsmplugin_mismatch PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC} ${LAMMPS_STYLES})
-target_compile_definitions(dlsmplugin_mismatch PRIVATE ${_lmp_defs} "DLSM_PLUGIN_BUILT_FOR=\"1 Jan 2000\"")
-target_link_libraries(dlsmplugin_mismatch PRIVATE MPI::MPI_CXX OpenMP::OpenMP_CXX)
-set_target_properties(dlsmplugin_mismatch PROPERTIES PREFIX "" SUFFIX ".so")
-add_dependencies(dlsmplugin_mismatch lammps)
+# the plugin: its loader, the file of its styles and the file of the threaded ones
+# (cmake/plugin/dlsmplugin.cpp says why three); the test fixtures: the loader claiming to be
+# built for another LAMMPS version, without OpenMP, and with 64-bit IDs (each must refuse to
+# load: tests/test_input_errors.py)
+set_target_properties(dlsm_omp_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+function(dlsm_plugin target)
+  add_library(${target} MODULE ${ARGN})
+  target_include_directories(${target} PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC} ${LAMMPS_SRC}/PLUGIN
+    ${LAMMPS_SRC}/OPENMP)
+  target_compile_definitions(${target} PRIVATE ${_lmp_defs})
+  target_link_libraries(${target} PRIVATE MPI::MPI_CXX OpenMP::OpenMP_CXX)
+  set_target_properties(${target} PROPERTIES PREFIX "" SUFFIX ".so")
+  add_dependencies(${target} lammps)
+endfunction()
+dlsm_plugin(dlsmplugin ${DLSM_PLUGIN_DIR}/dlsmplugin.cpp)
+dlsm_plugin(dlsmplugin_styles ${DLSM_PLUGIN_DIR}/dlsmplugin_styles.cpp $<TARGET_OBJECTS:dlsm_objects>)
+dlsm_plugin(dlsmplugin_omp ${DLSM_PLUGIN_DIR}/dlsmplugin_omp.cpp $<TARGET_OBJECTS:dlsm_omp_objects>)
+dlsm_plugin(dlsmplugin_mismatch ${DLSM_PLUGIN_DIR}/dlsmplugin.cpp)
+target_compile_definitions(dlsmplugin_mismatch PRIVATE "DLSM_PLUGIN_BUILT_FOR=\"1 Jan 2000\"")
+dlsm_plugin(dlsmplugin_noomp ${DLSM_PLUGIN_DIR}/dlsmplugin.cpp)
+target_compile_definitions(dlsmplugin_noomp PRIVATE DLSM_PLUGIN_OPENMP=0)
+# (LAMMPS's definitions name its own sizes: this one gets only the other's)
+add_library(dlsmplugin_bigbig MODULE ${DLSM_PLUGIN_DIR}/dlsmplugin.cpp)
+target_include_directories(dlsmplugin_bigbig PRIVATE ${LAMMPS_SRC} ${LAMMPS_SRC}/PLUGIN)
+target_compile_definitions(dlsmplugin_bigbig PRIVATE LAMMPS_BIGBIG)
+target_link_libraries(dlsmplugin_bigbig PRIVATE MPI::MPI_CXX OpenMP::OpenMP_CXX)
+set_target_properties(dlsmplugin_bigbig PROPERTIES PREFIX "" SUFFIX ".so")
 
 # the plugin built with AddressSanitizer and UndefinedBehaviorSanitizer, for the fuzz test and
 # tests/run_sanitized.sh: loaded into lmp_plain with the sanitizer runtimes preloaded
 # (LD_PRELOAD), so only the package is instrumented and LAMMPS needs no second build
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(DLSM_SANITIZE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  # (with pair_style dlsm/omp: its host lmp_plain has the OPENMP package)
-  add_library(dlsm_objects_asan OBJECT ${DLSM_SOURCES} ${DLSM_OMP_SOURCES} ${DLSM_SOURCE_DIR}/dlsmplugin.cpp)
-  set_target_properties(dlsm_objects_asan PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_include_directories(dlsm_objects_asan PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC} ${LAMMPS_STYLES}
-    ${LAMMPS_SRC}/OPENMP)
-  target_compile_definitions(dlsm_objects_asan PRIVATE ${_lmp_defs} OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX
-    DLSM_PLUGIN_OMP)
-  target_compile_options(dlsm_objects_asan PRIVATE ${DLSM_SANITIZE} -O1 -g)
-  target_link_libraries(dlsm_objects_asan PRIVATE Eigen3::Eigen MPI::MPI_CXX OpenMP::OpenMP_CXX)
-  target_compile_features(dlsm_objects_asan PRIVATE cxx_std_17)
-  add_dependencies(dlsm_objects_asan lammps)
-  add_library(dlsmplugin_asan MODULE $<TARGET_OBJECTS:dlsm_objects_asan>)
-  target_link_options(dlsmplugin_asan PRIVATE ${DLSM_SANITIZE})
-  target_link_libraries(dlsmplugin_asan PRIVATE MPI::MPI_CXX OpenMP::OpenMP_CXX)
-  set_target_properties(dlsmplugin_asan PROPERTIES PREFIX "" SUFFIX ".so")
+  # with its companion of the /omp styles (its host lmp_plain has the OPENMP package)
+  function(dlsm_objects_asan target)
+    add_library(${target} OBJECT ${ARGN})
+    set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_include_directories(${target} PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC} ${LAMMPS_SRC}/PLUGIN
+      ${LAMMPS_SRC}/OPENMP)
+    target_compile_definitions(${target} PRIVATE ${_lmp_defs} OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+    target_compile_options(${target} PRIVATE ${DLSM_SANITIZE} -O1 -g)
+    target_link_libraries(${target} PRIVATE Eigen3::Eigen MPI::MPI_CXX OpenMP::OpenMP_CXX)
+    target_compile_features(${target} PRIVATE cxx_std_17)
+    add_dependencies(${target} lammps)
+  endfunction()
+  dlsm_objects_asan(dlsm_objects_asan ${DLSM_SOURCES} ${DLSM_PLUGIN_DIR}/dlsmplugin_styles.cpp)
+  dlsm_objects_asan(dlsm_omp_objects_asan ${DLSM_OMP_SOURCES} ${DLSM_PLUGIN_DIR}/dlsmplugin_omp.cpp)
+  foreach(_kind _styles _omp)
+    if(_kind STREQUAL "_styles")
+      add_library(dlsmplugin_asan${_kind} MODULE $<TARGET_OBJECTS:dlsm_objects_asan>)
+    else()
+      add_library(dlsmplugin_asan${_kind} MODULE $<TARGET_OBJECTS:dlsm_omp_objects_asan>)
+    endif()
+    target_link_options(dlsmplugin_asan${_kind} PRIVATE ${DLSM_SANITIZE})
+    target_link_libraries(dlsmplugin_asan${_kind} PRIVATE MPI::MPI_CXX OpenMP::OpenMP_CXX)
+    set_target_properties(dlsmplugin_asan${_kind} PROPERTIES PREFIX "" SUFFIX ".so")
+  endforeach()
+  # its loader (the plugin's own: it holds no package code)
+  dlsm_plugin(dlsmplugin_asan ${DLSM_PLUGIN_DIR}/dlsmplugin.cpp)
 endif()
 
 # the package must also compile with 64-bit atom IDs (-DLAMMPS_BIGBIG); objects only, so a
 # default build checks it without a second LAMMPS build (cmake/setup.sh --bigbig builds one)
 string(TOUPPER "${LAMMPS_SIZES}" _dlsm_sizes)
 if(NOT _dlsm_sizes STREQUAL "BIGBIG")
-  add_library(dlsm_bigbig_check OBJECT ${DLSM_SOURCES} ${DLSM_OMP_SOURCES} ${DLSM_SOURCE_DIR}/dlsmplugin.cpp)
-  target_include_directories(dlsm_bigbig_check PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC} ${LAMMPS_STYLES}
+  add_library(dlsm_bigbig_check OBJECT ${DLSM_SOURCES} ${DLSM_OMP_SOURCES} ${DLSM_PLUGIN_DIR}/dlsmplugin_styles.cpp)
+  target_include_directories(dlsm_bigbig_check PRIVATE ${DLSM_SOURCE_DIR} ${LAMMPS_SRC} ${LAMMPS_SRC}/PLUGIN
     ${LAMMPS_SRC}/OPENMP)
   target_compile_definitions(dlsm_bigbig_check PRIVATE LAMMPS_BIGBIG OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
   target_link_libraries(dlsm_bigbig_check PRIVATE Eigen3::Eigen MPI::MPI_CXX OpenMP::OpenMP_CXX)
   target_compile_features(dlsm_bigbig_check PRIVATE cxx_std_17)
 endif()
 
-# unit tests of the pure physics functions (no LAMMPS)
-if(EXISTS ${DLSM_TESTS_DIR}/test_dlsm_physics.cpp)
+# unit tests of the pure physics functions (no LAMMPS), where GoogleTest is installed (only the
+# tests need it)
+find_package(GTest)
+if(NOT GTest_FOUND)
+  message(STATUS "GoogleTest not found: the unit tests (test_dlsm_physics) are not built")
+endif()
+if(EXISTS ${DLSM_TESTS_DIR}/test_dlsm_physics.cpp AND GTest_FOUND)
   add_executable(test_dlsm_physics ${DLSM_TESTS_DIR}/test_dlsm_physics.cpp)
   target_include_directories(test_dlsm_physics PRIVATE ${DLSM_SOURCE_DIR})
-  find_package(GTest REQUIRED)
   target_link_libraries(test_dlsm_physics PRIVATE Eigen3::Eigen GTest::gtest_main)
   target_compile_features(test_dlsm_physics PRIVATE cxx_std_17)
 endif()

@@ -9,9 +9,11 @@
 #   --lammps DIR  use your own LAMMPS source tree (top directory) instead of the pinned release;
 #                 same as the CMake variable LAMMPS_SOURCE_DIR
 #
-# Outputs: build/lmp, build/dlsmplugin.so, build/lmp_plain, build/test_dlsm_physics, and for the
-# tests build/dlsmplugin_asan.so (sanitizer build) and build/dlsmplugin_mismatch.so (a plugin
-# that claims another LAMMPS version).
+# Outputs: build/lmp, build/dlsmplugin.so (the plugin's loader, with dlsmplugin_styles.so and
+# dlsmplugin_omp.so), build/lmp_plain, build/test_dlsm_physics, and for the tests
+# build/dlsmplugin_asan*.so (sanitizer build), build/dlsmplugin_mismatch.so, dlsmplugin_noomp.so
+# and dlsmplugin_bigbig.so (loaders claiming another LAMMPS version, no OpenMP, 64-bit IDs), and
+# build/lammps-source (the LAMMPS tree's path).
 # The tarball and the build tree are cached in $DLSM_CACHE (default ~/.cache/dlsm), so a second
 # set-up, also from another clone, only recompiles the package.
 set -euo pipefail
@@ -31,44 +33,44 @@ while [ $# -gt 0 ]; do
   shift
 done
 
-# ---- system packages (idempotent: apt runs only when something is missing)
-packages="g++ cmake make libopenmpi-dev openmpi-bin libeigen3-dev libgtest-dev python3 python3-numpy
-  python3-pytest python3-matplotlib curl xz-utils"
-missing=""
-for p in $packages; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"
-done
-if [ -n "$missing" ]; then
-  echo "setup.sh: installing$missing"
-  sudo_cmd=""
-  [ "$(id -u)" -eq 0 ] || sudo_cmd=sudo
-  $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq $missing
+# ---- system packages, checked by dpkg; installed with apt-get only when missing and only as
+# root: another user is told what is missing and how to install it (no sudo from here)
+needed="g++ cmake make libopenmpi-dev openmpi-bin libeigen3-dev curl xz-utils"
+for_tests="libgtest-dev python3 python3-numpy python3-pytest python3-matplotlib"
+if command -v dpkg-query > /dev/null; then
+  missing=""
+  missing_tests=""
+  for p in $needed; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"
+  done
+  for p in $for_tests; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing_tests="$missing_tests $p"
+  done
+  if [ -n "$missing$missing_tests" ]; then
+    if [ "$(id -u)" -eq 0 ]; then
+      echo "setup.sh: installing$missing$missing_tests"
+      apt-get update -qq
+      DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $missing $missing_tests
+    elif [ -n "$missing" ]; then
+      echo "setup.sh: missing packages:$missing$missing_tests" >&2
+      echo "  install them first (as root: apt-get install$missing$missing_tests), then run this again" >&2
+      exit 1
+    else
+      echo "setup.sh: the build needs nothing more; the tests need:$missing_tests" \
+        "(as root: apt-get install$missing_tests); building without them" >&2
+    fi
+  fi
+else
+  echo "setup.sh: no dpkg here: not a Debian-derived system; make sure a C++17 compiler, CMake," \
+    "MPI with its compiler wrappers, Eigen 3, curl and xz are installed (and GoogleTest, Python 3" \
+    "with numpy, pytest and matplotlib for the tests)" >&2
 fi
 
-# ---- the pinned LAMMPS release (Debian's orig tarball of LAMMPS 4 Feb 2025)
-tarball=lammps_20250204+dfsg.1.orig.tar.xz
-sha256=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7
+# ---- the pinned LAMMPS release (Debian's orig tarball of LAMMPS 4 Feb 2025), from the archives
+# of this machine's apt sources (cmake/lammps_source.sh)
 mkdir -p "$cache"
 if [ -z "$lammps_dir" ]; then
-  lammps_dir=$cache/lammps-4Feb2025
-  if [ ! -f "$lammps_dir/cmake/CMakeLists.txt" ]; then
-    if ! echo "$sha256  $cache/$tarball" | sha256sum -c --status 2>/dev/null; then
-      # the Debian archive this machine's apt uses (URIs: line of the Debian entry)
-      archive=$(grep -h '^URIs:' /etc/apt/sources.list.d/*.sources 2>/dev/null \
-                  | awk '{print $2}' | grep -i debian | grep -v security | head -n 1)
-      if [ -z "$archive" ]; then
-        archive=$(grep -h '^deb ' /etc/apt/sources.list 2>/dev/null | awk '{print $2}' \
-                    | grep -i debian | grep -v security | head -n 1)
-      fi
-      [ -n "$archive" ] || { echo "setup.sh: no Debian archive in the apt sources" >&2; exit 1; }
-      curl -fsSL -o "$cache/$tarball.part" "$archive/pool/main/l/lammps/$tarball"
-      mv "$cache/$tarball.part" "$cache/$tarball"
-      echo "$sha256  $cache/$tarball" | sha256sum -c --status \
-        || { echo "setup.sh: checksum mismatch for $tarball" >&2; rm -f "$cache/$tarball"; exit 1; }
-    fi
-    tar -C "$cache" -xf "$cache/$tarball"
-  fi
+  lammps_dir=$(bash "$repo/cmake/lammps_source.sh" 20250204 "$cache")
 fi
 
 # ---- configure and build in the cache; the CMake project is copied to a fixed place so that
@@ -83,16 +85,22 @@ cmake -E copy_if_different "$repo/cmake/CMakeLists.txt" "$project/CMakeLists.txt
 sizes=smallbig
 [ $bigbig -eq 1 ] && sizes=bigbig
 cmake -S "$project" -B "$bdir" -DLAMMPS_SOURCE_DIR="$lammps_dir" -DDLSM_SOURCE_DIR="$repo/src/DLSM" \
-  -DDLSM_TESTS_DIR="$repo/tests/unit" -DLAMMPS_SIZES=$sizes > "$bdir/configure.log" \
+  -DDLSM_PLUGIN_DIR="$repo/cmake/plugin" -DDLSM_TESTS_DIR="$repo/tests/unit" -DLAMMPS_SIZES=$sizes > "$bdir/configure.log" \
   || { cat "$bdir/configure.log"; exit 1; }
 cmake --build "$bdir" -j "$(nproc)" -- --no-print-directory > "$bdir/build.log" 2>&1 \
   || { tail -n 60 "$bdir/build.log"; exit 1; }
 
 mkdir -p "$repo/build"
-for f in lmp lmp_plain dlsmplugin.so test_dlsm_physics dlsmplugin_asan.so dlsmplugin_mismatch.so; do
+for f in lmp lmp_plain dlsmplugin.so dlsmplugin_styles.so dlsmplugin_omp.so test_dlsm_physics \
+  dlsmplugin_asan.so dlsmplugin_asan_styles.so dlsmplugin_asan_omp.so dlsmplugin_mismatch.so \
+  dlsmplugin_noomp.so dlsmplugin_bigbig.so; do
+  # (test_dlsm_physics needs GoogleTest)
+  [ -e "$bdir/$f" ] || [ $f = test_dlsm_physics ] || { echo "setup.sh: $bdir/$f was not built" >&2; exit 1; }
+  [ -e "$bdir/$f" ] || continue
   # copy, then rename: a running binary (text file busy) is replaced, not overwritten
   cp -p "$bdir/$f" "$repo/build/$f.new" && mv -f "$repo/build/$f.new" "$repo/build/$f"
 done
+echo "$lammps_dir" > "$repo/build/lammps-source"
 echo "setup.sh: built $repo/build/lmp, dlsmplugin.so, lmp_plain (LAMMPS from $lammps_dir, $sizes)"
 
 [ $build_only -eq 1 ] && exit 0

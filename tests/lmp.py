@@ -20,6 +20,8 @@ LMP_PLAIN = ROOT / "build" / "lmp_plain"
 PLUGIN = ROOT / "build" / "dlsmplugin.so"
 PLUGIN_ASAN = ROOT / "build" / "dlsmplugin_asan.so"
 PLUGIN_MISMATCH = ROOT / "build" / "dlsmplugin_mismatch.so"
+PLUGIN_NOOMP = ROOT / "build" / "dlsmplugin_noomp.so"
+PLUGIN_BIGBIG = ROOT / "build" / "dlsmplugin_bigbig.so"
 SANITIZE = os.environ.get("DLSM_SANITIZE") == "1"
 # reports of AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer
 SANITIZER_REPORT = re.compile(r"ERROR: (Address|Leak)Sanitizer|runtime error:|SUMMARY: \w+Sanitizer")

@@ -1,26 +1,28 @@
-"""doc/errors.rst lists exactly the errors and warnings of the package's source, and each one
+"""doc/Errors_dlsm.rst lists exactly the errors and warnings of the package's source, and each one
 that an input can reach is provoked by a test (the test expects its text)."""
 import ast
 import re
 
 from lmp import ROOT
 
-DOC = ROOT / "doc" / "errors.rst"
+DOC = ROOT / "doc" / "Errors_dlsm.rst"
 
 
 def source_messages():
-    """The message literal of every error->all/one/warning call in src/DLSM (adjacent string
+    """The message literal of every error->all/one/warning call in src/DLSM and cmake/plugin (adjacent string
     literals joined)."""
-    call = re.compile(r'error->(?:all|one|warning)\(\s*(?:FLERR|file,\s*line),\s*((?:"(?:[^"\\]|\\.)*"\s*)+)')
+    # (the plugin's loader reports through LAMMPS's library interface: plugin_error(lmp, ...))
+    call = re.compile(r'(?:error->(?:all|one|warning)\(\s*(?:FLERR|file,\s*line)|plugin_error\(\s*lmp),'
+                      r'\s*((?:"(?:[^"\\]|\\.)*"\s*)+)')
     out = set()
-    for path in sorted((ROOT / "src" / "DLSM").glob("*.cpp")):
+    for path in sorted([*(ROOT / "src" / "DLSM").glob("*.cpp"), *(ROOT / "cmake" / "plugin").glob("*.cpp")]):
         for m in call.finditer(path.read_text()):
             out.add("".join(re.findall(r'"((?:[^"\\]|\\.)*)"', m.group(1))))
     return out
 
 
 def doc_rows():
-    """(section, message, cause) of each table row of doc/errors.rst."""
+    """(section, message, cause) of each table row of doc/Errors_dlsm.rst."""
     rows, section, lines = [], None, DOC.read_text().splitlines()
     for k, line in enumerate(lines):
         if k + 1 < len(lines) and set(lines[k + 1]) == {"-"} and line:
@@ -78,8 +80,8 @@ def test_table_lists_exactly_the_source_messages():
     package = {msg for section, msg, _ in doc_rows() if "LAMMPS reports" not in section}
     src = source_messages()
     assert len(src) > 40
-    assert not src - package, f"messages missing from doc/errors.rst: {sorted(src - package)}"
-    assert not package - src, f"doc/errors.rst lists messages the source lacks: {sorted(package - src)}"
+    assert not src - package, f"messages missing from doc/Errors_dlsm.rst: {sorted(src - package)}"
+    assert not package - src, f"doc/Errors_dlsm.rst lists messages the source lacks: {sorted(package - src)}"
 
 
 def test_every_reachable_message_is_tested():

@@ -1,7 +1,7 @@
 """Bad input stops with a LAMMPS error that names the keyword or value at fault."""
 import pytest
 
-from lmp import LMP_PLAIN, PLUGIN, PLUGIN_MISMATCH, ROOT, run, run_ok
+from lmp import LMP_PLAIN, PLUGIN, PLUGIN_BIGBIG, PLUGIN_MISMATCH, PLUGIN_NOOMP, ROOT, run, run_ok
 
 BASE = """
 units lj
@@ -233,6 +233,20 @@ def test_plugin_for_another_lammps_version_refuses_to_load():
         "version 20250204" in r.error()
     r = run(f"plugin load {PLUGIN}\n" + BASE + GOOD_PAIR + "run 0\n", binary=LMP_PLAIN, sanitize=False)
     assert r.rc == 0 and r.error() is None
+
+
+def test_plugin_built_with_other_settings_refuses_to_load():
+    # integer sizes and OpenMP change LAMMPS's class layout as a version does: the plugin
+    # built without OpenMP, and the package's 64-bit-ID objects as a plugin, each refuse lmp_plain
+    # (smallbig, OpenMP) and name the build option to change
+    r = run(f"plugin load {PLUGIN_NOOMP}\n" + BASE, binary=LMP_PLAIN, sanitize=False)
+    assert r.rc != 0
+    assert "DLSM plugin was compiled without OpenMP but loaded into a LAMMPS built with it: " \
+        "rebuild it with -D BUILD_OMP=on" in r.error()
+    r = run(f"plugin load {PLUGIN_BIGBIG}\n" + BASE, binary=LMP_PLAIN, sanitize=False)
+    assert r.rc != 0
+    assert "DLSM plugin was compiled with LAMMPS_SIZES bigbig but loaded into a LAMMPS built with " \
+        "smallbig: rebuild it with -D LAMMPS_SIZES=smallbig" in r.error()
 
 
 def test_restart_without_the_package():

@@ -138,6 +138,8 @@ void PairDLSM::init_style()
                FIX_ID, store->style);
   strains.bind(bonds);
   choose_kernel();
+  // (before LAMMPS checks that every type has a mass: atom->init() follows force->init())
+  masses_from_density();
   recorders.clear();
   for (Fix *f : modify->get_fix_by_style("^dlsm/broken$"))
     recorders.push_back(dynamic_cast<FixDLSMBroken *>(f));

@@ -125,6 +125,8 @@ class PairDLSM : public Pair {
   double shortest_pair() const;
   void derive_constants();
   void volume_per_particle();
+  void masses_from_density();
+  std::vector<double> mass_from_density;    // per type: the mass this style set (0: none)
   // what coordination() finds: the most bonds of a particle, the model's bond entries, and
   // whether no particle has all the lattice's bonds (a plate of few layers)
   struct Coordination {

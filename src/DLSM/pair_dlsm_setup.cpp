@@ -192,6 +192,39 @@ void PairDLSM::volume_per_particle()
   }
 }
 
+/* the per-type masses from the material file's density: m = density * volume per particle,
+   for the types whose mass the input did not set (mass, or a data or restart file) and those
+   this style set before, when their material changed since (a new pair_coeff); each printed.
+   A mass the input set stays (the set-up summary warns where it is not density * volume)   */
+
+void PairDLSM::masses_from_density()
+{
+  if (atom->rmass_flag || !atom->mass) return;
+  const int ntypes = atom->ntypes;
+  mass_from_density.resize(ntypes + 1, 0.0);
+  auto ours = [&](int i) {
+    return par.density[i] > 0.0 &&
+        (!atom->mass_setflag[i] ||
+         (mass_from_density[i] > 0.0 && atom->mass[i] == mass_from_density[i]));
+  };
+  bool any = false;
+  for (int i = 1; i <= ntypes; i++) any = any || ours(i);
+  if (!any) return;
+  volume_per_particle();
+  for (int i = 1; i <= ntypes; i++) {
+    if (!ours(i)) continue;
+    const double m = par.density[i] * par.vpart;
+    if (atom->mass_setflag[i] && atom->mass[i] == m) continue;
+    atom->set_mass(FLERR, i, m);
+    mass_from_density[i] = m;
+    if (comm->me == 0)
+      utils::logmesg(lmp,
+                     "pair dlsm: mass of type {} set to {:.6g} (density {:.6g} * volume per "
+                     "particle {:.6g})\n",
+                     i, m, par.density[i], par.vpart);
+  }
+}
+
 /* the particle size dsize (the shortest reference bond), the lattice's bonds per site, and
    alpha; the bonds of the model and the most any particle has                               */
 
