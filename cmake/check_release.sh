@@ -8,6 +8,7 @@
 #
 #   bash cmake/check_release.sh [RELEASE]     RELEASE: 20260704 (default), see lammps_source.sh
 #
+# Also: each version's plugin, loaded into the other LAMMPS, stops with the loader's error.
 # Passes when every run agrees with build/lmp's to 1e-10 relative in each thermo value and
 # breaks the same number of bonds: the releases may order neighbours or sums differently, which
 # changes the last bits (as the kernels' paths do: tests/test_kernel_paths.py measured 1e-13 after
@@ -77,5 +78,20 @@ run_case ranks2 2 ""
 run_case threads2 1 "package omp 2\nsuffix omp\n"
 grep -q "OpenMP threads" "$work/threads2-new/out.txt" \
   || { echo "check_release.sh: dlsm/omp did not come from the plugin's companion"; fail=1; }
+# each version's plugin refuses the other LAMMPS with the loader's error (a plugin of styles
+# alone would fail to open on a missing symbol, which LAMMPS only logs)
+cross() {
+  local binary=$1 plugin_file=$2 expect=$3
+  echo "plugin load $plugin_file" > "$work/in.cross"
+  local out
+  out=$(cd "$work" && "$binary" -in in.cross -nocite 2>&1 || true)
+  if grep -q "ERROR: DLSM plugin was compiled for LAMMPS version $expect" <<< "$out"; then
+    echo "check_release.sh: the plugin for $expect refused by the other LAMMPS: ok"
+  else
+    echo "check_release.sh: the plugin for $expect refused by the other LAMMPS: FAILED"; fail=1
+  fi
+}
+cross "$host/lmp" "$repo/build/dlsmplugin.so" "$(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"$/\1/p' "$(cat "$repo/build/lammps-source")/src/version.h")"
+cross "$repo/build/lmp_plain" "$plugin/dlsmplugin.so" "$(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"$/\1/p' "$tree/src/version.h")"
 [ $fail -eq 0 ] && echo "check_release.sh: LAMMPS $release with the DLSM plugin: passed"
 exit $fail
