@@ -50,6 +50,9 @@ set(PKG_MOLECULE ON CACHE BOOL "")
 set(PKG_PERI ON CACHE BOOL "")
 set(PKG_BPM ON CACHE BOOL "")
 set(LAMMPS_MACHINE plain CACHE STRING "" FORCE)
+# position-independent objects, so that the same LAMMPS archive also makes liblammps.so (for
+# LAMMPS's Python module, below) without compiling LAMMPS a second time
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
 endif()
@@ -114,6 +117,14 @@ target_include_directories(lmp_dlsm PRIVATE ${_lmp_incs})
 target_compile_definitions(lmp_dlsm PRIVATE ${_lmp_defs})
 target_link_libraries(lmp_dlsm PRIVATE lammps OpenMP::OpenMP_CXX)
 set_target_properties(lmp_dlsm PROPERTIES OUTPUT_NAME lmp ENABLE_EXPORTS TRUE)
+
+# LAMMPS as a shared library (the same objects as lmp_plain: no DLSM built in, the plugin
+# loads into it), for LAMMPS's Python module: cmake/setup.sh puts it beside a copy of that
+# module in build/python/lammps (examples/python)
+file(WRITE ${CMAKE_BINARY_DIR}/lammps_shared.cpp "// liblammps.so: the whole LAMMPS archive\n")
+add_library(lammps_shared SHARED ${CMAKE_BINARY_DIR}/lammps_shared.cpp)
+target_link_libraries(lammps_shared PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,lammps>")
+set_target_properties(lammps_shared PROPERTIES OUTPUT_NAME lammps)
 
 # the plugin: its loader, the file of its styles and the file of the threaded ones
 # (cmake/plugin/dlsmplugin.cpp says why three); the test fixtures: the loader claiming to be

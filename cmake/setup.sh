@@ -12,7 +12,8 @@
 # Outputs: build/lmp, build/dlsmplugin.so (the plugin's loader, with dlsmplugin_styles.so and
 # dlsmplugin_omp.so), build/lmp_plain, build/test_dlsm_physics, and for the tests
 # build/dlsmplugin_asan*.so (sanitizer build), build/dlsmplugin_mismatch.so, dlsmplugin_noomp.so
-# and dlsmplugin_bigbig.so (loaders claiming another LAMMPS version, no OpenMP, 64-bit IDs), and
+# and dlsmplugin_bigbig.so (loaders claiming another LAMMPS version, no OpenMP, 64-bit IDs),
+# build/python/lammps (LAMMPS's Python module with liblammps.so, the LAMMPS of lmp_plain) and
 # build/lammps-source (the LAMMPS tree's path).
 # The tarball and the build tree are cached in $DLSM_CACHE (default ~/.cache/dlsm), so a second
 # set-up, also from another clone, only recompiles the package.
@@ -100,6 +101,13 @@ for f in lmp lmp_plain dlsmplugin.so dlsmplugin_styles.so dlsmplugin_omp.so test
   # copy, then rename: a running binary (text file busy) is replaced, not overwritten
   cp -p "$bdir/$f" "$repo/build/$f.new" && mv -f "$repo/build/$f.new" "$repo/build/$f"
 done
+# LAMMPS's Python module with the shared library beside it (where the module looks first):
+# PYTHONPATH=build/python python3 ... (examples/python)
+rm -rf "$repo/build/python.new"
+mkdir -p "$repo/build/python.new"
+cp -r "$lammps_dir/python/lammps" "$repo/build/python.new/lammps"
+cp -p "$bdir/liblammps.so" "$repo/build/python.new/lammps/liblammps.so"
+rm -rf "$repo/build/python" && mv "$repo/build/python.new" "$repo/build/python"
 echo "$lammps_dir" > "$repo/build/lammps-source"
 echo "setup.sh: built $repo/build/lmp, dlsmplugin.so, lmp_plain (LAMMPS from $lammps_dir, $sizes)"
 
@@ -109,5 +117,6 @@ echo "setup.sh: built $repo/build/lmp, dlsmplugin.so, lmp_plain (LAMMPS from $la
 mpiflags=""
 [ "$(id -u)" -eq 0 ] && mpiflags="--allow-run-as-root"
 cd "$repo/examples/scb"
-# the plot needs matplotlib: Debian's python3, which this script installed it for
-mpirun $mpiflags --oversubscribe -np 2 "$repo/build/lmp" -in in.scb -var python /usr/bin/python3
+mpirun $mpiflags --oversubscribe -np 2 "$repo/build/lmp" -in in.scb
+# the plot needs matplotlib: Debian's python3, which this script checked for
+/usr/bin/python3 plot_scb.py scb_load.txt scb_load.png

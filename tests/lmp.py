@@ -106,7 +106,12 @@ def run(script, np=1, binary=LMP, workdir=None, timeout=900, files=None, sanitiz
         report = package_sanitizer_report(out)
         assert report is None, f"sanitizer report:\n{report}"
     results = {}
+    # the tests' own inputs print "RESULT name value"; the examples print what a user reads,
+    # "Name: value unit ..." (e.g. "Peak load: 192.7 N at particle size 0.002 m")
     for m in re.finditer(r"^RESULT (\S+) (\S+)\s*$", p.stdout, re.M):
+        results[m.group(1)] = float(m.group(2))
+    for m in re.finditer(r"^([A-Z][A-Za-z -]*[a-z]): ([-+]?\d[\d.]*(?:[eE][-+]?\d+)?)(?=[\s,]|$)",
+                         p.stdout, re.M):
         results[m.group(1)] = float(m.group(2))
     return Run(p.returncode, out, results, workdir)
 

@@ -10,6 +10,7 @@ The notch inclined at 54 degrees (mode II, `-var beta 54`) is the digital line o
 and its crack starts at the notch tip and kinks out of the notch's plane.
 """
 import shutil
+import subprocess
 import sys
 
 import numpy as np
@@ -31,24 +32,26 @@ def scb(tmp_path_factory):
     for f in ("in.scb", "plot_scb.py"):
         shutil.copy(EXAMPLE / f, work / f)
     script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
-    # Debian's python3 has matplotlib for the plot
-    script = script.replace("variable python   index python3", "variable python   index /usr/bin/python3")
-    return run_ok(script + "\nwrite_dump all custom final.dump id x y z c_dmg modify sort id\n",
-                  np=2, workdir=work, timeout=1200)
+    r = run_ok(script + "\nwrite_dump all custom final.dump id x y z c_dmg modify sort id\n",
+               np=2, workdir=work, timeout=1200)
+    # the plot is the README's second command (Debian's python3 has matplotlib)
+    subprocess.run(["/usr/bin/python3", "plot_scb.py", "scb_load.txt", "scb_load.png"], cwd=work,
+                   check=True)
+    return r
 
 
 def test_peak_load_matches_table3(scb):
     # at 2 mm the peak is bimodal under round-off-level perturbations (185.4 or 200.6 N over
     # five 1e-9 d perturbations, examples/scb/README.md): 10 % around the target covers both
     # branches, and no more
-    assert abs(scb["peak_load_N"] / TARGET_N - 1) < 0.10, scb["peak_load_N"]
+    assert abs(scb["Peak load"] / TARGET_N - 1) < 0.10, scb["Peak load"]
 
 
 def test_outputs_written(scb):
     disp, load, broken = np.loadtxt(scb.workdir / "scb_load.txt", unpack=True)
     assert disp[0] == 0.0 and np.all(np.diff(disp) > 0)
     assert broken[-1] > broken[0]
-    assert abs(load.max() - scb["peak_load_N"]) < 1e-3 * scb["peak_load_N"]
+    assert abs(load.max() - scb["Peak load"]) < 1e-3 * scb["Peak load"]
     assert (scb.workdir / "scb_load.png").stat().st_size > 1000
     assert list(scb.workdir.glob("dump.scb.*"))
 
@@ -72,7 +75,7 @@ def scb_adaptive(tmp_path_factory):
     script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
     head = (f"variable adapt index yes\nvariable vfast index {VFAST}\nvariable vnear index {VNEAR}\n"
             f"variable ufast index {UFAST}\nvariable nadapt index {NADAPT}\n"
-            "variable python index true\n")
+            )
     return run_ok(head + script, np=2, workdir=work, timeout=1200)
 
 
@@ -122,7 +125,7 @@ def test_adaptive_loading(scb, scb_adaptive):
     want = np.interp(fast[elastic, 0], slow[:, 0], slow[:, 1])
     assert elastic.sum() > 10
     assert np.abs(fast[elastic, 1] / want - 1).max() < 0.005
-    assert abs(scb_adaptive["peak_load_N"] / scb["peak_load_N"] - 1) < 0.08
+    assert abs(scb_adaptive["Peak load"] / scb["Peak load"] - 1) < 0.08
     steps = [max(thermo_rows(r.output)) for r in (scb, scb_adaptive)]
     assert steps[1] < steps[0] / 3, steps
 
@@ -135,7 +138,6 @@ def scb_inclined(tmp_path_factory):
     work = tmp_path_factory.mktemp("scb54")
     script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
     script = script.replace("variable beta     index 0", f"variable beta     index {BETA}")
-    script = script.replace("variable python   index python3", "variable python   index true")
     return run_ok(script + "\nwrite_dump all custom final.dump id x y z c_dmg modify sort id\n",
                   np=2, workdir=work, timeout=1200)
 
@@ -177,7 +179,7 @@ def test_mode_two_crack_kinks_from_the_notch_tip(scb, scb_inclined):
     assert cracked.sum() > 20 and r.min() < 2 * D, r.min() / D
     kink, _ = dlsm_pattern.kink_angle(x, y, dmg, tip, 90 - BETA, D)   # from the notch's direction
     assert 45 < kink < 135, kink
-    assert scb_inclined["peak_load_N"] > 1.2 * scb["peak_load_N"]
+    assert scb_inclined["Peak load"] > 1.2 * scb["Peak load"]
 
 
 def test_geometry_factor_of_the_straight_crack_against_isrm():
@@ -204,7 +206,7 @@ def test_rollers_where_the_supports_fall_between_particle_columns():
     each of the plate's two layers, 4 per side; in.scb once found none there."""
     script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
     script = script.replace("run 200000", "run 0")
-    head = "variable d index 0.0005\nvariable t index 0.001\nvariable python index true\n"
+    head = "variable d index 0.0005\nvariable t index 0.001\n"
     r = run_ok(head + script + '\nprint "RESULT rollers $(count(rollers))"\n')
     assert r["rollers"] == 8, r["rollers"]
 
@@ -219,7 +221,7 @@ def test_contacts_of_finite_width():
     script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
     script = script.replace("run 200000", "run 0")
     d, t = 0.0005, 0.001
-    head = f"variable d index {d}\nvariable t index {t}\nvariable python index true\n"
+    head = f"variable d index {d}\nvariable t index {t}\n"
     r = run_ok(head + "variable wsup index 0.0025\nvariable wpin index 0.0023\n" + script
                + '\nprint "RESULT rollers $(count(rollers))"\nprint "RESULT pin $(count(pin))"\n')
     assert r["rollers"] == 24, r["rollers"]
@@ -233,3 +235,42 @@ def test_contacts_of_finite_width():
     bad = run(head + "variable wpin index 0.0001\n" + script)
     assert bad.rc != 0
     assert "no particle within wpin/2" in bad.output
+
+
+def commands(lines):
+    """The commands of an input or of a LAMMPS log's echo: continuation lines (&) joined,
+    comments and blank lines left out, white space normalised."""
+    out, pending = [], ""
+    for line in lines:
+        if line.rstrip().endswith("&"):
+            pending += line.rstrip()[:-1] + " "
+            continue
+        line = pending + line
+        pending = ""
+        words = line.split()
+        if words and not words[0].startswith("#"):
+            out.append(" ".join(words))
+    return out
+
+
+@pytest.mark.parametrize("ranks", [1, 2])
+def test_reference_logs_are_of_this_input(ranks):
+    # the committed reference logs (LAMMPS's log.<date>.<name>.g++.N) were made by the input as
+    # it is: every command of in.scb appears in the log's echo, in order, and the run reached
+    # its peak-load line
+    log = next(EXAMPLE.glob(f"log.*.scb.g++.{ranks}")).read_text().splitlines()
+    echoed = commands(log)
+    at, skip_to = 0, None
+    for command in commands((EXAMPLE / "in.scb").read_text().splitlines()):
+        # (an unconditional jump skips the input to its label, which LAMMPS does not echo
+        # either; the default run takes it)
+        if skip_to is not None:
+            if command == f"label {skip_to}":
+                skip_to = None
+            continue
+        assert command in echoed[at:], f"log.*.scb.g++.{ranks} lacks: {command}"
+        at = echoed.index(command, at) + 1
+        if command.startswith("jump SELF "):
+            skip_to = command.split()[2]
+    assert any(line.startswith("Peak load: ") for line in log)
+

@@ -155,8 +155,6 @@ def test_critical_load_is_quasi_static(tmp_path, test):
         var = {**var, "vload": run_toughness.VLOAD * scale, "maxdisp": 6e-4}
         if script == "cnbd":
             var["every"] = 100000                        # few damage snapshots
-        else:
-            var["python"] = "true"                       # no plot (run_scb sets it too)
         work = tmp_path / f"v{scale}"
         work.mkdir()
         head = "".join(f"variable {k} index {v}\n" for k, v in var.items())

@@ -43,16 +43,16 @@ def launcher(np_):
     return cmd
 
 
-def run_scb(lmp, np_, variables, workdir, script=None, result="peak_load_N"):
-    """Run in.scb (or another script) in workdir with these -var settings (the plot is
-    skipped); returns its RESULT line `result` (default the peak load, N) and the log's text."""
+def run_scb(lmp, np_, variables, workdir, script=None, result="Peak load"):
+    """Run in.scb (or another script) in workdir with these -var settings; returns the number
+    of its last line `result: value ...` (default the peak load, N) and the log's text."""
     script = script or HERE / "in.scb"
-    cmd = launcher(np_) + [str(lmp), "-in", str(script), "-var", "python", "true"]
+    cmd = launcher(np_) + [str(lmp), "-in", str(script)]
     for k, v in variables.items():
         cmd += ["-var", k, str(v)]
     subprocess.run(cmd + ["-log", "log.lammps", "-screen", "none"], cwd=workdir, check=True)
     text = (Path(workdir) / "log.lammps").read_text()
-    return float(re.findall(rf"^RESULT {result} (\S+)", text, re.M)[-1]), text
+    return float(re.findall(rf"^{result}: (\S+)", text, re.M)[-1]), text
 
 
 def peak_load(lmp, np_, d, un_strain, workdir, seed=0):

@@ -1,11 +1,14 @@
 """Plot the load-displacement curve of in.scb: python3 plot_scb.py scb_load.txt scb_load.png"""
 import sys
 
-import matplotlib
-
+try:
+    import matplotlib
+    import numpy as np
+except ImportError as missing:
+    sys.exit(f"plot_scb.py needs numpy and matplotlib ({missing}): install python3-numpy and "
+             "python3-matplotlib (Debian), or run it with a python3 that has them")
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 
 
 def main(src="scb_load.txt", png="scb_load.png"):

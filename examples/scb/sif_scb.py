@@ -92,7 +92,7 @@ def elastic_script(beta, d, ramp_steps, hold_steps):
                          f"run {hold_steps}\n"
                          "write_dump all custom sif.dump id x y z c_disp[1] c_disp[2] "
                          "c_disp[3] modify sort id format float %.12g\n"
-                         'print "RESULT load_N $(v_load:%.12g)"\n'),
+                         'print "Load: $(v_load:%.12g) N"\n'),
     ]
     for old, new in repl:
         if old not in text:
@@ -122,7 +122,7 @@ def factors(lmp, np_, beta, d, work, ramp_steps=30000, hold_steps=20000,
     t = T_PLATE * d
     load, text = run_scb(lmp, np_, {"d": d, "beta": beta, "t": t, "potfile": pot,
                                     "E": E, "nu": nu, "rho": rho}, work,
-                         script=Path(work) / "in.sif", result="load_N")
+                         script=Path(work) / "in.sif", result="Load")
     c = dlsm_sif.read_dump(str(Path(work) / "sif.dump"))
     pos = np.column_stack([c["x"], c["y"], c["z"]])
     disp = np.column_stack([c["c_disp[1]"], c["c_disp[2]"], c["c_disp[3]"]])

@@ -91,8 +91,7 @@ def variables(test, d, material=MATERIAL):
 
 
 def run(lmp, np_, test, d, workdir, material=MATERIAL):
-    """Run a test in workdir through examples/scb/calibrate.py's run_scb (in.cnbd ignores its
-    -var python)."""
+    """Run a test in workdir through examples/scb/calibrate.py's run_scb."""
     script, var = variables(test, d, material)
     workdir.mkdir(parents=True, exist_ok=True)
     scb_calibrate.run_scb(lmp, np_, var, workdir, script=HERE / f"../{script}/in.{script}")
