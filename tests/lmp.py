@@ -80,6 +80,10 @@ def mpi_command(np):
     return cmd
 
 
+# the result lines of the examples' inputs (examples/scb, cnbd, crack_arrest)
+EXAMPLE_RESULTS = ("Peak load", "Crack half-length")
+
+
 def run(script, np=1, binary=LMP, workdir=None, timeout=900, files=None, sanitize=None, env=None):
     """Run script (text) on np MPI ranks; returns a Run. sanitize (default: DLSM_SANITIZE)
     runs it in lmp_plain with the sanitizer build of the plugin; env: variables set for it."""
@@ -107,10 +111,11 @@ def run(script, np=1, binary=LMP, workdir=None, timeout=900, files=None, sanitiz
         assert report is None, f"sanitizer report:\n{report}"
     results = {}
     # the tests' own inputs print "RESULT name value"; the examples print what a user reads,
-    # "Name: value unit ..." (e.g. "Peak load: 192.7 N at particle size 0.002 m")
+    # "Name: value unit ..." (e.g. "Peak load: 192.7 N at particle size 0.002 m"), under the
+    # names of EXAMPLE_RESULTS (LAMMPS's own statistics have that form too)
     for m in re.finditer(r"^RESULT (\S+) (\S+)\s*$", p.stdout, re.M):
         results[m.group(1)] = float(m.group(2))
-    for m in re.finditer(r"^([A-Z][A-Za-z -]*[a-z]): ([-+]?\d[\d.]*(?:[eE][-+]?\d+)?)(?=[\s,]|$)",
+    for m in re.finditer(rf"^({'|'.join(EXAMPLE_RESULTS)}): ([-+]?\d[\d.]*(?:[eE][-+]?\d+)?)(?=[\s,]|$)",
                          p.stdout, re.M):
         results[m.group(1)] = float(m.group(2))
     return Run(p.returncode, out, results, workdir)
