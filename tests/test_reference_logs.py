@@ -39,14 +39,17 @@ def test_reference_log_is_of_this_input(log):
     echoed = commands(lines)
     at, skip_to = 0, None
     for command in commands((log.parent / f"in.{name}").read_text().splitlines()):
-        # (an unconditional jump skips the input to its label, which LAMMPS does not echo
-        # either; the default run takes such jumps)
+        # a jump the run took (a jump command, or one an if executed: LAMMPS echoes those
+        # too) skips the input to its label, which LAMMPS does not echo either
         if skip_to is not None:
             if command == f"label {skip_to}":
                 skip_to = None
             continue
         assert command in echoed[at:], f"{log.name} lacks: {command}"
         at = echoed.index(command, at) + 1
-        if command.startswith("jump SELF "):
+        if at < len(echoed) and echoed[at].startswith("jump SELF "):
+            skip_to = echoed[at].split()[2]
+            at += 1
+        elif command.startswith("jump SELF "):
             skip_to = command.split()[2]
     assert lines[-1].startswith("Total wall time:")

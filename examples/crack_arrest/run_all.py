@@ -1,12 +1,14 @@
 """Run in.crack_arrest for the stage-2 loadings and plot crack length against time.
 
-    /usr/bin/python3 run_all.py [--lmp ../../build/lmp] [--np 1]
+    python3 run_all.py [--lmp ../../build/lmp] [--np 1]
 
-Writes crack_arrest.png and prints the final crack half-length of each case.
+Writes crack_arrest.png (crack half-length against time), crack_arrest_patterns.png (the
+damage at the end of four cases) and prints the final crack half-length of each case.
 """
 import argparse
 import os
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -43,6 +45,26 @@ def main():
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(HERE / "crack_arrest.png", dpi=110)
+    patterns(plt)
+
+
+def patterns(plt):
+    """crack_arrest_patterns.png: the damage at the end of four cases side by side (through
+    the plate under loading, hold and too slow an unloading; arrested under unloading)."""
+    sys.path.insert(0, str(HERE.parents[1] / "tools"))
+    import dlsm_pattern
+    shown = CASES[:4]
+    fig, axes = plt.subplots(1, len(shown), figsize=(3.6 * len(shown), 3.6), squeeze=False)
+    for ax, (mode, vback, label) in zip(axes[0], shown):
+        _, columns, rows = list(dlsm_pattern.snapshots(str(HERE / f"dump.crack_arrest.{mode}{vback}")))[-1]
+        x, y, v = dlsm_pattern.damage_map(rows, columns)
+        pc = dlsm_pattern.draw(ax, x * 1e3, y * 1e3, v, 1.0, vmax=0.5)
+        ax.autoscale_view()
+        ax.set_title(label, fontsize=9)
+        ax.set_xlabel("x (mm)")
+    axes[0][0].set_ylabel("y (mm)")
+    fig.colorbar(pc, ax=axes[0].tolist(), shrink=0.8, label="damage")
+    fig.savefig(HERE / "crack_arrest_patterns.png", dpi=110, bbox_inches="tight")
 
 
 if __name__ == "__main__":
