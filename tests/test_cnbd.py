@@ -166,3 +166,25 @@ def test_packing_disc_splits_along_the_load_at_any_turn(tmp_path_factory):
     assert max(peaks) / min(peaks) < 1.2, peaks
     lattice = cnbd(work / "hex30", tilt=30, maxdisp=2.0e-4)
     assert split_fraction(lattice, R) < 0.4
+
+
+def test_adaptive_loading_gives_the_constant_speed_peak():
+    # examples/cnbd -var adapt yes (issue 17 goal 4): platens held while bonds break, moved at
+    # vfast below the load ratio ufast, else at vnear. The intact disc at 2 mm to its peak and
+    # past it, on one rank each: the peaks agree within 4 %. Measured -1.3 % (adaptive 2491.6 N,
+    # constant 2524.7 N; the slow reference at vload/4 2531.9 N); the peak itself moves by up to
+    # 1.2 % when only the last bits of the platens' positions change (an equivalent formula for
+    # them), so 4 % is three times that. Both speeds of the scheme and a hold are used.
+    from lmp import run_ok as run
+    peaks, speeds = {}, set()
+    for adapt in ("no", "yes"):
+        script = (EXAMPLE / "in.cnbd").read_text().replace(
+            "../../potentials/rock.dlsm", str(ROOT / "potentials" / "rock.dlsm"))
+        r = run(f"variable d index {D}\nvariable adapt index {adapt}\n" + script, timeout=600)
+        peaks[adapt] = r["Peak load"]
+        if adapt == "yes":
+            # thermo: step time disp load stress intact broken ratio vcur
+            speeds = {float(line.split()[8]) for line in r.output.splitlines()
+                      if len(line.split()) == 9 and line.split()[0].isdigit()}
+    assert abs(peaks["yes"] / peaks["no"] - 1) < 0.04, peaks
+    assert {0.0, 0.02, 0.08} <= speeds, speeds

@@ -1,8 +1,10 @@
 """Time to the answer: the SCB peak load under constant slow loading and under adaptive loading
-(in.scb -var adapt yes), each as an ensemble of perturbed runs, with the wall time of each.
+(in.scb -var adapt yes), each as an ensemble of perturbed runs, with the wall time of each;
+with --example cnbd the same for the Brazilian disc (../cnbd/in.cnbd, its intact disc by
+default; one run per scheme: the disc has no perturbation seed).
 
-    /usr/bin/python3 run_loading.py [--d 0.002] [--seeds 1 2 3 4 5 6] [--jobs 2] [--np 1]
-        [--material johnstone] [--wsup W --wpin W] [--schemes NAME:var=value,... ...]
+    python3 run_loading.py [--example scb|cnbd] [--d 0.002] [--seeds 1 2 3 4 5 6] [--jobs 2]
+        [--np 1] [--material johnstone] [--wsup W --wpin W] [--schemes NAME:var=value,... ...]
         [--out loading_2mm]
 
 A scheme is a name and in.scb variables, e.g. `slow:` (the defaults: the pin at vload
@@ -29,6 +31,10 @@ from calibrate import run_scb
 HERE = Path(__file__).resolve().parent
 DEFAULT_SCHEMES = ["slow:", "adaptive:adapt=yes,vfast=0.01,vnear=0.0025",
                    "adaptive-4x:adapt=yes,vfast=0.02,vnear=0.005"]
+# per example: its input, its load record and that record's load and broken-bond columns, the
+# material by default, and whether it takes a perturbation seed
+EXAMPLES = {"scb": (HERE / "in.scb", "scb_load.txt", 1, 2, "johnstone", True),
+            "cnbd": (HERE / "../cnbd/in.cnbd", "cnbd_load.txt", 2, 4, "mortar", False)}
 
 
 def parse_scheme(text):
@@ -37,13 +43,16 @@ def parse_scheme(text):
     return name, {k: v for k, v in pairs}
 
 
-def one_run(lmp, np_, variables, seed, script):
-    """One in.scb run: its peak, first-break load (N), steps and wall time (s)."""
+def one_run(lmp, np_, variables, seed, script, example="scb"):
+    """One run of the example: its peak, first-break load (N), steps and wall time (s)."""
+    _, record, iload, ibroken, _, seeded = EXAMPLES[example]
     with tempfile.TemporaryDirectory() as work:
         t0 = time.perf_counter()
-        peak, log = run_scb(lmp, np_, dict(variables, seed=seed), work, script=script)
+        peak, log = run_scb(lmp, np_, dict(variables, seed=seed) if seeded else variables, work,
+                            script=script)
         wall = time.perf_counter() - t0
-        _, load, broken = np.loadtxt(Path(work) / "scb_load.txt", unpack=True)
+        columns = np.loadtxt(Path(work) / record, unpack=True)
+        load, broken = columns[iload], columns[ibroken]
         first = load[np.argmax(broken > 0)] if (broken > 0).any() else float("nan")
     steps = sum(int(n) for n in re.findall(r"^Loop time of \S+ on \d+ procs for (\d+) steps", log, re.M))
     return {"peak": peak, "first": first, "steps": steps, "wall": wall}
@@ -61,8 +70,9 @@ def summary(name, runs, ref):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--example", choices=sorted(EXAMPLES), default="scb")
     ap.add_argument("--d", type=float, default=0.002)
-    ap.add_argument("--material", default="johnstone")
+    ap.add_argument("--material", help="default: johnstone (scb), mortar (cnbd)")
     ap.add_argument("--wsup", type=float)
     ap.add_argument("--wpin", type=float)
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5, 6])
@@ -72,6 +82,10 @@ def main():
     ap.add_argument("--lmp", default=str(HERE / "../../build/lmp"))
     ap.add_argument("--out", default="loading")
     args = ap.parse_args()
+    source, *_, default_material, seeded = EXAMPLES[args.example]
+    args.material = args.material or default_material
+    if not seeded:
+        args.seeds = [0]
     base = {"d": args.d, "material": args.material,
             "potfile": (HERE / "../../potentials/rock.dlsm").resolve()}
     for k in ("wsup", "wpin"):
@@ -79,11 +93,12 @@ def main():
             base[k] = getattr(args, k)
     schemes = [parse_scheme(s) for s in args.schemes]
     jobs = [(name, seed, dict(base, **v)) for name, v in schemes for seed in args.seeds]
-    # LAMMPS reads its input as it runs: the runs read a copy, so in.scb may be edited meanwhile
+    # LAMMPS reads its input as it runs: the runs read a copy, so the input may be edited meanwhile
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(args.jobs) as pool:
-        script = Path(tmp) / "in.scb"
-        shutil.copy(HERE / "in.scb", script)
-        results = list(pool.map(lambda j: one_run(args.lmp, args.np, j[2], j[1], script), jobs))
+        script = Path(tmp) / source.name
+        shutil.copy(source, script)
+        results = list(pool.map(lambda j: one_run(args.lmp, args.np, j[2], j[1], script,
+                                                  args.example), jobs))
     by = {name: [r for (n, _, _), r in zip(jobs, results) if n == name] for name, _ in schemes}
     ref = statistics.fmean(r["peak"] for r in by[schemes[0][0]])
     rows = [summary(name, by[name], ref) for name, _ in schemes]
@@ -114,7 +129,8 @@ def main():
     ax.set_ylabel("mean peak against the reference (%)\n(bars: range of the ensemble)")
     ax.set_xscale("log")
     ax.legend(fontsize=8)
-    ax.set_title(f"SCB, d = {1e3 * args.d:g} mm: time to the peak load")
+    ax.set_title(f"{'SCB' if args.example == 'scb' else 'Brazilian disc'}, d = {1e3 * args.d:g} mm: "
+                 "time to the peak load")
     fig.tight_layout()
     fig.savefig(args.out + ".png", dpi=120)
 
