@@ -37,7 +37,7 @@ done
 # ---- system packages, checked by dpkg; installed with apt-get only when missing and only as
 # root: another user is told what is missing and how to install it (no sudo from here)
 needed="g++ cmake make libopenmpi-dev openmpi-bin libeigen3-dev curl xz-utils"
-for_tests="libgtest-dev python3 python3-numpy python3-pytest python3-matplotlib"
+for_tests="libgtest-dev python3 python3-numpy python3-pytest python3-matplotlib python3-scipy"
 if command -v dpkg-query > /dev/null; then
   missing=""
   missing_tests=""
@@ -64,7 +64,7 @@ if command -v dpkg-query > /dev/null; then
 else
   echo "setup.sh: no dpkg here: not a Debian-derived system; make sure a C++17 compiler, CMake," \
     "MPI with its compiler wrappers, Eigen 3, curl and xz are installed (and GoogleTest, Python 3" \
-    "with numpy, pytest and matplotlib for the tests)" >&2
+    "with numpy, pytest, matplotlib and scipy for the tests)" >&2
 fi
 
 # ---- the pinned LAMMPS release (Debian's orig tarball of LAMMPS 4 Feb 2025), from the archives

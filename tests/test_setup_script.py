@@ -89,3 +89,27 @@ def test_lammps_source_without_an_archive_that_has_it_says_what_to_do(tmp_path):
     assert f"into {tmp_path / 'cache'} yourself" in p.stderr
     p = subprocess.run(["bash", str(SOURCE), "2019"], capture_output=True, text=True, env=env)
     assert p.returncode == 2 and "unknown release '2019' (allowed: 20250204, 20260704)" in p.stderr
+
+
+def test_scripts_name_the_python_modules_they_miss():
+    # a python3 without Debian's packages (here Debian's own with -S: no site-packages, so no
+    # numpy, matplotlib or scipy): the tools and drivers stop before their imports with the
+    # modules and the Debian packages to install, not with a traceback
+    for script, modules, packages in [
+            ("tools/dlsm_sif.py", "numpy", "python3-numpy"),
+            ("tools/dlsm_pattern.py", "numpy, matplotlib, scipy",
+             "python3-numpy python3-matplotlib python3-scipy"),
+            ("examples/crack_arrest/run_all.py", "numpy, matplotlib",
+             "python3-numpy python3-matplotlib")]:
+        p = subprocess.run(["/usr/bin/python3", "-S", str(ROOT / script), "--help"],
+                           capture_output=True, text=True)
+        name = Path(script).name
+        assert p.returncode == 1, (script, p.stdout, p.stderr)
+        assert f"{name} needs the Python module(s) {modules}: install {packages} (Debian" \
+            in p.stderr, p.stderr
+        assert "Traceback" not in p.stderr
+    # and with them, the same scripts start (their --help)
+    for script in ("tools/dlsm_sif.py", "tools/dlsm_pattern.py"):
+        p = subprocess.run(["/usr/bin/python3", str(ROOT / script), "--help"],
+                           capture_output=True, text=True)
+        assert p.returncode == 0, p.stderr

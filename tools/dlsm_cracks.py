@@ -35,7 +35,11 @@ directions; `components(points, link)` labels the clusters of points in any dime
 import argparse
 import json
 
-import numpy as np
+from dlsm_python import require  # noqa: E402  (a clear message where a module is missing)
+
+require("numpy", "scipy")
+
+import numpy as np  # noqa: E402
 
 LINK = 1.5      # neighbour distance of crack particles, in spacings
 WALL = 2.0      # a cluster touches a hole within R + WALL d of its centre

@@ -46,7 +46,11 @@ import subprocess
 import tempfile
 from pathlib import Path
 
-import numpy as np
+from dlsm_python import require  # noqa: E402  (a clear message where a module is missing)
+
+require("numpy", "scipy")
+
+import numpy as np  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 STRAIN = 1.0e-6          # affine strain of the patch tests (small: springs stay linear, 1e-6)

@@ -17,7 +17,11 @@ which a crack leaves a notch's tip.
 import argparse
 import glob
 
-import numpy as np
+from dlsm_python import require  # noqa: E402  (a clear message where a module is missing)
+
+require("numpy", "matplotlib", "scipy")
+
+import numpy as np  # noqa: E402
 
 from dlsm_sif import SIFError, read_dump_frames
 

@@ -39,7 +39,11 @@ import json
 import math
 import sys
 
-import numpy as np
+from dlsm_python import require  # noqa: E402  (a clear message where a module is missing)
+
+require("numpy")
+
+import numpy as np  # noqa: E402
 
 __all__ = ["SIFError", "kappa", "shear_modulus", "read_dump", "read_dump_frame",
            "estimate_spacing", "extrapolate", "mts_angle", "sif", "main"]

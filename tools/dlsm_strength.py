@@ -38,7 +38,11 @@ As a module: `bonds(lattice, tilt)`, `strain(stress, E, nu, plane)`, `ratio(...)
 import argparse
 import math
 
-import numpy as np
+from dlsm_python import require  # noqa: E402  (a clear message where a module is missing)
+
+require("numpy")
+
+import numpy as np  # noqa: E402
 
 LATTICES = ("sc", "hex")
 STATES = ("uniaxial", "biaxial", "brazilian")

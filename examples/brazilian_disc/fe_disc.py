@@ -27,7 +27,15 @@ own bias is the same in both.
 import argparse
 import math
 
-import numpy as np
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+from dlsm_python import require  # noqa: E402  (a clear message where a module is missing)
+
+require("numpy", "scipy")
+
+import numpy as np  # noqa: E402
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.spatial import Delaunay

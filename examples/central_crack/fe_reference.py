@@ -18,7 +18,15 @@ does it), to show the bias of that extrapolation on this geometry.
 import argparse
 import math
 
-import numpy as np
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+from dlsm_python import require  # noqa: E402  (a clear message where a module is missing)
+
+require("numpy", "scipy")
+
+import numpy as np  # noqa: E402
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 

@@ -11,7 +11,12 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+from dlsm_python import require  # noqa: E402  (a clear message where a module is missing)
+
+require("numpy", "matplotlib")
+
+import numpy as np  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 CASES = [("load", "0.5", "(1) keep loading"), ("hold", "0.5", "(2) hold"),

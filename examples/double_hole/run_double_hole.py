@@ -25,7 +25,12 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-import numpy as np
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+from dlsm_python import require  # noqa: E402  (a clear message where a module is missing)
+
+require("numpy", "matplotlib")
+
+import numpy as np  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE / "../../tools"))

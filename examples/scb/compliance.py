@@ -13,7 +13,14 @@ import subprocess
 import tempfile
 from pathlib import Path
 
-import numpy as np
+import sys
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+from dlsm_python import require  # noqa: E402  (a clear message where a module is missing)
+
+require("numpy")
+
+import numpy as np  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 R, T, A, E, NU = 0.0475, 0.020, 0.0164, 0.5e9, 0.25    # in.scb: radius, thickness, notch (m)

@@ -24,7 +24,14 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-import numpy as np
+import sys
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+from dlsm_python import require  # noqa: E402  (a clear message where a module is missing)
+
+require("numpy", "matplotlib")
+
+import numpy as np  # noqa: E402
 
 from calibrate import run_scb
 
