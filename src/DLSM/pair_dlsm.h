@@ -126,6 +126,8 @@ class PairDLSM : public Pair {
   void derive_constants();
   void volume_per_particle();
   void masses_from_density();
+  // a particle's mass of type i by its material: density * volume per particle (mass units)
+  double material_mass(int i) const { return par.density[i] * par.vpart; }
   std::vector<double> mass_from_density;    // per type: the mass this style set (0: none)
   // what coordination() finds: the most bonds of a particle, the model's bond entries, and
   // whether no particle has all the lattice's bonds (a plate of few layers)

@@ -213,7 +213,7 @@ void PairDLSM::masses_from_density()
   volume_per_particle();
   for (int i = 1; i <= ntypes; i++) {
     if (!ours(i)) continue;
-    const double m = par.density[i] * par.vpart;
+    const double m = material_mass(i);
     if (atom->mass_setflag[i] && atom->mass[i] == m) continue;
     atom->set_mass(FLERR, i, m);
     mass_from_density[i] = m;
@@ -377,12 +377,11 @@ void PairDLSM::print_summary(const Coordination &c, int shear_springs, const std
   double *mass = atom->mass;
   if (!atom->rmass_flag)
     for (int i = 1; i <= atom->ntypes; i++)
-      if (par.density[i] > 0.0 &&
-          std::fabs(mass[i] - par.density[i] * par.vpart) > MASS_TOL * mass[i])
+      if (par.density[i] > 0.0 && std::fabs(mass[i] - material_mass(i)) > MASS_TOL * mass[i])
         error->warning(FLERR,
                        "Pair style dlsm: mass {:.6g} of type {} differs from density * volume "
                        "per particle = {:.6g}",
-                       mass[i], i, par.density[i] * par.vpart);
+                       mass[i], i, material_mass(i));
   utils::logmesg(lmp,
                  "pair dlsm: {} bonds, {:.4g} bonds per particle (max {}), particle size {:.6g}, "
                  "volume per particle {:.6g}, alpha {:.6g}{}, shear springs {}, "
