@@ -9,6 +9,7 @@ within a few particles of x = 0 and the crack runs from the notch tip most of th
 The notch inclined at 54 degrees (mode II, `-var beta 54`) is the digital line of its segment,
 and its crack starts at the notch tip and kinks out of the notch's plane.
 """
+import re
 import shutil
 import subprocess
 import sys
@@ -128,6 +129,76 @@ def test_adaptive_loading(scb, scb_adaptive):
     assert abs(scb_adaptive["Peak load"] / scb["Peak load"] - 1) < 0.08
     steps = [max(thermo_rows(r.output)) for r in (scb, scb_adaptive)]
     assert steps[1] < steps[0] / 3, steps
+
+
+USTATIC = 0.9    # in.scb's static start: the load ratio the elastic response is solved to
+
+
+@pytest.fixture(scope="module")
+def scb_static(tmp_path_factory):
+    work = tmp_path_factory.mktemp("scb_static")
+    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
+    head = (f"variable adapt index yes\nvariable vfast index {VFAST}\nvariable vnear index {VNEAR}\n"
+            f"variable ufast index {UFAST}\nvariable ustatic index {USTATIC}\n")
+    return run_ok(head + script, np=2, workdir=work, timeout=1200)
+
+
+def test_static_start(scb, scb_static):
+    """-var ustatic: the elastic response solved by a minimiser up to the load ratio USTATIC,
+    then loaded adaptively. The static state lies on the constant-speed run's curve (its load at
+    its travel within 0.5 %: measured 0.06 %) at the load ratio asked for (within 1 %: the
+    geometric nonlinearity of a linear field scaled up, measured 0.2 %); the particles start with
+    the velocities of steady loading, so that over the first 200 steps the load stays within 2 %
+    of the constant-speed curve (measured 1.2 %; started at rest it jumps 4.4 % above); the
+    first segment runs at VNEAR (USTATIC is above UFAST); the first break and the peak are the
+    constant-speed run's within 1 % and 12 % (the 2 mm peak's two branches), in under a fifth of
+    its steps (cg iterations counted as steps; each is two force evaluations)."""
+    m = re.search(r"static start: pin travel (\S+) m, load (\S+) N at the load ratio (\S+)",
+                  scb_static.output)
+    travel, load0, ratio = (float(v) for v in m.groups())
+    slow = np.loadtxt(scb.workdir / "scb_load.txt")
+    fast = np.loadtxt(scb_static.workdir / "scb_load.txt")
+    assert abs(load0 / np.interp(travel, slow[:, 0], slow[:, 1]) - 1) < 0.005, load0
+    assert abs(ratio / USTATIC - 1) < 0.01, ratio
+    # the record starts at the static state (written to 7 digits)
+    assert fast[0, 0] == pytest.approx(travel, rel=1e-6) and fast[0, 1] == pytest.approx(load0, rel=1e-6)
+    start = fast[:11]    # every 20 steps: the first 200
+    assert np.all(start[:, 2] == 0)
+    assert np.abs(start[:, 1] / np.interp(start[:, 0], slow[:, 0], slow[:, 1]) - 1).max() < 0.02
+    rows = thermo_rows(scb_static.output)
+    assert rows[0][7] == pytest.approx(VNEAR, rel=1e-12)
+
+    def first_break(a):
+        return a[np.argmax(a[:, 2] > 0)]
+    assert abs(first_break(fast)[1] / first_break(slow)[1] - 1) < 0.01
+    # a single 2 mm peak is on one of two branches, 178-202 N in every loading's ensemble
+    # (README; this run 180 N on 2 ranks, the constant-speed one 200 N): 12 % covers both
+    assert abs(scb_static["Peak load"] / scb["Peak load"] - 1) < 0.12
+    steps = [sum(int(n) for n in re.findall(r"^Loop time of \S+ on \d+ procs for (\d+) steps",
+                                              r.output, re.M)) for r in (scb, scb_static)]
+    assert steps[1] < steps[0] / 5, steps
+
+
+def test_static_start_refuses_what_it_cannot_do():
+    """ustatic needs adaptive loading, 0 < ustatic < 1 and a material that breaks; a Poisson's
+    ratio in the input other than the material's makes the minimised field wrong, which the
+    force left once the material is restored shows (above 1e-4 of the first force: nu 0.24 for
+    0.25 leaves 3.5e-3; the right one 1e-6; E does not enter: the displacements do not depend
+    on it)."""
+    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
+    script = script.replace("run 200000", "run 0")
+    for head, want in (("variable ustatic index 0.9\n", "ustatic = 0.9 with adapt = no: expected 0"),
+                       ("variable adapt index yes\nvariable ustatic index 1\n",
+                        "ustatic = 1 with adapt = yes: expected 0"),
+                       ("variable adapt index yes\nvariable ustatic index 0.9\nvariable nu index 0.24\n",
+                        "the static start did not converge, or nu = 0.24 is not the Poisson ratio of the material")):
+        bad = run(head + script)
+        assert bad.rc != 0 and want in bad.output, bad.output[-2000:]
+    # a material that never breaks has no load ratio to scale to
+    bad = run("variable adapt index yes\nvariable ustatic index 0.9\nvariable potfile index el.dlsm\n"
+              "variable material index elastic\n" + script,
+              files={"el.dlsm": "elastic 0.5e9 0.25 1.9e3 0 0\n"})
+    assert bad.rc != 0 and "ustatic needs a material that breaks" in bad.output, bad.output[-2000:]
 
 
 BETA = 54    # degrees from the load line: mode II at s/R = 0.5 (Table 3's third angle)
