@@ -5,7 +5,7 @@ with its own a, D and t, the one Un calibrated in mode I (nothing re-fitted per 
     /usr/bin/python3 run_modes.py [--np 2] [--d 0.002] [--ensemble 2] [--material johnstone]
                                   [--potfile ../../potentials/rock.dlsm] [--nu 0.25]
                                   [--wsup W] [--wpin W] [--rows 0 4 8] [--keep DIR]
-                                  [--figure scb_modes.png]
+                                  [--figure scb_modes.png] [--var NAME VALUE ...]
     /usr/bin/python3 run_modes.py --replot DIR [--d 0.002] [--figure scb_modes.png]
 
 For each specimen the mean peak load of an ensemble of runs whose particles are moved randomly
@@ -28,7 +28,8 @@ The figure (--figure) shows, for the first run of each angle, the load-displacem
 the crack pattern (damage, the largest over the thickness) at the dump nearest the peak and at
 the end. --rows runs only those rows of Table 3 (0-based; 0 4 8: the first of each angle);
 --keep keeps each run's directory (DIR/beta<b>_row<i>_seed<s>), and --replot DIR redraws the
-figure from kept runs without running anything.
+figure from kept runs without running anything. --var NAME VALUE passes an in.scb variable to
+every run (e.g. --var adapt yes --var ustatic 0.9: the static start, README).
 """
 import argparse
 import json
@@ -158,6 +159,8 @@ def main():
     ap.add_argument("--keep", default=None, help="keep the runs' directories under this one")
     ap.add_argument("--figure", default="scb_modes.png", help="load curves and crack patterns")
     ap.add_argument("--replot", default=None, help="redraw the figure from the kept runs here")
+    ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
+                    help="an in.scb variable for every run (e.g. --var adapt yes)")
     ap.add_argument("--lmp", default=str(HERE / "../../build/lmp"))
     args = ap.parse_args()
     if args.replot:
@@ -186,6 +189,7 @@ def main():
                          "nu": args.nu}
                 vars_.update({k: v for k, v in (("wsup", args.wsup), ("wpin", args.wpin))
                               if v is not None})
+                vars_.update(dict(args.var))
                 peaks.append(run_scb(args.lmp, args.np, vars_, work)[0])
                 frames = read_frames(work)
                 paths.append(crack_path(frames, beta, a * 1e-3, args.d))
