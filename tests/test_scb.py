@@ -149,7 +149,8 @@ def test_static_start(scb, scb_static):
     its travel within 0.5 %: measured 0.06 %) at the load ratio asked for (within 1 %: the
     geometric nonlinearity of a linear field scaled up, measured 0.2 %); the particles start with
     the velocities of steady loading, so that over the first 200 steps the load stays within 2 %
-    of the constant-speed curve (measured 1.2 %; started at rest it jumps 4.4 % above); the
+    of the constant-speed curve (measured 1.0 % on 1 rank; started at rest 3.4 %, and the test
+    fails); the
     first segment runs at VNEAR (USTATIC is above UFAST); the first break and the peak are the
     constant-speed run's within 1 % and 12 % (the 2 mm peak's two branches), in under a fifth of
     its steps (cg iterations counted as steps; each is two force evaluations)."""
