@@ -70,14 +70,23 @@ def test_mode_one_crack_path(scb):
 VFAST, VNEAR, UFAST, NADAPT = 0.01, 0.0025, 0.8, 100    # in.scb's adaptive loading, README
 
 
-@pytest.fixture(scope="module")
-def scb_adaptive(tmp_path_factory):
-    work = tmp_path_factory.mktemp("scb_adaptive")
+def adaptive_run(tmp_path_factory, name, extra=""):
+    """in.scb at 2 mm on 2 ranks with adaptive loading at the speeds above (and extra lines)."""
+    work = tmp_path_factory.mktemp(name)
     script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
     head = (f"variable adapt index yes\nvariable vfast index {VFAST}\nvariable vnear index {VNEAR}\n"
-            f"variable ufast index {UFAST}\nvariable nadapt index {NADAPT}\n"
-            )
+            f"variable ufast index {UFAST}\nvariable nadapt index {NADAPT}\n" + extra)
     return run_ok(head + script, np=2, workdir=work, timeout=1200)
+
+
+def first_break(a):
+    """The row of a load record (displacement, load, broken bonds) where bonds first broke."""
+    return a[np.argmax(a[:, 2] > 0)]
+
+
+@pytest.fixture(scope="module")
+def scb_adaptive(tmp_path_factory):
+    return adaptive_run(tmp_path_factory, "scb_adaptive")
 
 
 def thermo_rows(output):
@@ -117,9 +126,6 @@ def test_adaptive_loading(scb, scb_adaptive):
     assert speeds == {0.0, VFAST, VNEAR}
     slow = np.loadtxt(scb.workdir / "scb_load.txt")
     fast = np.loadtxt(scb_adaptive.workdir / "scb_load.txt")
-
-    def first_break(a):
-        return a[np.argmax(a[:, 2] > 0)]
     fb_slow, fb_fast = first_break(slow), first_break(fast)
     assert abs(fb_fast[1] / fb_slow[1] - 1) < 0.01, (fb_fast, fb_slow)
     elastic = (fast[:, 2] == 0) & (fast[:, 1] > 0.9 * fb_slow[1]) & (fast[:, 0] < fb_slow[0])
@@ -136,11 +142,7 @@ USTATIC = 0.9    # in.scb's static start: the load ratio the elastic response is
 
 @pytest.fixture(scope="module")
 def scb_static(tmp_path_factory):
-    work = tmp_path_factory.mktemp("scb_static")
-    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
-    head = (f"variable adapt index yes\nvariable vfast index {VFAST}\nvariable vnear index {VNEAR}\n"
-            f"variable ufast index {UFAST}\nvariable ustatic index {USTATIC}\n")
-    return run_ok(head + script, np=2, workdir=work, timeout=1200)
+    return adaptive_run(tmp_path_factory, "scb_static", f"variable ustatic index {USTATIC}\n")
 
 
 def test_static_start(scb, scb_static):
@@ -168,9 +170,6 @@ def test_static_start(scb, scb_static):
     assert np.abs(start[:, 1] / np.interp(start[:, 0], slow[:, 0], slow[:, 1]) - 1).max() < 0.02
     rows = thermo_rows(scb_static.output)
     assert rows[0][7] == pytest.approx(VNEAR, rel=1e-12)
-
-    def first_break(a):
-        return a[np.argmax(a[:, 2] > 0)]
     assert abs(first_break(fast)[1] / first_break(slow)[1] - 1) < 0.01
     # a single 2 mm peak is on one of two branches, 178-202 N in every loading's ensemble
     # (README; this run 180 N on 2 ranks, the constant-speed one 200 N): 12 % covers both
