@@ -7,6 +7,8 @@
   periodic packing, an affine strain gives the continuum's stresses within the sampling of
   the packing's bond directions.
 - alpha given on a lattice scales every stress by the lattice's alpha over the given one.
+- tools/dlsm_packing.py's tiles in 2d and 3d: relaxed constants, isotropy, bodies of copies,
+  P-wave speeds.
 """
 import re
 import sys
@@ -162,12 +164,12 @@ def test_body_of_tile_copies_has_the_tile_constants(tile, tmp_path):
 
 WAVE = """
 units lj
-dimension 2
+dimension {dim}
 atom_modify map array
 read_data {data}
-replicate {nx} {ny} 1
+replicate {nx} {ny} {nz}
 mass 1 {vp!r}
-pair_style dlsm 2.5 plane stress thickness 1.0 volume {vp!r} alpha {alpha!r}
+pair_style dlsm {rbond} {plane}volume {vp!r} alpha {alpha!r}
 pair_coeff * * {E} {nu} none
 run 0 post no
 fix x0 all store/state 0 {axis}u
@@ -180,13 +182,32 @@ variable su atom (c_pu-f_x0)*v_s
 variable ss atom v_s*v_s
 compute amp all reduce sum v_su v_ss
 variable A equal c_amp[1]/c_amp[2]
-timestep 0.5
+timestep {dt}
 fix nve all nve
 thermo_style custom step time v_A
 thermo_modify format float %.12g
 thermo 5
-run 1500
+run {steps}
 """
+
+
+def wave_speed(data, reps, axis, r, rbond, plane, dim, dt, steps):
+    """The speed of the longest longitudinal mode along axis of the tile data repeated reps
+    times along it (periodic), with the tile's alpha_relaxed and masses rho V_p (rho 1): the
+    period of the mode's amplitude from its zero crossings."""
+    n = [reps if a == axis else 1 for a in "xyz"]
+    move = " ".join("v_du" if a == axis else "0" for a in "xyz")
+    run = run_ok(WAVE.format(dim=dim, data=data, nx=n[0], ny=n[1], nz=n[2],
+                             vp=r["volume_per_particle"], rbond=rbond, plane=plane,
+                             alpha=r["alpha_relaxed"], E=E, nu=NU, axis=axis, move=move, dt=dt,
+                             steps=steps))
+    rows = re.findall(r"^\s+\d+\s+(\S+)\s+(\S+)\s*$", run.output, re.M)
+    t, amp = np.array(rows, dtype=float).T
+    zeros = [t[i] - amp[i] * (t[i + 1] - t[i]) / (amp[i + 1] - amp[i])
+             for i in range(len(amp) - 1) if amp[i] * amp[i + 1] < 0]
+    assert len(zeros) >= 4, zeros
+    period = 2 * np.mean(np.diff(zeros))
+    return r["box"]["xyz".index(axis)] * reps / period
 
 
 @pytest.mark.parametrize("axis", ["x", "y"])
@@ -199,17 +220,7 @@ def test_p_wave_speed_of_the_packing(tile, axis):
     measured 0.04 % along x, 0.12 % along y). With the affine alpha it would be 1.5 % too
     fast."""
     tool, data, r = tile
-    nx, ny = (10, 1) if axis == "x" else (1, 10)
-    move = "v_du 0 0" if axis == "x" else "0 v_du 0"
-    run = run_ok(WAVE.format(data=data, nx=nx, ny=ny, vp=r["volume_per_particle"],
-                             alpha=r["alpha_relaxed"], E=E, nu=NU, axis=axis, move=move))
-    rows = re.findall(r"^\s+\d+\s+(\S+)\s+(\S+)\s*$", run.output, re.M)
-    t, amp = np.array(rows, dtype=float).T
-    zeros = [t[i] - amp[i] * (t[i + 1] - t[i]) / (amp[i + 1] - amp[i])
-             for i in range(len(amp) - 1) if amp[i] * amp[i + 1] < 0]
-    assert len(zeros) >= 4, zeros
-    period = 2 * np.mean(np.diff(zeros))
-    c = 30.0 * 10 / period
+    c = wave_speed(data, 10, axis, r, 2.5, "plane stress thickness 1.0 ", 2, 0.5, 1500)
     assert c == pytest.approx(np.sqrt(E / (1 - NU ** 2)), rel=0.01)
 
 
@@ -255,3 +266,68 @@ write_dump all local bonds.dump c_b[*] modify format float %.17g
     assert not np.array_equal(un > limit, un > other)
     if ultimate == "strain":
         assert "breakable at the strain Un / d" in r.output
+
+
+# ---- 3d: a periodic cube of the tool's random packing
+
+RBOND3 = 1.8           # 25.6 bonds per particle on the 3d tile (sc with 18 bonds: 1.5 a)
+STEPS3 = 10000         # relaxation steps (the constants change by < 1e-5 from 10,000 to 40,000)
+
+
+@pytest.fixture(scope="module")
+def cube(tmp_path_factory):
+    tool = packing_tool()
+    work = tmp_path_factory.mktemp("cube")
+    tool.make_tile(LMP, work / "cube.data", size=10, seed=1, dim=3)
+    return tool, work, tool.elastic(LMP, work / "cube.data", RBOND3, NU, steps=STEPS3, dim=3)
+
+
+def test_3d_packing_alpha_gives_the_continuum_and_relaxes_isotropically(cube):
+    """The 3d tile (10 d cube, 0.8 of fcc's particles: 1,131, 14,500 bonds): under an affine
+    strain C11, C12 and C44 of the continuum with the tile's E and nu within 2.5 % (the
+    sampling of the bond directions, 1/sqrt(14,500) = 0.8 %; measured 0.3 %); relaxed, C44
+    within 2 % of the isotropic (C11 - C12) / 2 and nu within 2 % of the one asked (measured
+    0.9 % and 0.7 %), and softer than the affine estimate (measured 5 %), which alpha_relaxed
+    undoes."""
+    tool, work, r = cube
+    xyz, box = tool.read_positions(work / "cube.data", 3)
+    assert xyz.shape == (1131, 3) and np.allclose(box, 10.0)
+    lam, mu = lame(E, NU)
+    a = r["affine"]
+    for got, want in ((a["C11"], lam + 2 * mu), (a["C12"], lam), (a["C44"], mu)):
+        assert got == pytest.approx(want, rel=0.025), r
+    assert abs(r["relaxed"]["C44_over_isotropic"] - 1) < 0.02, r["relaxed"]
+    assert abs(r["relaxed"]["nu"] / NU - 1) < 0.02, r["relaxed"]
+    assert 0.85 < r["relaxed"]["E"] < r["affine"]["E"]
+    assert "plane" not in r["pair_style"] and r["dimension"] == 3
+
+
+def test_3d_body_of_copies_has_the_tile_constants(cube, tmp_path):
+    """Two copies of the cube along x, given the tile's alpha_relaxed: E = 1 and the tile's nu
+    after relaxing, to round-off (the copies move alike; asserted 1e-6)."""
+    tool, work, r = cube
+    run_ok(f"units lj\ndimension 3\natom_modify map array\nread_data {work / 'cube.data'}\n"
+           f"replicate 2 1 1\nwrite_data {tmp_path / 'big.data'} nocoeff\n", workdir=tmp_path)
+    big = tool.elastic(LMP, tmp_path / "big.data", RBOND3, NU, steps=STEPS3, dim=3)
+    assert big["alpha"] == pytest.approx(r["alpha"], rel=1e-9)
+    scale = big["alpha"] / r["alpha_relaxed"]
+    assert big["relaxed"]["E"] * scale == pytest.approx(1.0, abs=1e-6)
+    assert big["relaxed"]["nu"] == pytest.approx(r["relaxed"]["nu"], abs=1e-6)
+
+
+@pytest.mark.parametrize("axis", ["x", "z"])
+def test_3d_p_wave_speed_of_the_packing(cube, axis):
+    """Ten cubes in a row (100 d, periodic): the longest longitudinal mode, held laterally by
+    periodicity (uniaxial strain, C11 = lambda + 2 mu), runs at sqrt(C11 / rho) within 1 %
+    (the packing's nu, 0.7 % from the one asked, moves it by 0.1 %; measured 0.13 % along x,
+    0.01 % along z)."""
+    tool, work, r = cube
+    c = wave_speed(work / "cube.data", 10, axis, r, RBOND3, "", 3, 0.2, 2000)
+    lam, mu = lame(E, NU)
+    assert c == pytest.approx(np.sqrt(lam + 2 * mu), rel=0.01)
+
+
+def test_2d_tool_refuses_a_3d_tile(cube):
+    tool, work, _ = cube
+    with pytest.raises(SystemExit, match="a 3d packing"):
+        tool.read_positions(work / "cube.data")
