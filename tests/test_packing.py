@@ -224,6 +224,99 @@ def test_p_wave_speed_of_the_packing(tile, axis):
     assert c == pytest.approx(np.sqrt(E / (1 - NU ** 2)), rel=0.01)
 
 
+PATCH = """
+units lj
+dimension 2
+boundary p p p
+atom_modify map array
+read_data {data}
+{body}
+mass 1 1.0
+neighbor 0.5 bin
+pair_style dlsm 2.5 plane stress thickness 1.0 volume {vp!r} alpha {alpha!r}
+pair_coeff * * {E} {nu} none
+run 0 post no
+{strain}
+compute eps core dlsm/strain/atom
+compute sa core stress/atom NULL virial
+compute m core reduce sum c_sa[1] c_sa[2] c_sa[4] c_eps[1] c_eps[2] c_eps[4]
+variable nc equal count(core)
+thermo_style custom step v_nc c_m[*]
+thermo_modify format float %.12g norm no
+thermo {steps}
+timestep 0.5
+fix nve free nve
+fix damp free dlsm/damp 0.7
+run {steps}
+"""
+PATCH_STRAIN = (1.0e-6, -0.5e-6, 0.3e-6)      # exx, eyy, exy (tensor shear)
+
+
+def patch_means(tile, body):
+    """The mean stress (sxx, syy, sxy) and mean particle strain (exx, eyy, exy) of the group
+    core of a model under PATCH_STRAIN, affine (step 0) and after relaxing: the periodic tile
+    (body None: its box strained with remap, core all particles) or a disc cut from 4 x 4
+    copies of it whose outer ring is held at the strain's displacements."""
+    tool, data, r = tile
+    exx, eyy, exy = PATCH_STRAIN
+    L = r["box"][0]
+    if body is None:
+        lines = "group core union all\ngroup free union all"
+        strain = (f"change_box all x scale {1 + exx!r} y scale {1 + eyy!r} xy final "
+                  f"{2 * exy * L!r} remap units box")
+    else:
+        c, R, ring, core = 2 * L, body, 2.5, 7.5           # ring: rbond; core: 3 rbond in
+        lines = (f"replicate 4 4 1\nchange_box all boundary s s p\n"
+                 f"region disc cylinder z {c} {c} {R} INF INF side out\n"
+                 f"delete_atoms region disc\n"
+                 f"variable r atom sqrt((x-{c})^2+(y-{c})^2)\n"
+                 f"variable inring atom v_r>{R - ring}\nvariable incore atom v_r<{R - core}\n"
+                 f"group ring variable inring\ngroup core variable incore\n"
+                 f"group free subtract all ring")
+        strain = (f"variable ux atom {exx!r}*(x-{c})+{exy!r}*(y-{c})\n"
+                  f"variable uy atom {exy!r}*(x-{c})+{eyy!r}*(y-{c})\n"
+                  f"displace_atoms all move v_ux v_uy 0 units box")
+    run = run_ok(PATCH.format(data=data, body=lines, vp=r["volume_per_particle"],
+                              alpha=r["alpha_relaxed"], E=E, nu=NU, strain=strain, steps=6000))
+    rows = re.findall(r"^\s+(\d+)\s+(\d+)((?:\s+\S+){6})\s*$", run.output, re.M)
+    out = {}
+    for step, n, vals in rows[-2:]:
+        v = np.array(vals.split(), dtype=float)
+        area = int(n) * r["volume_per_particle"]
+        # (compute stress/atom: the stress times the particle's volume, tension positive)
+        out[int(step)] = (v[:3] / area, v[3:] / int(n))
+    return out
+
+
+def test_patch_test_of_a_cut_body(tile):
+    """The patch test on a body with free surfaces: a disc of radius 58 d cut from 4 x 4 copies
+    of the tile, its outer ring (one rbond wide) held at the displacements of a uniform strain,
+    the rest relaxed (fix dlsm/damp). Its core (3 rbond inside the rim, 7,900 particles) carries
+    the periodic tile's mean stress and mean particle strain under the same strain within 1 %
+    (the sampling of the packing; measured 0.25 %, and 1.4 % in a disc of 28 d), and the tile's
+    stress is the continuum's with E = 1 (alpha_relaxed) and the tile's nu, within the tile's
+    anisotropy (C66 2 % from isotropic: test above; measured 1.2 %). The affine start is 3 %
+    stiffer, so the relaxed agreement is not the start's. The mean particle strain of a
+    relaxed packing is 2 % below the strain imposed (measured 2.0-2.3 %): the least-squares
+    strain of a particle does not see its neighbours' non-affine displacements in the mean
+    (doc/compute_dlsm_strain_atom.rst)."""
+    tool, data, r = tile
+    periodic, cut = patch_means(tile, None), patch_means(tile, 58.0)
+    exx, eyy, exy = PATCH_STRAIN
+    nu = r["relaxed"]["nu"]
+    C11, C12, C66 = 1 / (1 - nu * nu), nu / (1 - nu * nu), 1 / (2 * (1 + nu))
+    continuum = np.array([C11 * exx + C12 * eyy, C12 * exx + C11 * eyy, 2 * C66 * exy])
+    imposed = np.array(PATCH_STRAIN)
+    s_per, e_per = periodic[6000]
+    s_cut, e_cut = cut[6000]
+    assert np.allclose(s_cut / s_per, 1, atol=0.01), (s_cut / s_per, e_cut / e_per)
+    assert np.allclose(e_cut / e_per, 1, atol=0.01), (s_cut / s_per, e_cut / e_per)
+    assert np.allclose(s_per / continuum, 1, atol=0.02), s_per / continuum
+    assert np.all(np.abs(cut[0][0] / continuum - 1) > 0.02), cut[0][0] / continuum
+    assert np.allclose(cut[0][1], imposed, rtol=1e-6)        # the start: exactly affine
+    assert np.all((e_per / imposed > 0.95) & (e_per / imposed < 0.99)), e_per / imposed
+
+
 @pytest.mark.parametrize("ultimate", ["deformation", "strain"])
 def test_ultimate_law_breaks_exactly_the_bonds_beyond_it(tile, ultimate):
     """pair_style dlsm ... ultimate: under an affine stretch (change_box remap of the periodic
