@@ -424,3 +424,14 @@ def test_2d_tool_refuses_a_3d_tile(cube):
     tool, work, _ = cube
     with pytest.raises(SystemExit, match="a 3d packing"):
         tool.read_positions(work / "cube.data")
+
+
+def test_3d_measure_refuses_plane_and_thickness(tmp_path):
+    """--plane and --thickness mean nothing for a 3d tile: refused by name, not ignored."""
+    import subprocess
+    for extra in (["--plane", "strain"], ["--thickness", "2.0"]):
+        p = subprocess.run([sys.executable, str(ROOT / "tools/dlsm_packing.py"), "measure",
+                            str(tmp_path / "none.data"), "--dim", "3", "--rbond", "1.8", "--nu",
+                            "0.2", *extra], capture_output=True, text=True)
+        assert p.returncode != 0
+        assert "--plane and --thickness are for 2d tiles" in p.stderr, p.stderr
