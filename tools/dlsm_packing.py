@@ -28,9 +28,10 @@ V_p = area * thickness / N (3d: volume / N), alpha = sum over all bonds of l0^2 
 elastic constants C11, C12, C66 (3d: C11, C12, C44) that the springs give (E = 1 in lj
 units, the nu asked for) under an affine strain of 1e-6 and after the particles relax by fix
 dlsm/damp; E and nu follow from them (plane stress: E = (C11^2 - C12^2) / C11, nu = C12 /
-C11; plane strain and 3d as the formulas of the isotropic continuum). A random packing relaxes non-affinely and is softer than its alpha
-predicts: alpha_relaxed = alpha * E_relaxed / E is the alpha that restores E after relaxing.
-Prints the numbers and the pair_style line; --json for a machine-readable copy.
+C11; plane strain and 3d as the formulas of the isotropic continuum). A random packing
+relaxes non-affinely and is softer than its alpha predicts: alpha_relaxed = alpha *
+E_relaxed / E is the alpha that restores E after relaxing. Prints the numbers and the
+pair_style line; --json for a machine-readable copy.
 
 strength: the peak stress of the periodic tile under a slowly growing uniaxial strain along
 --axis (fix deform at STRENGTH_RATE per unit time, the other side fixed, fix dlsm/damp), with
@@ -38,9 +39,9 @@ E = 1, the nu asked, alpha_relaxed and a critical bond strain Un / d = STRENGTH_
 d: its shortest pair), in units of E: the tensile strength it gives relative to the lattice's
 E Un / d (tools/README.md has the numbers for a few tiles).
 
-As a module: tile_script(...), make_tile(...), read_positions(path, dim), bond_vectors(xy, box, rbond),
-alpha(xy, box, rbond, thickness), elastic(...), strength(...), prepared(...) (a tile made and
-measured once, for an example's runner).
+As a module: tile_script(...), make_tile(...), read_positions(path, dim), bond_vectors(xy,
+box, rbond), alpha(xy, box, rbond, thickness), elastic(...), strength(...), prepared(...) (a
+tile made and measured once, for an example's runner).
 """
 import argparse
 import json
