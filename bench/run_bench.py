@@ -214,7 +214,12 @@ def run_one(model, N, ranks, steps, threads=0):
     # a time step well below the critical one of each model (lattice spacing 1, mass 1)
     script += RUN.format(dt=0.005 if model == "lj/cut" else 0.05, steps=steps,
                          integrator=spec.get("integrator", "nve"))
-    work = Path(tempfile.mkdtemp(prefix="dlsm_bench_"))
+    with tempfile.TemporaryDirectory(prefix="dlsm_bench_") as tmp:
+        return measured(spec, script, Path(tmp), model, N, ranks, threads)
+
+
+def measured(spec, script, work, model, N, ranks, threads):
+    """run_one's run in the folder work, and its figures."""
     (work / "in.bench").write_text(script)
     cmd = [str(spec["binary"]), "-in", "in.bench", "-log", "log.lammps", "-screen", "none", "-nocite"]
     if threads:

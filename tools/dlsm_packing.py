@@ -100,8 +100,8 @@ def make_tile(lmp, out, size=30.0, fraction=None, seed=1, d=1.0, units="lj", dim
     if not 0.0 < fraction <= 1.0:
         raise SystemExit("dlsm_packing: --fraction must be in (0, 1]")
     out = Path(out).resolve()
-    run_lammps(Path(lmp), tile_script(size, fraction, seed, d, out, units, dim),
-               Path(tempfile.mkdtemp(prefix="dlsm_packing_")))
+    with tempfile.TemporaryDirectory(prefix="dlsm_packing_") as work:
+        run_lammps(Path(lmp), tile_script(size, fraction, seed, d, out, units, dim), Path(work))
     return read_positions(out, dim)
 
 
@@ -196,18 +196,9 @@ def constants(C11, C12, C66, plane):
     return E, nu, C66 / ((C11 - C12) / 2)
 
 
-def elastic(lmp, data, rbond, nu, plane="stress", thickness=1.0, relax=True,
-            steps=RELAX_STEPS, dim=2):
-    """Affine (and relaxed) C11, C12, C66 (3d: C44), E, nu of the tile with the all-particle
-    alpha (dim 3: plane and thickness do not apply)."""
-    xy, box = read_positions(data, dim)
-    if dim == 3:
-        plane, thickness = "3d", 1.0
-    a, vp, nb = alpha(xy, box, rbond, thickness)
-    style = (f"pair_style dlsm {rbond!r} volume {vp!r} alpha {a!r}" if dim == 3 else
-             f"pair_style dlsm {rbond!r} plane {plane} thickness {thickness!r} "
-             f"volume {vp / thickness!r} alpha {a!r}")
-    work = Path(tempfile.mkdtemp(prefix="dlsm_packing_"))
+def patch_stresses(lmp, data, style, rbond, nu, box, relax, steps, dim, work):
+    """The stresses over STRAIN (pxx, pyy, pxy negated) under exx and under exy, affine and
+    relaxed, of the tile data with the pair style line style; LAMMPS runs in work."""
     deform = {"xx": f"change_box all x scale {1 + STRAIN!r} remap units box",
               "xy": f"change_box all xy final {box[1] * STRAIN!r} remap units box"}
     # the time step: a fraction of the critical one the pair style measures at set-up
@@ -221,6 +212,22 @@ def elastic(lmp, data, rbond, nu, plane="stress", thickness=1.0, relax=True,
         out[mode] = {k: [float(v) / STRAIN for v in re.search(rf"^{k.upper()} (\S+) (\S+) (\S+)",
                                                                  text, re.M).groups()]
                      for k in (("affine", "relaxed") if relax else ("affine",))}
+    return out
+
+
+def elastic(lmp, data, rbond, nu, plane="stress", thickness=1.0, relax=True,
+            steps=RELAX_STEPS, dim=2):
+    """Affine (and relaxed) C11, C12, C66 (3d: C44), E, nu of the tile with the all-particle
+    alpha (dim 3: plane and thickness do not apply)."""
+    xy, box = read_positions(data, dim)
+    if dim == 3:
+        plane, thickness = "3d", 1.0
+    a, vp, nb = alpha(xy, box, rbond, thickness)
+    style = (f"pair_style dlsm {rbond!r} volume {vp!r} alpha {a!r}" if dim == 3 else
+             f"pair_style dlsm {rbond!r} plane {plane} thickness {thickness!r} "
+             f"volume {vp / thickness!r} alpha {a!r}")
+    with tempfile.TemporaryDirectory(prefix="dlsm_packing_") as work:
+        out = patch_stresses(lmp, data, style, rbond, nu, box, relax, steps, dim, Path(work))
     result = {"particles": len(xy), "box": box.tolist(), "dimension": dim, "rbond": rbond,
               "nu_asked": nu, "plane": plane, "thickness": thickness, "volume_per_particle": vp,
               "bonds_per_particle": nb, "alpha": a, "pair_style": style}
@@ -271,9 +278,9 @@ fix def all deform 1 {axis} erate {STRENGTH_RATE!r} remap x
 fix out all print {STRENGTH_EVERY} "$(v_e:%.8e) $(v_s:%.8e) $(c_b[2]:%.0f)" file curve.txt screen no
 run {STRENGTH_STEPS}
 """
-    work = Path(tempfile.mkdtemp(prefix="dlsm_strength_"))
-    run_lammps(lmp, script, work)
-    a = np.loadtxt(work / "curve.txt", skiprows=1)
+    with tempfile.TemporaryDirectory(prefix="dlsm_strength_") as work:
+        run_lammps(lmp, script, Path(work))
+        a = np.loadtxt(Path(work) / "curve.txt", skiprows=1)
     k = int(np.argmax(a[:, 1]))
     return {"peak": float(a[k, 1]), "strain_at_peak": float(a[k, 0]),
             "first_break_strain": float(a[np.argmax(a[:, 2] > 0), 0]), "axis": axis,
