@@ -7,6 +7,7 @@ With DLSM_SANITIZE=1 in the environment (tests/run_sanitized.sh) every run uses 
 the AddressSanitizer/UBSan build of the plugin instead of build/lmp, and a run whose output
 holds a sanitizer report fails.
 """
+import atexit
 import os
 import re
 import shutil
@@ -23,6 +24,14 @@ PLUGIN_MISMATCH = ROOT / "build" / "dlsmplugin_mismatch.so"
 PLUGIN_NOOMP = ROOT / "build" / "dlsmplugin_noomp.so"
 PLUGIN_BIGBIG = ROOT / "build" / "dlsmplugin_bigbig.so"
 SANITIZE = os.environ.get("DLSM_SANITIZE") == "1"
+# the folders of the runs made without a workdir: all under one folder per test process, removed
+# when the process exits (a full suite made about 1,000 of them, 240 MB, and left them in the
+# temporary directory), kept with DLSM_KEEP_RUNS=1 for a look at a failed test's files
+RUNS = Path(tempfile.mkdtemp(prefix="dlsm_tests_"))
+if os.environ.get("DLSM_KEEP_RUNS") == "1":
+    atexit.register(print, f"tests/lmp.py: the runs' folders are kept in {RUNS}")
+else:
+    atexit.register(shutil.rmtree, RUNS, True)
 # reports of AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer
 SANITIZER_REPORT = re.compile(r"ERROR: (Address|Leak)Sanitizer|runtime error:|SUMMARY: \w+Sanitizer")
 
@@ -94,7 +103,7 @@ def run(script, np=1, binary=LMP, workdir=None, timeout=900, files=None, sanitiz
         if binary == LMP:
             binary = LMP_PLAIN
             script = f"plugin load {PLUGIN_ASAN}\n" + script
-    workdir = Path(workdir or tempfile.mkdtemp(prefix="dlsm_test_"))
+    workdir = Path(workdir or tempfile.mkdtemp(prefix="dlsm_test_", dir=RUNS))
     workdir.mkdir(parents=True, exist_ok=True)
     for name, text in (files or {}).items():
         (workdir / name).write_text(text)
