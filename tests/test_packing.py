@@ -420,10 +420,12 @@ def test_3d_p_wave_speed_of_the_packing(cube, axis):
     assert c == pytest.approx(np.sqrt(lam + 2 * mu), rel=0.01)
 
 
-def test_2d_tool_refuses_a_3d_tile(cube):
+def test_2d_tool_refuses_a_3d_tile_and_3d_a_2d_one(cube, packing):
     tool, work, _ = cube
     with pytest.raises(SystemExit, match="a 3d packing"):
         tool.read_positions(work / "cube.data")
+    with pytest.raises(SystemExit, match="a 2d packing"):
+        tool.read_positions(packing[0], 3)
 
 
 def test_3d_measure_refuses_plane_and_thickness(tmp_path):

@@ -117,7 +117,7 @@ def run_lammps(lmp, script, workdir):
 def read_positions(path, dim=2):
     """The positions (N x dim) of the atoms of a data file written by write_data, wrapped into
     the box, and the box's edges (lx, ly[, lz]). dim 2 refuses a file whose atoms do not all
-    share one z (a 3d packing)."""
+    share one z (a 3d packing), dim 3 one whose atoms do (a 2d packing)."""
     text = Path(path).read_text()
     n = int(re.search(r"^(\d+) atoms", text, re.M).group(1))
     lo_hi = {ax: [float(v) for v in re.search(rf"^(\S+) (\S+) {ax}lo {ax}hi", text, re.M).groups()]
@@ -130,6 +130,9 @@ def read_positions(path, dim=2):
     if dim == 2 and np.ptp(xyz[:, 2]) > 0:
         raise SystemExit(f"dlsm_packing: {path} has atoms at different z: a 3d packing? "
                          "(give --dim 3)")
+    if dim == 3 and np.ptp(xyz[:, 2]) == 0:
+        raise SystemExit(f"dlsm_packing: {path} has all its atoms at one z: a 2d packing? "
+                         "(--dim 2)")
     lo = np.array([lo_hi[ax][0] for ax in "xyz"[:dim]])
     box = np.array([lo_hi[ax][1] - lo_hi[ax][0] for ax in "xyz"[:dim]])
     return (xyz[:, :dim] - lo) % box, box
