@@ -306,3 +306,62 @@ def test_contacts_of_finite_width():
     bad = run(head + "variable wpin index 0.0001\n" + script)
     assert bad.rc != 0
     assert "no particle within wpin/2" in bad.output
+
+
+# ---- the specimen cut from a 3d random packing (in.scb -var lattice packing)
+
+@pytest.fixture(scope="module")
+def scb_packing(tmp_path_factory):
+    """The default specimen cut from copies of a 12 d random tile (tools/dlsm_packing.py, as
+    run_modes.py --packing makes it), loaded for 12,000 steps (a fifth of the way to the peak)
+    with the bonds written at the end."""
+    import dlsm_packing
+    work = tmp_path_factory.mktemp("scbpack")
+    m = dlsm_packing.prepared(ROOT / "build" / "lmp", work / "tile", 12, 1, D, 1.8 * D, 0.25, 1.0,
+                              dim=3)
+    head = (f"variable lattice index packing\nvariable packing index {m['data']}\n"
+            f"variable vp index {m['volume_per_particle']!r}\n"
+            f"variable alpha index {m['alpha_relaxed']!r}\nvariable rbond index {1.8 * D!r}\n")
+    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
+    script = script.replace("run 200000", "run 12000")
+    tail = ("compute bl all dlsm/bond/local batom1 batom2 dx0 dy0 state\nrun 0 post no\n"
+            "write_dump all local bonds.dump c_bl[*] modify format float %.17g\n"
+            "write_dump all custom atoms.dump id x y z modify sort id format float %.17g\n")
+    return m, run_ok(head + script + tail, np=2, workdir=work, timeout=600)
+
+
+def test_packing_specimen_is_the_half_disc_without_bonds_across_the_notch(scb_packing):
+    """Every particle of the packing's specimen lies in the half disc (R, thickness t; to 1e-5
+    m, above the loading's few-micrometre displacements), and their number times the tile's
+    volume per particle is the half disc's volume less the slot's within 2 % (the cut surface's
+    particles fill it to about half a spacing; measured 0.2 %); no intact bond crosses the
+    notch's line below its tip (dlsm_crack segment cut them: bonds reach 1.8 d across a slot
+    about 1 d wide), where the specimen has such bonds in the same band beyond the tip."""
+    m, r = scb_packing
+    t, tol = 0.020, 1e-5
+    atoms = np.loadtxt(r.workdir / "atoms.dump", skiprows=9)
+    x = atoms[:, 1:4]
+    assert np.all(np.hypot(x[:, 0], x[:, 1]) <= R + tol) and np.all(x[:, 1] >= -tol)
+    assert np.all((x[:, 2] >= -tol) & (x[:, 2] <= t + tol))
+    volume = 0.5 * np.pi * R ** 2 * t - D * A * t
+    assert len(x) * m["volume_per_particle"] == pytest.approx(volume, rel=0.02)
+    # each bond from its first atom's position along its reference vector: does it cross the
+    # plane x = 0, and where (y)?
+    pos = {int(row[0]): row[1:3] for row in atoms}
+    b = np.loadtxt(r.workdir / "bonds.dump", skiprows=9)
+    start = np.array([pos[int(i)] for i in b[:, 0]])
+    x0, y0 = start[:, 0], start[:, 1]
+    x1 = x0 + b[:, 2]
+    crosses = (x0 * x1 < 0) & (b[:, 4] == 0)
+    ycross = y0 - x0 * b[:, 3] / np.where(crosses, b[:, 2], 1.0)
+    assert not np.any(crosses & (ycross > 0.1 * D) & (ycross < A - 0.1 * D))
+    assert np.sum(crosses & (ycross > A + 0.1 * D) & (ycross < 2 * A)) > 100
+
+
+def test_packing_is_refused_without_its_numbers():
+    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
+    for head, want in (("variable lattice index fcc\n", "lattice = fcc: expected sc or packing"),
+                       ("variable lattice index packing\n",
+                        "lattice packing needs -var packing, vp, alpha and rbond > 0")):
+        bad = run(head + script)
+        assert bad.rc != 0 and want in bad.output, bad.output[-2000:]

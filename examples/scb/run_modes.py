@@ -30,6 +30,11 @@ the end. --rows runs only those rows of Table 3 (0-based; 0 4 8: the first of ea
 --keep keeps each run's directory (DIR/beta<b>_row<i>_seed<s>), and --replot DIR redraws the
 figure from kept runs without running anything. --var NAME VALUE passes an in.scb variable to
 every run (e.g. --var adapt yes --var ustatic 0.9: the static start, README).
+
+--packing cuts every specimen from copies of a 3d random tile instead of the sc lattice
+(tools/dlsm_packing.py: a cube of PACKING["size"] spacings, seed --packing-seed, bonds to
+PACKING["rbond"] d, made and measured once into --packing-dir; in.scb -var lattice packing), so
+that the crack paths owe nothing to lattice directions (README, "On a random packing").
 """
 import argparse
 import json
@@ -49,6 +54,7 @@ import numpy as np  # noqa: E402
 from calibrate import HERE, run_scb
 
 sys.path.insert(0, str(HERE / "../../tools"))
+import dlsm_packing  # noqa: E402
 import dlsm_pattern  # noqa: E402
 import dlsm_sif  # noqa: E402
 
@@ -57,6 +63,19 @@ TABLE3 = [(0, 16.4, 95.0, 19.8, 0.187), (0, 16.4, 95.9, 20.3, 0.193), (0, 16.7, 
           (0, 16.9, 95.9, 20.4, 0.235), (30, 16.3, 95.9, 20.6, 0.268), (30, 17.7, 95.8, 20.0, 0.236),
           (30, 16.5, 95.9, 19.8, 0.211), (30, 16.7, 95.9, 19.9, 0.212), (54, 16.6, 95.8, 18.5, 0.346),
           (54, 16.9, 96.0, 19.3, 0.384)]
+
+
+# the random tile of --packing: cube side (spacings), seed, bond distance (spacings)
+PACKING = {"size": 12, "seed": 1, "rbond": 1.8}
+
+
+def packing_variables(lmp, folder, d, nu, seed=PACKING["seed"]):
+    """in.scb's -var settings for a specimen cut from the tile of this seed (made and measured
+    once into folder: dlsm_packing.prepared), at spacing d (m) and the material's nu."""
+    m = dlsm_packing.prepared(Path(lmp).resolve(), folder, PACKING["size"], seed, d,
+                              PACKING["rbond"] * d, nu, 1.0, dim=3)
+    return {"lattice": "packing", "packing": m["data"], "vp": m["volume_per_particle"],
+            "alpha": m["alpha_relaxed"], "rbond": PACKING["rbond"] * d}
 
 
 def crack_path(frames, beta, a, d):
@@ -161,6 +180,12 @@ def main():
     ap.add_argument("--replot", default=None, help="redraw the figure from the kept runs here")
     ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
                     help="an in.scb variable for every run (e.g. --var adapt yes)")
+    ap.add_argument("--packing", action="store_true",
+                    help="cut the specimens from a 3d random tile instead of the sc lattice")
+    ap.add_argument("--packing-dir", default=str(HERE / "runs" / "packing"),
+                    help="--packing: where the tile is made once (a subfolder per d and seed)")
+    ap.add_argument("--packing-seed", type=int, default=PACKING["seed"],
+                    help="--packing: the tile's seed (another seed, another realisation)")
     ap.add_argument("--lmp", default=str(HERE / "../../build/lmp"))
     args = ap.parse_args()
     if args.replot:
@@ -171,8 +196,12 @@ def main():
     if not rows or any(not 0 <= r < len(TABLE3) for r in rows):
         raise SystemExit(f"--rows must be among 0 ... {len(TABLE3) - 1}")
     seeds = list(range(1, args.ensemble + 1))
+    packing = packing_variables(
+        args.lmp, Path(args.packing_dir) / f"{args.d * 1e3:g}mm_seed{args.packing_seed}", args.d,
+        args.nu, args.packing_seed) if args.packing else {}
     print(f"# SCB, Table 3 specimens: d {args.d} m, {args.material} ({args.potfile}), "
-          f"{args.ensemble} perturbed runs each; loads in N")
+          f"{args.ensemble} perturbed runs each; loads in N"
+          + (f"; on a random packing ({packing['packing']})" if packing else ""))
     mts = mts_angles()
     print("# beta a(mm) D(mm) t(mm) experiment simulation(mean) runs; per run: start (d from the "
           "tip, spread d), kink 2-6 d / 5-15 d (degrees; MTS)")
@@ -189,6 +218,7 @@ def main():
                          "nu": args.nu}
                 vars_.update({k: v for k, v in (("wsup", args.wsup), ("wpin", args.wpin))
                               if v is not None})
+                vars_.update(packing)
                 vars_.update(dict(args.var))
                 peaks.append(run_scb(args.lmp, args.np, vars_, work)[0])
                 frames = read_frames(work)
