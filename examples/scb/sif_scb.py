@@ -87,8 +87,8 @@ def elastic_script(beta, d, ramp_steps, hold_steps):
     tip = (off[0] + A_SCB * sb, off[1] + A_SCB * cb)
     repl = [
         ("delete_atoms group notch\n", ""),
-        ("pair_style dlsm $(1.5*v_d)\n", "pair_style dlsm $(1.5*v_d) surface mirror\n"),
-        ('if "${beta} != 0" then "run 0 post no" &\n'
+        ("pair_style dlsm ${model}\n", "pair_style dlsm ${model} surface mirror\n"),
+        ('if "${beta} != 0 || ${lattice} == packing" then "run 0 post no" &\n'
          '  "dlsm_crack segment 0 0 $(v_a*v_sb) $(v_a*v_cb)"\n',
          f"run 0 post no\ncompute disp all displace/atom\n"
          f"dlsm_crack segment {off[0] - 2 * d * sb:.10e} {off[1] - 2 * d * cb:.10e} "
