@@ -312,16 +312,15 @@ def test_contacts_of_finite_width():
 
 @pytest.fixture(scope="module")
 def scb_packing(tmp_path_factory):
-    """The default specimen cut from copies of a 12 d random tile (tools/dlsm_packing.py, as
-    run_modes.py --packing makes it), loaded for 12,000 steps (a fifth of the way to the peak)
+    """The default specimen cut from copies of a 12 d random tile (run_modes.py --packing's,
+    tools/dlsm_packing.py), loaded for 12,000 steps (a fifth of the way to the peak)
     with the bonds written at the end."""
-    import dlsm_packing
+    sys.path.insert(0, str(EXAMPLE))
+    import run_modes
     work = tmp_path_factory.mktemp("scbpack")
-    m = dlsm_packing.prepared(ROOT / "build" / "lmp", work / "tile", 12, 1, D, 1.8 * D, 0.25, 1.0,
-                              dim=3)
-    head = (f"variable lattice index packing\nvariable packing index {m['data']}\n"
-            f"variable vp index {m['volume_per_particle']!r}\n"
-            f"variable alpha index {m['alpha_relaxed']!r}\nvariable rbond index {1.8 * D!r}\n")
+    m = run_modes.packing_variables(ROOT / "build" / "lmp", work / "tile", D, 0.25)
+    head = "".join(f"variable {k} index {v!r}\n" if isinstance(v, float) else
+                   f"variable {k} index {v}\n" for k, v in m.items())
     script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
     script = script.replace("run 200000", "run 12000")
     tail = ("compute bl all dlsm/bond/local batom1 batom2 dx0 dy0 state\nrun 0 post no\n"
@@ -344,7 +343,7 @@ def test_packing_specimen_is_the_half_disc_without_bonds_across_the_notch(scb_pa
     assert np.all(np.hypot(x[:, 0], x[:, 1]) <= R + tol) and np.all(x[:, 1] >= -tol)
     assert np.all((x[:, 2] >= -tol) & (x[:, 2] <= t + tol))
     volume = 0.5 * np.pi * R ** 2 * t - D * A * t
-    assert len(x) * m["volume_per_particle"] == pytest.approx(volume, rel=0.02)
+    assert len(x) * m["vp"] == pytest.approx(volume, rel=0.02)
     # each bond from its first atom's position along its reference vector: does it cross the
     # plane x = 0, and where (y)?
     pos = {int(row[0]): row[1:3] for row in atoms}
