@@ -7,9 +7,16 @@ of the paper's size (D 30 mm, B 12 mm), K_Ic from its peak load by its standard 
     /usr/bin/python3 run_toughness.py --d 0.0005         # adds 0.5 mm (long: see README)
     /usr/bin/python3 run_toughness.py --replot           # table and figures from the runs kept
 
+    /usr/bin/python3 run_toughness.py --d 0.00025 --tests SCB --np 2 --jobs 1
+                                                         # one 0.25 mm test (0.4-1 h, 2 cores)
+
 The SCB runs examples/scb/in.scb, the discs examples/cnbd/in.cnbd (flat platens). Each size's
-runs go to runs/<d>mm/<test>/; results.json keeps every size run so far; table.md and
-toughness_<d>mm.png (load curves and damage at the peak and at the end) are rewritten.
+runs go to runs/<d>mm/<test>/ (not kept: GB at 0.25 mm); what the figures need of each run
+(its load curve, its damage near the critical load and at the end) goes to
+kept/<d>mm/<test>.npz, a few hundred kB, so that runs made at different times (a session
+each for the 0.25 mm tests) make one figure; results.json keeps every size and test run so
+far; table.md and toughness_<d>mm.png (load curves and damage at the peak and at the end) are
+rewritten.
 """
 import argparse
 import importlib.util
@@ -188,8 +195,9 @@ def window_of(test, x, d, vload=VLOAD):
     return math.ceil(START_TRANSITS * D_MM * 1e-3 / (cp * sample))
 
 
-def analyse(test, d, workdir, f):
-    x, load, broken = curve_of(test, workdir)
+def analyse(test, d, curve, f):
+    """The critical load and K_Ic of a run from its curve (x, load, broken)."""
+    x, load, broken = curve
     k, dropped, kmax = critical_load(x, load, broken, window_of(test, x, d))
     return {"test": test, "d": d, "peak_N": float(load[k]), "peak_x_m": float(x[k]),
             "peak_index": k, "max_N": float(load[kmax]),
@@ -203,7 +211,29 @@ def frames_of(test, workdir):
     return list(dlsm_pattern.snapshots(str(path)))
 
 
-def figure(results, d, runs, png):
+def keep(test, d, workdir, res, path):
+    """Write what the figure needs of a run to path (.npz): its load curve and its damage
+    (the largest through the thickness) at the first snapshot from the critical load on and at
+    the end. A few hundred
+    kB where the run's folder holds GB: the 0.25 mm runs, hours each, are kept in git this way
+    (kept/), so that one session's runs and the next's make one figure."""
+    x, load, broken = curve_of(test, workdir)
+    frames = frames_of(test, workdir)
+    steps = np.array([s for s, _, _ in frames])
+    after = np.flatnonzero(steps >= peak_step_of(test, workdir, res))     # the first snapshot
+    picks = (int(after[0]) if len(after) else len(frames) - 1, len(frames) - 1)   # from P_Q
+    arrays = {"x": x, "load": load, "broken": broken}
+    for what, i in zip(("peak", "end"), picks):
+        s, columns, rows = frames[i]
+        rows = rows[rows[:, columns.index("c_dmg")] > 0]      # in.scb dumps every particle
+        xx, yy, v = dlsm_pattern.damage_map(rows, columns, "c_dmg", d)
+        arrays.update({f"{what}_step": s, f"{what}_x": xx, f"{what}_y": yy, f"{what}_v": v})
+    path.parent.mkdir(parents=True, exist_ok=True)
+    np.savez_compressed(path, **arrays)
+
+
+def figure(results, d, kept, png):
+    """Load curves and damage maps of the tests in results at size d, from their kept files."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -214,31 +244,25 @@ def figure(results, d, runs, png):
             for ax in row:
                 ax.set_axis_off()
             continue
-        workdir = runs / test
-        x, load, _ = curve_of(test, workdir)
-        row[0].plot(x * 1e3, load / 1e3, lw=1.1)
+        k = np.load(kept / f"{test}.npz")
+        row[0].plot(k["x"] * 1e3, k["load"] / 1e3, lw=1.1)
         row[0].plot(res["peak_x_m"] * 1e3, res["peak_N"] / 1e3, "o",
                     label=f"peak {res['peak_N'] / 1e3:.2f} kN, K {res['K'] / 1e6:.2f} MPa m^0.5")
         row[0].set_xlabel("pin displacement (mm)" if test == "SCB" else "platen approach (mm)")
         row[0].set_ylabel("load (kN)")
         row[0].legend(fontsize=7, loc="lower right")
         row[0].set_title(test, fontsize=9)
-        frames = frames_of(test, workdir)
-        steps = np.array([s for s, _, _ in frames])
-        peak_step = peak_step_of(test, workdir, res)
-        picks = (int(np.argmin(np.abs(steps - peak_step))), len(frames) - 1)
-        for ax, i, what in zip(row[1:], picks, ("near the peak", "at the end")):
-            s, columns, rows = frames[i]
-            rows = rows[rows[:, columns.index("c_dmg")] > 0]      # in.scb dumps every particle
-            if len(rows):
-                xx, yy, v = dlsm_pattern.damage_map(rows, columns, "c_dmg", d)
-                dlsm_pattern.draw(ax, xx * 1e3, yy * 1e3, v, d * 1e3, vmax=1.0)
+        for ax, what in zip(row[1:], ("peak", "end")):
+            if len(k[f"{what}_v"]):
+                dlsm_pattern.draw(ax, k[f"{what}_x"] * 1e3, k[f"{what}_y"] * 1e3, k[f"{what}_v"],
+                                  d * 1e3, vmax=1.0)
             R = 0.5 * D_MM
             ax.add_patch(plt.Circle((0, 0), R, fill=False, lw=0.6))
             ax.set_xlim(-1.05 * R, 1.05 * R)
             ax.set_ylim(-0.05 * R if test == "SCB" else -1.05 * R, 1.05 * R)
             ax.set_aspect("equal")
-            ax.set_title(f"damage {what} (step {s})", fontsize=8)
+            title = "from the peak on" if what == "peak" else "at the end"
+            ax.set_title(f"damage {title} (step {int(k[what + '_step'])})", fontsize=8)
     fig.suptitle(f"toughness tests, d = {d * 1e3:g} mm (damage: largest through the thickness)",
                  fontsize=10)
     fig.tight_layout()
@@ -308,13 +332,25 @@ def main():
         with ThreadPoolExecutor(args.jobs) as pool:
             list(pool.map(lambda j: run(args.lmp, args.np, j[1], j[0], runs[j[0]] / j[1],
                                         args.material), jobs))
+    kept = {d: out / f"kept{suffix}" / f"{d * 1e3:g}mm" for d in args.d}
     for d, t in jobs:
-        allres[f"{d}:{t}"] = analyse(t, d, runs[d] / t, f)
-        r = allres[f"{d}:{t}"]
+        workdir, npz = runs[d] / t, kept[d] / f"{t}.npz"
+        if workdir.exists():
+            curve = curve_of(t, workdir)
+        elif npz.exists():                               # --replot of a kept run
+            k = np.load(npz)
+            curve = (k["x"], k["load"], k["broken"])
+        else:
+            raise SystemExit(f"run_toughness: no run of {t} at {d * 1e3:g} mm "
+                             f"({workdir} and {npz} are missing)")
+        allres[f"{d}:{t}"] = r = analyse(t, d, curve, f)
+        if workdir.exists():
+            keep(t, d, workdir, r, npz)
         print(f"{t} d {d * 1e3:g} mm: peak {r['peak_N']:.1f} N, K_Ic {r['K'] / 1e6:.3f} MPa m^0.5")
     store.write_text(json.dumps(allres, indent=1))
     for d in args.d:
-        figure({t: allres.get(f"{d}:{t}") for t in TESTS if f"{d}:{t}" in allres}, d, runs[d],
+        figure({t: allres[f"{d}:{t}"] for t in TESTS
+                if f"{d}:{t}" in allres and (kept[d] / f"{t}.npz").exists()}, d, kept[d],
                out / f"toughness{suffix}_{d * 1e3:g}mm.png")
     (out / f"table{suffix}.md").write_text(table(allres, f))
     print((out / f"table{suffix}.md").read_text())
