@@ -8,7 +8,7 @@ of the paper's size (D 30 mm, B 12 mm), K_Ic from its peak load by its standard 
     /usr/bin/python3 run_toughness.py --replot           # table and figures from the runs kept
 
     /usr/bin/python3 run_toughness.py --d 0.00025 --tests SCB --np 2 --jobs 1
-                                                         # one 0.25 mm test (0.4-1 h, 2 cores)
+                                                         # one 0.25 mm test (0.5-1.2 h, 2 cores)
 
 The SCB runs examples/scb/in.scb, the discs examples/cnbd/in.cnbd (flat platens). Each size's
 runs go to runs/<d>mm/<test>/ (not kept: GB at 0.25 mm); what the figures need of each run
