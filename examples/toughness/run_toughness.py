@@ -11,10 +11,10 @@ of the paper's size (D 30 mm, B 12 mm), K_Ic from its peak load by its standard 
                                                          # one 0.25 mm test (0.5-1.2 h, 2 cores)
 
 The SCB runs examples/scb/in.scb, the discs examples/cnbd/in.cnbd (flat platens). Each size's
-runs go to runs/<d>mm/<test>/ (not kept: GB at 0.25 mm); what the figures need of each run
-(its load curve, its damage near the critical load and at the end) goes to
-kept/<d>mm/<test>.npz, a few hundred kB, so that runs made at different times (a session
-each for the 0.25 mm tests) make one figure; results.json keeps every size and test run so
+runs go to runs/<d>mm/<test>/ (not kept: 50-200 MB each at 0.25 mm); what the figures need
+of each run (its load curve, its damage from the critical load on and at the end) goes to
+kept/<d>mm/<test>.npz, 40-100 kB, so that runs made at different times (the 0.25 mm tests
+take more than one sitting) make one figure; results.json keeps every size and test run so
 far; table.md and toughness_<d>mm.png (load curves and damage at the peak and at the end) are
 rewritten.
 """
@@ -214,9 +214,9 @@ def frames_of(test, workdir):
 def keep(test, d, workdir, res, path):
     """Write what the figure needs of a run to path (.npz): its load curve and its damage
     (the largest through the thickness) at the first snapshot from the critical load on and at
-    the end. A few hundred
-    kB where the run's folder holds GB: the 0.25 mm runs, hours each, are kept in git this way
-    (kept/), so that one session's runs and the next's make one figure."""
+    the end. 40-100 kB where the run's folder holds 50-200 MB: the 0.25 mm runs, an hour each,
+    are kept in git this way (kept/), so that one session's runs and the next's make one
+    figure."""
     x, load, broken = curve_of(test, workdir)
     frames = frames_of(test, workdir)
     steps = np.array([s for s, _, _ in frames])
