@@ -211,13 +211,13 @@ def frames_of(test, workdir):
     return list(dlsm_pattern.snapshots(str(path)))
 
 
-def keep(test, d, workdir, res, path):
-    """Write what the figure needs of a run to path (.npz): its load curve and its damage
-    (the largest through the thickness) at the first snapshot from the critical load on and at
-    the end. 40-100 kB where the run's folder holds 50-200 MB: the 0.25 mm runs, an hour each,
-    are kept in git this way (kept/), so that one session's runs and the next's make one
-    figure."""
-    x, load, broken = curve_of(test, workdir)
+def keep(test, d, workdir, res, curve, path):
+    """Write what the figure needs of a run to path (.npz): its load curve (curve_of's) and
+    its damage (the largest through the thickness) at the first snapshot from the critical
+    load on and at the end. 40-100 kB where the run's folder holds 50-200 MB: the 0.25 mm
+    runs, an hour each, are kept in git this way (kept/), so that one session's runs and the
+    next's make one figure."""
+    x, load, broken = curve
     frames = frames_of(test, workdir)
     steps = np.array([s for s, _, _ in frames])
     after = np.flatnonzero(steps >= peak_step_of(test, workdir, res))     # the first snapshot
@@ -345,7 +345,7 @@ def main():
                              f"({workdir} and {npz} are missing)")
         allres[f"{d}:{t}"] = r = analyse(t, d, curve, f)
         if workdir.exists():
-            keep(t, d, workdir, r, npz)
+            keep(t, d, workdir, r, curve, npz)
         print(f"{t} d {d * 1e3:g} mm: peak {r['peak_N']:.1f} N, K_Ic {r['K'] / 1e6:.3f} MPa m^0.5")
     store.write_text(json.dumps(allres, indent=1))
     for d in args.d:
