@@ -96,3 +96,19 @@ def test_crack_start_is_the_first_snapshot_whose_damage_grew(tmp_path):
     none = tmp_path / "dump.none"
     write_dump(none, [(0, notch), (100, notch)])
     assert dlsm_pattern.crack_start(str(none), (0.0, 0.0)) is None
+
+
+def test_selected_snapshots_are_those_of_the_full_read(tmp_path):
+    """Snapshots picked by step (what a figure of a long run reads: two of many) are the full
+    read's, value for value, over a wildcard of two files; snapshot_steps lists the steps in
+    the order snapshots yields them; a step absent from the dump yields nothing."""
+    X, Y = grid(10)
+    write_dump(tmp_path / "dump.t.0", [(0, 0.0 * X), (10, 0.1 + 0.0 * X)])
+    write_dump(tmp_path / "dump.t.20", [(20, np.abs(X) / D / 10)])
+    pattern = str(tmp_path / "dump.t.*")
+    full = list(dlsm_pattern.snapshots(pattern))
+    assert dlsm_pattern.snapshot_steps(pattern) == [s for s, _, _ in full] == [0, 10, 20]
+    picked = list(dlsm_pattern.snapshots(pattern, {10, 20, 30}))
+    assert [s for s, _, _ in picked] == [10, 20]
+    for (s, columns, rows), (s_full, columns_full, rows_full) in zip(picked, full[1:]):
+        assert s == s_full and columns == columns_full and np.array_equal(rows, rows_full)

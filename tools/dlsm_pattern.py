@@ -9,10 +9,11 @@ one file or as a wildcard pattern (dump.scb.*); it may hold only the damaged par
 several particles thick, a column of particles is drawn with the largest damage along z.
 Without --steps the last snapshot is drawn.
 
-As a module: `snapshots(path)` yields (step, columns, rows) and `damage_map(rows, columns)`
-gives x, y and the damage of the particles, reduced over z; `crack_start(path, tip)` finds
-where the damage first grew and `kink_angle(x, y, v, tip, direction, d)` the direction in
-which a crack leaves a notch's tip.
+As a module: `snapshots(path)` yields (step, columns, rows) (`snapshot_steps(path)` lists
+the steps without parsing them, `snapshots(path, steps)` parses only those) and
+`damage_map(rows, columns)` gives x, y and the damage of the particles, reduced over z;
+`crack_start(path, tip)` finds where the damage first grew and `kink_angle(x, y, v, tip,
+direction, d)` the direction in which a crack leaves a notch's tip.
 """
 import argparse
 import glob
@@ -23,7 +24,7 @@ require("numpy", "matplotlib", "scipy")
 
 import numpy as np  # noqa: E402
 
-from dlsm_sif import SIFError, read_dump_frames
+from dlsm_sif import SIFError, dump_steps, read_dump_frames
 
 
 def _open_all(path):
@@ -34,16 +35,23 @@ def _open_all(path):
     return files
 
 
-def snapshots(path):
+def snapshots(path, steps=None):
     """Yield (step, column names, rows as a 2-D float array) for every snapshot of a LAMMPS
     text dump (or of the files a wildcard pattern names, in step order); read by
-    dlsm_sif.read_dump_frames."""
+    dlsm_sif.read_dump_frames. With steps (a set of steps), only those snapshots are parsed
+    and yielded (see snapshot_steps)."""
     for name in _open_all(path):
-        for step, cols in read_dump_frames(name):
+        for step, cols in read_dump_frames(name, steps):
             names = list(cols)
             rows = np.column_stack([np.asarray(cols[c], dtype=float) for c in names]) \
                 if names else np.zeros((0, 0))
             yield step, names, rows.reshape(-1, len(names))
+
+
+def snapshot_steps(path):
+    """The steps of the snapshots `snapshots(path)` yields, in its order, without parsing
+    them: to pick a few snapshots of a large run and parse only those."""
+    return [s for name in _open_all(path) for s in dump_steps(name)]
 
 
 def damage_map(rows, columns, column="c_dmg", spacing=None):
@@ -155,17 +163,16 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    frames = {}
-    last = None
     try:
-        for step, columns, rows in snapshots(args.dump):
-            last = step
-            if args.steps is None or step in args.steps:
-                frames[step] = (columns, rows)
+        want = args.steps
+        if want is None:
+            found = snapshot_steps(args.dump)
+            if not found:
+                raise SystemExit(f"dlsm_pattern: no snapshot in {args.dump}")
+            want = [found[-1]]
+        frames = {step: (columns, rows) for step, columns, rows in snapshots(args.dump, set(want))}
     except SIFError as e:
         raise SystemExit(f"dlsm_pattern: {e}")
-    if args.steps is None:
-        frames = {last: frames[last]}
     missing = sorted(set(args.steps or []) - set(frames))
     if missing:
         raise SystemExit(f"dlsm_pattern: no snapshot of step(s) {missing} in {args.dump}")

@@ -185,11 +185,19 @@ def read_dump(path, step=None):
     return read_dump_frame(path, step)[1]
 
 
-def read_dump_frames(path):
+def read_dump_frames(path, steps=None):
     """Yield (timestep, columns) for every frame of a LAMMPS text dump, columns as in
-    read_dump_frame (in the order of the ITEM: ATOMS header)."""
+    read_dump_frame (in the order of the ITEM: ATOMS header); with steps (a set of
+    timesteps), only those frames, the others skipped unparsed."""
     for ts, names, lines in _frames(path):
-        yield ts, _parse_frame(path, ts, names, lines)
+        if steps is None or ts in steps:
+            yield ts, _parse_frame(path, ts, names, lines)
+
+
+def dump_steps(path):
+    """The timesteps of a LAMMPS text dump's frames, in file order, without parsing their
+    atoms (a fraction of the time read_dump_frames takes)."""
+    return [ts for ts, _, _ in _frames(path)]
 
 
 # ----------------------------------------------------------------------------- geometry

@@ -206,11 +206,6 @@ def analyse(test, d, curve, f):
             "broken_at_peak": int(broken[k] - broken[0])}
 
 
-def frames_of(test, workdir):
-    path = workdir / ("dump.scb.*" if test == "SCB" else "dump.cnbd")
-    return list(dlsm_pattern.snapshots(str(path)))
-
-
 def keep(test, d, workdir, res, curve, path):
     """Write what the figure needs of a run to path (.npz): its load curve (curve_of's) and
     its damage (the largest through the thickness) at the first snapshot from the critical
@@ -218,13 +213,14 @@ def keep(test, d, workdir, res, curve, path):
     runs, an hour each, are kept in git this way (kept/), so that one session's runs and the
     next's make one figure."""
     x, load, broken = curve
-    frames = frames_of(test, workdir)
-    steps = np.array([s for s, _, _ in frames])
-    after = np.flatnonzero(steps >= peak_step_of(test, workdir, res))     # the first snapshot
-    picks = (int(after[0]) if len(after) else len(frames) - 1, len(frames) - 1)   # from P_Q
+    dump = str(workdir / ("dump.scb.*" if test == "SCB" else "dump.cnbd"))
+    steps = dlsm_pattern.snapshot_steps(dump)       # only the two snapshots used are parsed
+    after = [s for s in steps if s >= peak_step_of(test, workdir, res)]
+    picks = (after[0] if after else steps[-1], steps[-1])     # the first from P_Q on, the end
+    frames = {s: (columns, rows) for s, columns, rows in dlsm_pattern.snapshots(dump, set(picks))}
     arrays = {"x": x, "load": load, "broken": broken}
-    for what, i in zip(("peak", "end"), picks):
-        s, columns, rows = frames[i]
+    for what, s in zip(("peak", "end"), picks):
+        columns, rows = frames[s]
         rows = rows[rows[:, columns.index("c_dmg")] > 0]      # in.scb dumps every particle
         xx, yy, v = dlsm_pattern.damage_map(rows, columns, "c_dmg", d)
         arrays.update({f"{what}_step": s, f"{what}_x": xx, f"{what}_y": yy, f"{what}_v": v})
