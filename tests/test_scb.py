@@ -57,6 +57,21 @@ def test_outputs_written(scb):
     assert list(scb.workdir.glob("dump.scb.*"))
 
 
+def test_a_run_cut_short_by_nmax_says_so(scb, tmp_path):
+    """A pin slowed by the user needs more steps than the default nmax; a run that ends there
+    before the load has fallen to a quarter of its peak says that its peak is that of an
+    unfinished test, and the drivers' run_scb (calibration, ensembles) refuses the number. The
+    default run, which fails within nmax, does not say it."""
+    assert not re.search(r"has not failed after nmax = \d+ steps", scb.output)
+    sys.path.insert(0, str(EXAMPLE))
+    import calibrate
+    with pytest.raises(RuntimeError, match="unfinished test"):
+        calibrate.run_scb(ROOT / "build" / "lmp", 1,
+                          {"nmax": 1000, "potfile": ROOT / "potentials" / "rock.dlsm"}, tmp_path)
+    log = (tmp_path / "log.lammps").read_text()
+    assert "has not failed after nmax = 1000 steps" in log
+
+
 def test_mode_one_crack_path(scb):
     data = np.loadtxt(scb.workdir / "final.dump", skiprows=9)
     x, y, dmg = data[:, 1], data[:, 2], data[:, 4]
@@ -186,7 +201,7 @@ def test_static_start_refuses_what_it_cannot_do():
     0.25 leaves 3.5e-3; the right one 1e-6; E does not enter: the displacements do not depend
     on it)."""
     script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
-    script = script.replace("run 200000", "run 0")
+    script = "variable nmax index 0\n" + script
     for head, want in (("variable ustatic index 0.9\n", "ustatic = 0.9 with adapt = no: expected 0"),
                        ("variable adapt index yes\nvariable ustatic index 1\n",
                         "ustatic = 1 with adapt = yes: expected 0"),
@@ -276,7 +291,7 @@ def test_rollers_where_the_supports_fall_between_particle_columns():
     columns (x = 23.5 and 24 mm): the rollers are both columns' bottom particles (a tie), in
     each of the plate's two layers, 4 per side; in.scb once found none there."""
     script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
-    script = script.replace("run 200000", "run 0")
+    script = "variable nmax index 0\n" + script
     head = "variable d index 0.0005\nvariable t index 0.001\n"
     r = run_ok(head + script + '\nprint "RESULT rollers $(count(rollers))"\n')
     assert r["rollers"] == 8, r["rollers"]
@@ -290,7 +305,7 @@ def test_contacts_of_finite_width():
     (1.15 mm: no site at a tie). A width below one column, or a pin without particles, is
     refused."""
     script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
-    script = script.replace("run 200000", "run 0")
+    script = "variable nmax index 0\n" + script
     d, t = 0.0005, 0.001
     head = f"variable d index {d}\nvariable t index {t}\n"
     r = run_ok(head + "variable wsup index 0.0025\nvariable wpin index 0.0023\n" + script
@@ -322,7 +337,7 @@ def scb_packing(tmp_path_factory):
     head = "".join(f"variable {k} index {v!r}\n" if isinstance(v, float) else
                    f"variable {k} index {v}\n" for k, v in m.items())
     script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
-    script = script.replace("run 200000", "run 12000")
+    script = "variable nmax index 12000\n" + script
     tail = ("compute bl all dlsm/bond/local batom1 batom2 dx0 dy0 state\nrun 0 post no\n"
             "write_dump all local bonds.dump c_bl[*] modify format float %.17g\n"
             "write_dump all custom atoms.dump id x y z modify sort id format float %.17g\n")

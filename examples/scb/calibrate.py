@@ -45,13 +45,18 @@ def launcher(np_):
 
 def run_scb(lmp, np_, variables, workdir, script=None, result="Peak load"):
     """Run in.scb (or another script) in workdir with these -var settings; returns the number
-    of its last line `result: value ...` (default the peak load, N) and the log's text."""
+    of its last line `result: value ...` (default the peak load, N) and the log's text. A peak
+    of a run that in.scb reports unfinished (nmax steps reached before failure) raises."""
     script = script or HERE / "in.scb"
     cmd = launcher(np_) + [str(lmp), "-in", str(script)]
     for k, v in variables.items():
         cmd += ["-var", k, str(v)]
     subprocess.run(cmd + ["-log", "log.lammps", "-screen", "none"], cwd=workdir, check=True)
     text = (Path(workdir) / "log.lammps").read_text()
+    if result == "Peak load" and "the specimen has not failed after nmax" in text:
+        raise RuntimeError(f"{script}: the run ended before the specimen failed, so its peak is "
+                           "that of an unfinished test: raise -var nmax (its log: "
+                           f"{Path(workdir) / 'log.lammps'})")
     return float(re.findall(rf"^{result}: (\S+)", text, re.M)[-1]), text
 
 

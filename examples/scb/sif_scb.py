@@ -93,7 +93,7 @@ def elastic_script(beta, d, ramp_steps, hold_steps):
          f"run 0 post no\ncompute disp all displace/atom\n"
          f"dlsm_crack segment {off[0] - 2 * d * sb:.10e} {off[1] - 2 * d * cb:.10e} "
          f"{tip[0]:.10e} {tip[1]:.10e}\n"),
-        ("run 200000\n", f"unfix stop\nrun {ramp_steps}\nunfix load\nvelocity pin set 0 0 0\n"
+        ("run ${nmax}\n", f"unfix stop\nrun {ramp_steps}\nunfix load\nvelocity pin set 0 0 0\n"
                          f"run {hold_steps}\n"
                          "write_dump all custom sif.dump id x y z c_disp[1] c_disp[2] "
                          "c_disp[3] modify sort id format float %.12g\n"
