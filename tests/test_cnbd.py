@@ -13,6 +13,7 @@ Facts asserted:
   round disc on flat platens), and at the centre with flats of half-angle 20 degrees.
 """
 import math
+import re
 import sys
 
 import numpy as np
@@ -105,6 +106,17 @@ def test_first_peak_is_proportional_to_un(intact, tmp_path):
     # README): 1 % holds the sampling of the load (every 20 steps) and the rest of inertia
     assert abs(double["first_peak_N"] / intact["first_peak_N"] - 2) < 0.02, \
         (double["first_peak_N"], intact["first_peak_N"])
+
+
+def test_a_run_cut_short_by_nmax_says_so(tmp_path):
+    """Slower platens need more steps than the default nmax; a run that ends there, neither
+    failed nor at maxdisp, says that its peak is that of an unfinished test. One stopped at
+    maxdisp (a designed end, as the reduced runs of this file) does not say it."""
+    warning = re.compile(r"in.cnbd: WARNING: the specimen has not failed after nmax = (\d+) steps")
+    cnbd(tmp_path / "nmax", np_=1, nmax=500)
+    assert warning.search((tmp_path / "nmax" / "log.lammps").read_text()).group(1) == "500"
+    cnbd(tmp_path / "maxdisp", np_=1, nmax=500, maxdisp=1.0e-7)
+    assert not warning.search((tmp_path / "maxdisp" / "log.lammps").read_text())
 
 
 def test_first_break_where_the_strain_criterion_puts_it(intact, tmp_path):
