@@ -46,7 +46,8 @@ def launcher(np_):
 def run_scb(lmp, np_, variables, workdir, script=None, result="Peak load"):
     """Run in.scb (or another script) in workdir with these -var settings; returns the number
     of its last line `result: value ...` (default the peak load, N) and the log's text. A peak
-    of a run that in.scb reports unfinished (nmax steps reached before failure) raises."""
+    of a run that its input reports unfinished (in.scb and in.cnbd: nmax steps reached before
+    the specimen failed) raises."""
     script = script or HERE / "in.scb"
     cmd = launcher(np_) + [str(lmp), "-in", str(script)]
     for k, v in variables.items():
