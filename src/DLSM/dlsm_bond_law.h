@@ -41,6 +41,27 @@ inline double length2(const double *v)
   return v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
 }
 
+/* A bond's current vector dx = x_j - x_i with its length r, 1/r and 1/r^2, as the force pass
+   uses them. 1/r is formed as r (1/r^2): the square root and the division both start from
+   r^2 and run at the same time, where 1/sqrt(r^2) makes the division wait for the root (the
+   force pass is bound by its chain of dependent operations: bench/README.md). The forces are
+   formed on dx itself, without the unit vector n = dx / r in the chain.                     */
+
+struct BondVector {
+  double dx[3];
+  double r, rinv, rinv2;    // |dx| (distance), 1/|dx|, 1/|dx|^2
+};
+
+inline BondVector bond_vector(double dx0, double dx1, double dx2)
+{
+  BondVector v = {{dx0, dx1, dx2}, 0.0, 0.0, 0.0};
+  const double r2 = length2(v.dx);
+  v.r = std::sqrt(r2);
+  v.rinv2 = 1.0 / r2;
+  v.rinv = v.r * v.rinv2;
+  return v;
+}
+
 /* shear spring deformation vector us (distance) of a bond with unit vector
    n and reference length l0: the bond strain eps_b = (eps_i + eps_j) / 2
    applied to n, minus its normal part, times l0 (the paper's Eq. 3 is a
@@ -48,7 +69,9 @@ inline double length2(const double *v)
    size-independent).
    In two parts, as the force pass uses them: bond_traction() gives T = (eps_i + eps_j) n (twice
    the bond strain applied to n) and Tn = n.T, so that us = (l0/2) (T - Tn n)
-   (shear_from_traction()); leaving the 1/2 out of the sums is exact (a power of two). */
+   (shear_from_traction()); leaving the 1/2 out of the sums is exact (a power of two).
+   bond_traction() is linear in its vector: applied to the bond vector dx it gives r T and
+   r^2 Tn (the force pass's Tu, Tnu; traction_of_unit() divides them). */
 
 inline double bond_traction(const double *eps_i, const double *eps_j, const double *n, double *T)
 {
@@ -82,6 +105,18 @@ inline double shear2_from_traction(const double *T, double Tn, const double *n, 
   return length2(us);
 }
 
+// the unit vector n, the traction T and Tn (returned) of a bond from those of its vector v,
+// Tu = r T and Tnu = r^2 Tn (bond_traction() applied to v.dx)
+inline double traction_of_unit(const BondVector &v, const double *Tu, double Tnu, double *n,
+                               double *T)
+{
+  for (int k = 0; k < 3; k++) {
+    n[k] = v.dx[k] * v.rinv;
+    T[k] = Tu[k] * v.rinv;
+  }
+  return Tnu * v.rinv2;
+}
+
 /* failure law: a bond breaks when its normal deformation exceeds Un
    (the paper's default) or, with the shear criterion on, when the
    magnitude of its shear deformation exceeds Us                          */
@@ -107,18 +142,19 @@ inline double spring_energy(double k, double d2)
   return 0.5 * k * d2;
 }
 
-/* force on atom i of an intact bond (n from i to j): the normal spring's fn n plus the shear
-   spring's ks us, without forming us: ks us = ks (l0/2) (T - Tn n), so
-   F = (fn - ks (l0/2) Tn) n + ks (l0/2) T, with T, Tn of bond_traction() (force units) */
+/* force on atom i of an intact bond (vector v from i to j): the normal spring's fn n plus the
+   shear spring's ks us, without forming us: ks us = ks (l0/2) (T - Tn n), so
+   F = (fn - ks (l0/2) Tn) n + ks (l0/2) T (force units); on the bond vector, with
+   n = dx / r, T = Tu / r, Tn = Tnu / r^2 (Tu, Tnu: bond_traction() applied to v.dx),
+   F = ((fn - b Tnu / r^2) / r) dx + (b / r) Tu, b = ks l0 / 2                              */
 
-inline void intact_bond_force(double fn, double ks, double l0, const double *n, const double *T,
-                              double Tn, double *F)
+inline void intact_bond_force(double fn, double ks, double l0, const BondVector &v,
+                              const double *Tu, double Tnu, double *F)
 {
   const double b = ks * (0.5 * l0);
-  const double a = fn - b * Tn;
-  F[0] = a * n[0] + b * T[0];
-  F[1] = a * n[1] + b * T[1];
-  F[2] = a * n[2] + b * T[2];
+  const double a = (fn - b * Tnu * v.rinv2) * v.rinv;
+  const double c = b * v.rinv;
+  for (int k = 0; k < 3; k++) F[k] = a * v.dx[k] + c * Tu[k];
 }
 
 /* The conservative shear spring (pair_style dlsm ... shear conservative): the force that is
@@ -205,28 +241,32 @@ struct BondLaw {
     return spring_energy(kn, un * un - c * c) + spring_energy(ks, us2);
   }
 
-  // the force on atom i (n: the unit vector from i to j, r the length, un the normal
-  // deformation): of an intact bond its springs, the shear spring in the form SHEAR gives
-  // (T, Tn: bond_traction() of the strains eps_i, eps_j; unused with SHEAR_OFF), for
+  // the force on atom i (v: the bond vector from i to j, un the normal deformation): of an
+  // intact bond its springs, the shear spring in the form SHEAR gives (Tu, Tnu: bond_traction()
+  // of the strains eps_i, eps_j applied to v.dx; unused with SHEAR_OFF), for
   // SHEAR_CONSERVATIVE at fixed strains (the fit term is the caller's: add_fit_force());
   // of a broken one its contact
   template <Shear SHEAR>
-  void force(bool intact, double un, const double *n, double r, double l0, const double *eps_i,
-             const double *eps_j, const double *T, double Tn, double *F) const
+  void force(bool intact, double un, const BondVector &v, double l0, const double *eps_i,
+             const double *eps_j, const double *Tu, double Tnu, double *F) const
   {
     if (!intact) {
-      const double fn = contact_force(un);
-      for (int k = 0; k < 3; k++) F[k] = fn * n[k];
+      const double c = contact_force(un) * v.rinv;
+      for (int k = 0; k < 3; k++) F[k] = c * v.dx[k];
       return;
     }
     const double fn = kn * un;
     if (SHEAR == SHEAR_CONSERVATIVE) {
-      shear_force_at_fixed_strain(eps_i, eps_j, n, T, Tn, r, l0, ks, F);
+      double n[3], T[3];
+      const double Tn = traction_of_unit(v, Tu, Tnu, n, T);
+      shear_force_at_fixed_strain(eps_i, eps_j, n, T, Tn, v.r, l0, ks, F);
       for (int k = 0; k < 3; k++) F[k] += fn * n[k];
     } else if (SHEAR == SHEAR_PAPER)
-      intact_bond_force(fn, ks, l0, n, T, Tn, F);
-    else
-      for (int k = 0; k < 3; k++) F[k] = fn * n[k];
+      intact_bond_force(fn, ks, l0, v, Tu, Tnu, F);
+    else {
+      const double c = fn * v.rinv;
+      for (int k = 0; k < 3; k++) F[k] = c * v.dx[k];
+    }
   }
   // the energy: of an intact bond its springs', of a broken one its contact's
   double energy(bool intact, double un, double us2) const

@@ -485,10 +485,9 @@ DLSM_ALWAYS_INLINE void PairDLSM::eval(int from, int to, double *_noalias const 
       const int j = jl[m];
       if (j < 0) continue;    // computed from the other end (SKIP_BIT), or a broken partner away
       const bool jowned = j < nlocal;
-      const double dx[3] = {x[3 * j] - xi0, x[3 * j + 1] - xi1, x[3 * j + 2] - xi2};
-      const double r = std::sqrt(DLSM::length2(dx));
-      const double rinv = 1.0 / r;
-      const double n[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
+      const DLSM::BondVector v =
+          DLSM::bond_vector(x[3 * j] - xi0, x[3 * j + 1] - xi1, x[3 * j + 2] - xi2);
+      const double r = v.r;
       // the table holds each entry's length; full vectors give it by a square root
       const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
       const double l0 = COMPACT ? dX[3] : std::sqrt(dX[0] * dX[0] + dX[1] * dX[1] + dX[2] * dX[2]);
@@ -499,12 +498,18 @@ DLSM_ALWAYS_INLINE void PairDLSM::eval(int from, int to, double *_noalias const 
       bool intact = st[m] == FixDLSMBonds::INTACT;
       const bool in_fit =
           SHEAR == 2 && in_strain_fit(i, m, st[m], r, l0, law.Un, fit_drops_overstretched);
-      // shear spring: T = (eps_i + eps_j) n and Tn = n.T give us (DLSM::shear_from_traction)
-      double T[3] = {0.0, 0.0, 0.0}, Tn = 0.0;
-      if (SHEAR && intact) Tn = DLSM::bond_traction(epsi, epsj, n, T);
+      // shear spring: Tu = (eps_i + eps_j) dx and Tnu = dx.Tu, r and r^2 times the T and Tn
+      // that give us (DLSM::shear_from_traction)
+      double Tu[3] = {0.0, 0.0, 0.0}, Tnu = 0.0;
+      if (SHEAR && intact) Tnu = DLSM::bond_traction(epsi, epsj, v.dx, Tu);
+      // |us|^2, only where a failure check or the energy needs it
+      auto shear2 = [&]() {
+        double n[3], T[3];
+        const double Tn = DLSM::traction_of_unit(v, Tu, Tnu, n, T);
+        return DLSM::shear2_from_traction(T, Tn, n, l0);
+      };
       if (BREAK && intact) {
-        // |us|^2, only where a failure check or the energy needs it
-        const double us2 = SHEAR ? DLSM::shear2_from_traction(T, Tn, n, l0) : 0.0;
+        const double us2 = SHEAR ? shear2() : 0.0;
         const double lambda = bonds->strength_of(i, m);
         if (law.fails(un, us2, lambda)) {
           intact = false;
@@ -521,16 +526,14 @@ DLSM_ALWAYS_INLINE void PairDLSM::eval(int from, int to, double *_noalias const 
           lratio = std::max(lratio, law.load_ratio(un, us2, lambda));
       }
       double F[3];
-      law.force<shear>(intact, un, n, r, l0, epsi, epsj, T, Tn, F);
+      law.force<shear>(intact, un, v, l0, epsi, epsj, Tu, Tnu, F);
       double energy = 0.0;
-      if (EVFLAG && eflag_either)
-        energy = law.energy(intact, un,
-                            SHEAR && intact ? DLSM::shear2_from_traction(T, Tn, n, l0) : 0.0);
+      if (EVFLAG && eflag_either) energy = law.energy(intact, un, SHEAR && intact ? shear2() : 0.0);
       if (SHEAR == 2 && in_fit) DLSM::add_fit_force(&q[NMAT3 * i], &q[NMAT3 * j], dX, F);
       for (int k = 0; k < 3; k++) fi[k] += F[k];
       if (jowned)
         for (int k = 0; k < 3; k++) f[3 * j + k] -= F[k];
-      if (EVFLAG) tally_bond(i, j, nlocal, energy, F, dx, thr);
+      if (EVFLAG) tally_bond(i, j, nlocal, energy, F, v.dx, thr);
     }
     // stop at the first non-finite force instead of propagating it (one test per atom)
     if (!std::isfinite(fi[0] + fi[1] + fi[2])) non_finite_force_error(i);

@@ -11,8 +11,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 using namespace DLSM;
@@ -36,7 +36,8 @@ static std::vector<Vec3> sc18(double a)
 static std::vector<Vec3> hex6(double a)
 {
   std::vector<Vec3> b;
-  for (int k = 0; k < 6; k++) b.emplace_back(a * std::cos(k * M_PI / 3), a * std::sin(k * M_PI / 3), 0.0);
+  for (int k = 0; k < 6; k++)
+    b.emplace_back(a * std::cos(k * M_PI / 3), a * std::sin(k * M_PI / 3), 0.0);
   return b;
 }
 
@@ -72,8 +73,8 @@ static Mat3 solved(const StrainFit &fit, int dim, bool &ok)
 }
 
 // spring energy per unit volume of a uniform small strain eps (linearised deformations)
-static double lattice_energy_density(const std::vector<Vec3> &bonds, const Springs &k, const Mat3 &eps,
-                                     double volume)
+static double lattice_energy_density(const std::vector<Vec3> &bonds, const Springs &k,
+                                     const Mat3 &eps, double volume)
 {
   double w = 0.0;
   for (const auto &b : bonds) {
@@ -163,7 +164,8 @@ static double weighted_particle_energy(const std::vector<Vec3> &present, const S
     const Vec3 n = b / l0;
     const double un = l0 * n.dot(eps * n);
     const Vec3 us = shear_of(eps, n, l0);
-    w += 0.5 * mirror_weight(opposite) * (spring_energy(k.kn, un * un) + spring_energy(k.ks, us.squaredNorm()));
+    w += 0.5 * mirror_weight(opposite) *
+        (spring_energy(k.kn, un * un) + spring_energy(k.ks, us.squaredNorm()));
   }
   return w;
 }
@@ -250,7 +252,8 @@ static double loaded_face_particle_energy(const std::vector<Vec3> &present, cons
     const double l0 = b.norm();
     const Vec3 n = b / l0;
     const double un = l0 * n.dot(eps * n);
-    w += 0.5 * 0.5 * halves * (spring_energy(k.kn, un * un) + spring_energy(k.ks, shear_of(eps, n, l0).squaredNorm()));
+    w += 0.5 * 0.5 * halves *
+        (spring_energy(k.kn, un * un) + spring_energy(k.ks, shear_of(eps, n, l0).squaredNorm()));
   }
   return w;
 }
@@ -288,15 +291,18 @@ TEST(Surface, MirroredParticleStoresTheBulkEnergy)
     const Springs k = springs_from_elastic(2.0, nu, alpha, SOLID3D);
     const Mat3 eps = test_strain(3);
     const double want = lattice_energy_density(bulk, k, eps, V) * V;
-    EXPECT_NEAR(weighted_particle_energy(face, k, eps), want, 1e-12 * std::fabs(want)) << "nu " << nu;
+    EXPECT_NEAR(weighted_particle_energy(face, k, eps), want, 1e-12 * std::fabs(want))
+        << "nu " << nu;
     // the edge lacks both (0, a, a) and its opposite (0, -a, -a): one bond's energy (two
     // halves) is missing; every other lacking bond has its opposite
     Vec3 lost(0.0, -a, -a);
     const double l0 = lost.norm();
     const Vec3 n = lost / l0;
     const double un = l0 * n.dot(eps * n);
-    const double pair = spring_energy(k.kn, un * un) + spring_energy(k.ks, shear_of(eps, n, l0).squaredNorm());
-    EXPECT_NEAR(weighted_particle_energy(edge, k, eps), want - pair, 1e-12 * std::fabs(want)) << "nu " << nu;
+    const double pair =
+        spring_energy(k.kn, un * un) + spring_energy(k.ks, shear_of(eps, n, l0).squaredNorm());
+    EXPECT_NEAR(weighted_particle_energy(edge, k, eps), want - pair, 1e-12 * std::fabs(want))
+        << "nu " << nu;
   }
   // the triangular lattice's flat edge: the two upward bonds lack, their opposites are present
   const auto hex = hex6(a);
@@ -322,7 +328,8 @@ static double fit_work(const std::vector<Vec3> &dX, const std::vector<Vec3> &dx,
   for (size_t k = 0; k < dX.size(); k++) fit.add(dX[k].data(), dx[k].data());
   double eps[NVOIGT];
   EXPECT_TRUE(solve_strain(fit, 3, eps));
-  return G[0] * eps[0] + G[1] * eps[1] + G[2] * eps[2] + 2.0 * (G[3] * eps[3] + G[4] * eps[4] + G[5] * eps[5]);
+  return G[0] * eps[0] + G[1] * eps[1] + G[2] * eps[2] +
+      2.0 * (G[3] * eps[3] + G[4] * eps[4] + G[5] * eps[5]);
 }
 
 TEST(Conservative, FitGradientIsTheDerivativeOfTheStrainWork)
@@ -330,8 +337,10 @@ TEST(Conservative, FitGradientIsTheDerivativeOfTheStrainWork)
   const auto dX = sc18(1.0);
   std::vector<Vec3> dx;
   for (size_t k = 0; k < dX.size(); k++)    // a finite, non-affine deformation
-    dx.push_back(dX[k] + Vec3(0.03 * std::sin(1.0 + k), 0.02 * std::cos(2.0 * k), -0.025 * std::sin(0.5 * k)) +
-                 0.05 * Vec3(dX[k].y(), -dX[k].x() + 0.3 * dX[k].z(), 0.1 * dX[k].x()));
+    dx.push_back(
+        dX[k] +
+        Vec3(0.03 * std::sin(1.0 + k), 0.02 * std::cos(2.0 * k), -0.025 * std::sin(0.5 * k)) +
+        0.05 * Vec3(dX[k].y(), -dX[k].x() + 0.3 * dX[k].z(), 0.1 * dX[k].x()));
   const double G[NVOIGT] = {0.7, -0.3, 0.2, 0.45, -0.15, 0.25};
   StrainFit fit;
   for (size_t k = 0; k < dX.size(); k++) fit.add(dX[k].data(), dx[k].data());
@@ -470,12 +479,14 @@ TEST(StrainFit, KeptInverseIsTheInverse)
 {
   // the reference part of the fit kept between steps: A * A^-1 = I (3D and 2D, to round-off)
   StrainFit fit;
-  for (const auto &b : sc18(1.0)) add_bond(fit, Vec3(b.x() * 1.1, b.y() - 0.05 * b.z(), b.z()), Vec3::Zero());
+  for (const auto &b : sc18(1.0))
+    add_bond(fit, Vec3(b.x() * 1.1, b.y() - 0.05 * b.z(), b.z()), Vec3::Zero());
   double Ainv[NVOIGT];
   ASSERT_TRUE(invert_fit_matrix(fit.A, fit.nbond, 3, Ainv));
   EXPECT_LT((voigt_to_strain(fit.A) * voigt_to_strain(Ainv) - Mat3::Identity()).norm(), 1e-14);
   StrainFit fit2;
-  for (const auto &b : hex6(1.0)) add_bond(fit2, Vec3(b.x(), 0.9 * b.y() + 0.1 * b.x(), 0.0), Vec3::Zero());
+  for (const auto &b : hex6(1.0))
+    add_bond(fit2, Vec3(b.x(), 0.9 * b.y() + 0.1 * b.x(), 0.0), Vec3::Zero());
   ASSERT_TRUE(invert_fit_matrix(fit2.A, fit2.nbond, 2, Ainv));
   const Mat3 P = voigt_to_strain(fit2.A) * voigt_to_strain(Ainv);
   EXPECT_LT((P.topLeftCorner<2, 2>() - Eigen::Matrix2d::Identity()).norm(), 1e-14);
@@ -563,21 +574,26 @@ TEST(Springs, ShearDeformationIsTangential)
 
 TEST(Springs, BondForceIsNormalPlusShearSpring)
 {
-  // intact_bond_force() folds ks us into two scalars: it must equal fn n + ks us with us of
-  // shear_deformation(), to round-off (relative 1e-14), for different strains at the two ends
+  // intact_bond_force() folds ks us into two scalars and works on the bond vector dx, not on
+  // n: it must equal fn n + ks us with us of shear_deformation(), to round-off (relative
+  // 1e-14), for different strains at the two ends and bond vectors of different lengths
   double ei[NVOIGT], ej[NVOIGT];
   strain_to_voigt(test_strain(3), ei);
   strain_to_voigt(-0.7 * test_strain(3).transpose() * test_strain(3) + 0.3 * test_strain(3), ej);
-  for (const Vec3 &dir : {Vec3(1, 2, -2), Vec3(0, 0, 1), Vec3(-0.3, 0.9, 0.1)}) {
-    const Vec3 n = dir.normalized();
+  for (const Vec3 &dx : {Vec3(1, 2, -2), Vec3(0, 0, 1e-3), Vec3(-0.3, 0.9, 0.1)}) {
+    const Vec3 n = dx.normalized();
     const double l0 = 1.7, kn = 3.1, ks = -0.8, fn = kn * 2.5e-3;
     Vec3 us;
     shear_deformation(ei, ej, n.data(), l0, us.data());
     const Vec3 expect = fn * n + ks * us;
-    double T[3];
-    const double Tn = bond_traction(ei, ej, n.data(), T);
+    const BondVector v = bond_vector(dx[0], dx[1], dx[2]);
+    EXPECT_NEAR(v.r, dx.norm(), 1e-15 * dx.norm());
+    EXPECT_NEAR(v.rinv * dx.norm(), 1.0, 1e-15);
+    EXPECT_NEAR(v.rinv2 * dx.squaredNorm(), 1.0, 1e-15);
+    double Tu[3];
+    const double Tnu = bond_traction(ei, ej, v.dx, Tu);
     Vec3 F;
-    intact_bond_force(fn, ks, l0, n.data(), T, Tn, F.data());
+    intact_bond_force(fn, ks, l0, v, Tu, Tnu, F.data());
     EXPECT_LT((F - expect).norm(), 1e-14 * expect.norm());
     EXPECT_GT((ks * us).norm(), 1e-3 * expect.norm());    // the shear part is not negligible
   }
@@ -603,13 +619,14 @@ TEST(Springs, BondLawForceOfEachShearForm)
   for (const Vec3 &dx : {Vec3(0.9, 0.5, -0.4), Vec3(0.3, -0.2, 0.8)}) {    // stretched, compressed
     const Vec3 n = dx / dx.norm();
     const double r = dx.norm(), un = normal_deformation(r, l0);
-    double T[3];
-    const double Tn = bond_traction(ei, ej, n.data(), T);
+    const BondVector v = bond_vector(dx[0], dx[1], dx[2]);
+    double Tu[3];
+    const double Tnu = bond_traction(ei, ej, v.dx, Tu);
     Vec3 Foff, Fcons, Fpaper, Fbroken;
-    law.force<SHEAR_OFF>(true, un, n.data(), r, l0, ei, ej, T, Tn, Foff.data());
-    law.force<SHEAR_CONSERVATIVE>(true, un, n.data(), r, l0, ei, ej, T, Tn, Fcons.data());
-    law.force<SHEAR_PAPER>(true, un, n.data(), r, l0, ei, ej, T, Tn, Fpaper.data());
-    law.force<SHEAR_PAPER>(false, un, n.data(), r, l0, ei, ej, T, Tn, Fbroken.data());
+    law.force<SHEAR_OFF>(true, un, v, l0, ei, ej, Tu, Tnu, Foff.data());
+    law.force<SHEAR_CONSERVATIVE>(true, un, v, l0, ei, ej, Tu, Tnu, Fcons.data());
+    law.force<SHEAR_PAPER>(true, un, v, l0, ei, ej, Tu, Tnu, Fpaper.data());
+    law.force<SHEAR_PAPER>(false, un, v, l0, ei, ej, Tu, Tnu, Fbroken.data());
     const double h = 1.0e-6;
     for (int c = 0; c < 3; c++) {
       Vec3 p = dx, m = dx;
@@ -656,7 +673,8 @@ TEST(Springs, LawRowsReadTheBondsEntries)
 
 TEST(Failure, NormalAndShearCriteria)
 {
-  const BondLaw normal = {2.0, 1.0, 1.0, 2.0, FAIL_NORMAL}, both = {2.0, 1.0, 1.0, 2.0, FAIL_NORMAL_SHEAR};
+  const BondLaw normal = {2.0, 1.0, 1.0, 2.0, FAIL_NORMAL},
+                both = {2.0, 1.0, 1.0, 2.0, FAIL_NORMAL_SHEAR};
   EXPECT_FALSE(normal.fails(0.9, 5.0 * 5.0, 1.0));    // shear ignored by default
   EXPECT_TRUE(normal.fails(1.1, 0.0, 1.0));
   EXPECT_TRUE(both.fails(0.9, 2.1 * 2.1, 1.0));
@@ -675,7 +693,8 @@ TEST(Failure, NormalAndShearCriteria)
 // ratios, both scaled by the strength factor), 0 for an unbreakable bond
 TEST(Failure, LoadRatioIsOneAtFailure)
 {
-  const BondLaw normal = {2.0, 1.0, 0.5, 2.0, FAIL_NORMAL}, both = {2.0, 1.0, 0.5, 2.0, FAIL_NORMAL_SHEAR};
+  const BondLaw normal = {2.0, 1.0, 0.5, 2.0, FAIL_NORMAL},
+                both = {2.0, 1.0, 0.5, 2.0, FAIL_NORMAL_SHEAR};
   EXPECT_DOUBLE_EQ(normal.load_ratio(0.25, 9.0, 1.0), 0.5);    // shear ignored by default
   EXPECT_DOUBLE_EQ(normal.load_ratio(0.25, 0.0, 2.0), 0.25);
   EXPECT_DOUBLE_EQ(normal.load_ratio(-0.25, 0.0, 1.0), -0.5);    // compressed
@@ -725,6 +744,15 @@ TEST(Springs, ShearFromTractionIsTheShearDeformation)
   const double Tn = bond_traction(ei, ej, n.data(), T);
   EXPECT_EQ(shear2_from_traction(T, Tn, n.data(), 1.3), length2(us.data()));
   EXPECT_GT(us.squaredNorm(), 1e-8);
+  // and from the traction of the bond vector (the force pass's Tu, Tnu), to round-off: 1e-14
+  // relative, a few operations of 1e-16 each on terms of the size of the result
+  const Vec3 dx = 0.37 * n;
+  const BondVector v = bond_vector(dx[0], dx[1], dx[2]);
+  double Tu[3], nv[3], Tv[3];
+  const double Tnu = bond_traction(ei, ej, v.dx, Tu);
+  const double Tnv = traction_of_unit(v, Tu, Tnu, nv, Tv);
+  EXPECT_NEAR(shear2_from_traction(Tv, Tnv, nv, 1.3), length2(us.data()),
+              1e-14 * length2(us.data()));
 }
 
 // the fracture energy per crack area of the sc lattice: the energy of its springs at failure,
@@ -743,11 +771,12 @@ TEST(Failure, SizeScalingOfTheUltimateDeformation)
     const double Un = scaled_ultimate(Un0, d0, a, law);
     return crossing * 0.5 * kn * Un * Un;    // J/m^2
   };
-  for (auto law : {SCALE_STRAIN, SCALE_ENERGY}) EXPECT_DOUBLE_EQ(scaled_ultimate(Un0, d0, d0, law), Un0);
+  for (auto law : {SCALE_STRAIN, SCALE_ENERGY})
+    EXPECT_DOUBLE_EQ(scaled_ultimate(Un0, d0, d0, law), Un0);
   const double G1 = fracture_energy(d0, SCALE_ENERGY), S1 = fracture_energy(d0, SCALE_STRAIN);
   for (double a : {0.5e-3, 0.25e-3, 2.0e-3}) {
-    EXPECT_NEAR(fracture_energy(a, SCALE_ENERGY) / G1, 1.0, 1e-12);        // energy: constant
-    EXPECT_NEAR(fracture_energy(a, SCALE_STRAIN) / S1, a / d0, 1e-12);     // strain: ~ d
+    EXPECT_NEAR(fracture_energy(a, SCALE_ENERGY) / G1, 1.0, 1e-12);       // energy: constant
+    EXPECT_NEAR(fracture_energy(a, SCALE_STRAIN) / S1, a / d0, 1e-12);    // strain: ~ d
     EXPECT_NEAR(scaled_ultimate(Un0, d0, a, SCALE_STRAIN) / a, Un0 / d0, 1e-12 * Un0 / d0);
   }
 }
@@ -775,9 +804,9 @@ TEST(Contact, CompressionOnly)
 
 TEST(Damping, SignConvention)
 {
-  EXPECT_DOUBLE_EQ(damping_force(-2.0, 1.0, 0.5), -1.0);     // opposes the motion
+  EXPECT_DOUBLE_EQ(damping_force(-2.0, 1.0, 0.5), -1.0);    // opposes the motion
   EXPECT_DOUBLE_EQ(damping_force(-2.0, -1.0, 0.5), 1.0);
-  EXPECT_EQ(damping_force(3.0, 0.0, 0.5), 0.0);               // sgn(0) = 0
+  EXPECT_EQ(damping_force(3.0, 0.0, 0.5), 0.0);    // sgn(0) = 0
 }
 
 TEST(TimeStep, ChainIsExact)
@@ -805,7 +834,8 @@ TEST(Weibull, KolmogorovSmirnov)
     for (std::int64_t i = 0; i < 20; i++)
       for (std::int64_t j = 0; j < 20; j++)
         for (std::int64_t k = 0; k < 100; k++)
-          v.push_back(weibull_from_uniform(point_uniform(333333 * i, 500000 * j, 666667 * k, 7), m));
+          v.push_back(
+              weibull_from_uniform(point_uniform(333333 * i, 500000 * j, 666667 * k, 7), m));
     std::sort(v.begin(), v.end());
     double dmax = 0.0;
     const double n = v.size();
@@ -842,11 +872,23 @@ TEST(Cracks, PolygonAgreesWithParallelogram)
   // a parallelogram given as a 4-vertex polygon cuts exactly the segments the parallelogram
   // test cuts (random segments; ties on the boundary have probability zero)
   const double c[3] = {0.2, -0.1, 0.3}, u[3] = {1.0, 0.3, -0.2}, v[3] = {-0.1, 0.8, 0.5};
-  const double poly[12] = {c[0], c[1], c[2], c[0] + u[0], c[1] + u[1], c[2] + u[2],
-                           c[0] + u[0] + v[0], c[1] + u[1] + v[1], c[2] + u[2] + v[2],
-                           c[0] + v[0], c[1] + v[1], c[2] + v[2]};
+  const double poly[12] = {c[0],
+                           c[1],
+                           c[2],
+                           c[0] + u[0],
+                           c[1] + u[1],
+                           c[2] + u[2],
+                           c[0] + u[0] + v[0],
+                           c[1] + u[1] + v[1],
+                           c[2] + u[2] + v[2],
+                           c[0] + v[0],
+                           c[1] + v[1],
+                           c[2] + v[2]};
   std::uint64_t state = 12345;
-  auto uniform = [&state]() { state = splitmix64(state); return (state >> 11) * 0x1.0p-53 * 3.0 - 1.0; };
+  auto uniform = [&state]() {
+    state = splitmix64(state);
+    return (state >> 11) * 0x1.0p-53 * 3.0 - 1.0;
+  };
   int ncross = 0;
   for (int k = 0; k < 20000; k++) {
     const double p[3] = {uniform(), uniform(), uniform()}, q[3] = {uniform(), uniform(), uniform()};
@@ -857,7 +899,8 @@ TEST(Cracks, PolygonAgreesWithParallelogram)
   EXPECT_GT(ncross, 1000);
   // a triangle: the segment through its centroid crosses, one beside it does not
   const double tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-  const double p1[3] = {0.3, 0.3, -1}, q1[3] = {0.3, 0.3, 1}, p2[3] = {0.8, 0.8, -1}, q2[3] = {0.8, 0.8, 1};
+  const double p1[3] = {0.3, 0.3, -1}, q1[3] = {0.3, 0.3, 1}, p2[3] = {0.8, 0.8, -1},
+               q2[3] = {0.8, 0.8, 1};
   EXPECT_TRUE(crosses_polygon(p1, q1, tri, 3, polygon_normal(tri, 3)));
   EXPECT_FALSE(crosses_polygon(p2, q2, tri, 3, polygon_normal(tri, 3)));
 }
