@@ -485,8 +485,9 @@ DLSM_ALWAYS_INLINE void PairDLSM::eval(int from, int to, double *_noalias const 
       const int j = jl[m];
       if (j < 0) continue;    // computed from the other end (SKIP_BIT), or a broken partner away
       const bool jowned = j < nlocal;
-      const DLSM::BondVector v =
-          DLSM::bond_vector(x[3 * j] - xi0, x[3 * j + 1] - xi1, x[3 * j + 2] - xi2);
+      // (through a pointer: one address per partner, not one per component)
+      const double *xj = &x[3 * j];
+      const DLSM::BondVector v = DLSM::bond_vector(xj[0] - xi0, xj[1] - xi1, xj[2] - xi2);
       const double r = v.r;
       // the table holds each entry's length; full vectors give it by a square root
       const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
@@ -531,8 +532,10 @@ DLSM_ALWAYS_INLINE void PairDLSM::eval(int from, int to, double *_noalias const 
       if (EVFLAG && eflag_either) energy = law.energy(intact, un, SHEAR && intact ? shear2() : 0.0);
       if (SHEAR == 2 && in_fit) DLSM::add_fit_force(&q[NMAT3 * i], &q[NMAT3 * j], dX, F);
       for (int k = 0; k < 3; k++) fi[k] += F[k];
-      if (jowned)
-        for (int k = 0; k < 3; k++) f[3 * j + k] -= F[k];
+      if (jowned) {
+        double *fj = &f[3 * j];
+        for (int k = 0; k < 3; k++) fj[k] -= F[k];
+      }
       if (EVFLAG) tally_bond(i, j, nlocal, energy, F, v.dx, thr);
     }
     // stop at the first non-finite force instead of propagating it (one test per atom)
