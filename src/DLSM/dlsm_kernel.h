@@ -65,6 +65,74 @@ inline const char *kernel_name(int path)
   return path == KERNEL_AVX2 ? "avx2+fma" : "scalar";
 }
 
+/* The strain pass's current sum D = sum dx (x) dX (row-major 3x3) of an atom's bonds as the
+   AVX2 path forms it: a row of D per vector of four doubles, row r += dx_r (dX, l0) with the
+   direction table's entry loaded whole (the fourth lane, dx_r l0, is not used), in two sets of
+   partial sums, of the even and of the odd bonds, added at the end. The scalar path's one sum
+   per entry (DLSM::add_current) makes each bond's FMAs wait for the previous bond's (4 cycles
+   each); two sets halve that wait, and a row takes one FMA instead of three. GCC vector
+   types, used only inside the AVX2 path's copy, where they compile to AVX2 registers (on the
+   scalar path they would be SSE2 halves). Round-off differs from the scalar path's sum. */
+
+#if defined(__GNUC__) || defined(__clang__)
+#define DLSM_HAVE_VECTOR_TYPES 1
+struct CurrentSumRows {
+  typedef double v4d __attribute__((vector_size(32)));
+  v4d even[3] = {}, odd[3] = {};
+  int n = 0;    // bonds added
+
+  // a bond of current vector dx and table entry e (dX, then its length: four doubles)
+  template <int ODD> DLSM_ALWAYS_INLINE void add_to(const double *dx, const double *e)
+  {
+    v4d row;
+    std::memcpy(&row, e, sizeof(row));
+    v4d *s = ODD ? odd : even;
+    for (int r = 0; r < 3; r++) s[r] += dx[r] * row;
+  }
+  // the same from the partner's position xj and the atom's, xi, in all four lanes of each
+  // vector (xj_r - xi_r in each lane is dx_r: the same numbers as add_to(dx, e))
+  template <int ODD>
+  DLSM_ALWAYS_INLINE void add_from(const double *xj, const v4d *xi, const double *e)
+  {
+    v4d row;
+    std::memcpy(&row, e, sizeof(row));
+    v4d *s = ODD ? odd : even;
+    for (int r = 0; r < 3; r++) s[r] += (xj[r] - xi[r]) * row;
+  }
+  // a position in all four lanes of each vector, for add_from()
+  static DLSM_ALWAYS_INLINE void broadcast(const double *x, v4d *xv)
+  {
+    for (int r = 0; r < 3; r++) xv[r] = v4d{x[r], x[r], x[r], x[r]};
+  }
+  // the next bond (alternating between the sets)
+  DLSM_ALWAYS_INLINE void add(const double *dx, const double *e)
+  {
+    if (n++ & 1)
+      add_to<1>(dx, e);
+    else
+      add_to<0>(dx, e);
+  }
+  // D, row-major
+  DLSM_ALWAYS_INLINE void sum(double *D) const
+  {
+    for (int r = 0; r < 3; r++) {
+      const v4d t = even[r] + odd[r];
+      for (int c = 0; c < 3; c++) D[3 * r + c] = t[c];
+    }
+  }
+};
+#else
+#define DLSM_HAVE_VECTOR_TYPES 0
+struct CurrentSumRows {    // (no AVX2 path to use it: the interface only)
+  typedef double v4d[4];
+  template <int ODD> void add_to(const double *, const double *) {}
+  template <int ODD> void add_from(const double *, const v4d *, const double *) {}
+  static void broadcast(const double *, v4d *) {}
+  void add(const double *, const double *) {}
+  void sum(double *) const {}
+};
+#endif
+
 }    // namespace DLSM
 
 #endif

@@ -149,7 +149,7 @@ bigint DLSMStrainPass::range_on_path(const Mode &mode, int from, int to, const i
 {
   if (DLSM_HAVE_AVX2_PATH && kernel == DLSM::KERNEL_AVX2)
     return range_avx2<COMPACT, BREAK_FIRST>(mode, from, to, ids, defer);
-  return range<COMPACT, BREAK_FIRST>(mode, from, to, ids, defer);
+  return range<COMPACT, BREAK_FIRST, DLSM::KERNEL_SCALAR>(mode, from, to, ids, defer);
 }
 
 // the AVX2 path: range's body compiled for AVX2 with FMA (dlsm_kernel.h)
@@ -157,7 +157,7 @@ template <int COMPACT, int BREAK_FIRST>
 DLSM_TARGET_AVX2 bigint DLSMStrainPass::range_avx2(const Mode &mode, int from, int to,
                                                    const int *ids, std::vector<DeferredFit> *defer)
 {
-  return range<COMPACT, BREAK_FIRST>(mode, from, to, ids, defer);
+  return range<COMPACT, BREAK_FIRST, DLSM::KERNEL_AVX2>(mode, from, to, ids, defer);
 }
 
 // COMPACT: reference vectors are entries of the shared direction table, else full per bond.
@@ -168,8 +168,10 @@ DLSM_TARGET_AVX2 bigint DLSMStrainPass::range_avx2(const Mode &mode, int from, i
 // by any amount. Within a run a bond passes its limit by at most one step's increment and,
 // as in the paper's steps, counts in the fit of the step in which it breaks; that is also
 // what a continued run's set-up recomputes (the step's JUST_BROKEN bonds are not tested again,
-// its intact ones passed the test at the same positions)
-template <int COMPACT, int BREAK_FIRST>
+// its intact ones passed the test at the same positions). PATH: the kernel path whose copy this
+// is (the AVX2 path sums D by rows: DLSM::CurrentSumRows; the scalar path and per-bond vectors
+// by entries)
+template <int COMPACT, int BREAK_FIRST, int PATH>
 DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int to, const int *ids,
                                                 std::vector<DeferredFit> *defer)
 {
@@ -184,6 +186,7 @@ DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int 
   const int *type = atom->type;
   const bool keep_just_broken = mode.keep_just_broken;
   const bool trust_kept = mode.trust_kept;
+  constexpr bool by_rows = DLSM_HAVE_VECTOR_TYPES && PATH == DLSM::KERNEL_AVX2 && COMPACT;
   bigint nsing = 0;
 
   for (int k = from; k < to; k++) {
@@ -203,27 +206,48 @@ DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int 
     const unsigned char *diri = COMPACT ? dir[i] : nullptr;
     const int *jl = partners.row(i);
     const signed char *st = state[i];
-    // D = sum dx (x) dX, row-major
+    // D = sum dx (x) dX, row-major (by_rows: summed in rows, then D)
     double D[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    DLSM::CurrentSumRows rows;
+    // bond m's current vector dx; returns its reference vector (by_rows: its table entry)
+    auto current = [&](int m, double *dx) -> const double * {
+      const double *xj = &x[3 * (jl[m] & ~SKIP_BIT)];
+      dx[0] = xj[0] - xi0;
+      dx[1] = xj[1] - xi1;
+      dx[2] = xj[2] - xi2;
+      return COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
+    };
     // adds bond m to D and returns its reference vector; none if it fails the test (test:
     // BREAK_FIRST and the bond intact)
     auto add_bond = [&](int m, bool test) -> const double * {
-      const int j = jl[m] & ~SKIP_BIT;
-      const double *xj = &x[3 * j];
-      const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
-      const double dx[3] = {xj[0] - xi0, xj[1] - xi1, xj[2] - xi2};
+      double dx[3];
+      const double *dX = current(m, dx);
       if (BREAK_FIRST && test) {
+        const int j = jl[m] & ~SKIP_BIT;
         const double l0 = COMPACT ? dX[3] : std::sqrt(DLSM::length2(dX));
         const double u = bonds->strength_of(i, m) * par.Un[type[i]][type[j]];
         if (DLSM::normal_fails(std::sqrt(DLSM::length2(dx)), l0, u)) return nullptr;
       }
-      DLSM::add_current(D, dx, dX);
+      if (by_rows)
+        rows.add(dx, dX);
+      else
+        DLSM::add_current(D, dx, dX);
       return dX;
     };
 
     // (never in a set-up pass, so never with BREAK_FIRST)
     if (trust_kept && fitid[i] >= 0 && fits->nbond(fitid[i]) == np) {
-      for (int m = 0; m < np; m++) add_bond(m, false);    // all bonds intact, A^-1 kept
+      // all bonds intact, A^-1 kept
+      int m = 0;
+      if (by_rows) {    // the even and odd bonds' sums in turn, without a test of which
+        DLSM::CurrentSumRows::v4d xiv[3];
+        DLSM::CurrentSumRows::broadcast(&x[3 * i], xiv);
+        for (; m + 1 < np; m += 2) {
+          rows.add_from<0>(&x[3 * (jl[m] & ~SKIP_BIT)], xiv, &tab[4 * diri[m]]);
+          rows.add_from<1>(&x[3 * (jl[m + 1] & ~SKIP_BIT)], xiv, &tab[4 * diri[m + 1]]);
+        }
+      }
+      for (; m < np; m++) add_bond(m, false);
     } else {
       // A = sum dX (x) dX changes only when a bond breaks: accumulated only when stale
       bool stale = fitid[i] == FIT_STALE;
@@ -234,6 +258,7 @@ DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int 
         stale = true;
         for (double &v : A) v = 0.0;
         for (double &v : D) v = 0.0;
+        rows = DLSM::CurrentSumRows();
         nbond = 0;
         m = -1;
       };
@@ -273,6 +298,7 @@ DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int 
         fitid[i] = fits->find_or_add(A, nbond, dim);
       }
     }
+    if (by_rows) rows.sum(D);
     bool ok = false;
     if (fitid[i] >= 0) {
       ok = DLSM::strain_from_fit(fits->inverse(fitid[i]), D, dim, eps, Fi);

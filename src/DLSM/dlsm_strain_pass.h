@@ -124,7 +124,7 @@ class DLSMStrainPass : protected Pointers {
   // appended to it, without a strain (the table is not changed: threads may share it);
   // once its entry is made, a second visit gives the strain
   bigint range(const Mode &, int from, int to, const int *ids, std::vector<DeferredFit> *defer);
-  template <int COMPACT, int BREAK_FIRST>
+  template <int COMPACT, int BREAK_FIRST, int PATH>
   bigint range(const Mode &, int from, int to, const int *ids, std::vector<DeferredFit> *defer);
   // the same compiled for AVX2 with FMA (dlsm_kernel.h)
   template <int COMPACT, int BREAK_FIRST>

@@ -1006,3 +1006,48 @@ TEST(Kernel, RequestPicksAPathTheCpuRuns)
   EXPECT_EQ(DLSM::kernel_for_request("", true), -1);
   EXPECT_EQ(DLSM::kernel_for_request("Scalar", false), -1);
 }
+
+#if DLSM_HAVE_VECTOR_TYPES
+// the AVX2 path's current sum by rows in two sets (DLSM::CurrentSumRows) is the scalar path's
+// D = sum dx (x) dX (DLSM::add_current) to round-off: 18 bonds of length ~1 and displacements
+// ~1e-3, each entry of D a sum of 18 products of size <= 1, so 18 roundings of ~1e-16: 1e-14
+// absolute. Its three ways of adding a bond (from dx or from the positions, alternating by
+// count or by the caller) give the same numbers, bit for bit
+TEST(Kernel, CurrentSumByRowsIsTheFitsSum)
+{
+  std::vector<double> e, dx;    // table entries (dX, l0) and current vectors
+  const double xi[3] = {3.25, -1.5, 0.75};
+  std::vector<double> xj;
+  for (int b = 0; b < 18; b++) {
+    const Vec3 d(std::cos(0.7 * b), std::sin(1.3 * b), std::cos(2.1 * b + 0.4));
+    const Vec3 u = 1.0e-3 * Vec3(std::sin(b + 0.3), std::cos(3.0 * b), std::sin(0.5 * b));
+    for (int k = 0; k < 3; k++) e.push_back(d[k]);
+    e.push_back(d.norm());
+    for (int k = 0; k < 3; k++) {
+      xj.push_back(xi[k] + d[k] + u[k]);
+      dx.push_back(xj.back() - xi[k]);
+    }
+  }
+  double Dscalar[9] = {0.0}, Dadd[9], Dpairs[9], Dfrom[9];
+  DLSM::CurrentSumRows byadd, bypairs, byfrom;
+  DLSM::CurrentSumRows::v4d xiv[3];
+  DLSM::CurrentSumRows::broadcast(xi, xiv);
+  for (int b = 0; b < 18; b++) {
+    add_current(Dscalar, &dx[3 * b], &e[4 * b]);
+    byadd.add(&dx[3 * b], &e[4 * b]);
+    if (b % 2)
+      bypairs.add_to<1>(&dx[3 * b], &e[4 * b]), byfrom.add_from<1>(&xj[3 * b], xiv, &e[4 * b]);
+    else
+      bypairs.add_to<0>(&dx[3 * b], &e[4 * b]), byfrom.add_from<0>(&xj[3 * b], xiv, &e[4 * b]);
+  }
+  byadd.sum(Dadd);
+  bypairs.sum(Dpairs);
+  byfrom.sum(Dfrom);
+  for (int c = 0; c < 9; c++) {
+    EXPECT_NEAR(Dadd[c], Dscalar[c], 1e-14);
+    EXPECT_EQ(Dpairs[c], Dadd[c]);
+    EXPECT_EQ(Dfrom[c], Dadd[c]);
+  }
+  EXPECT_GT(std::fabs(Dscalar[0]), 1.0);    // (a sum of size ~ the bonds, not of zeros)
+}
+#endif
