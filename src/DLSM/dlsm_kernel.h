@@ -67,7 +67,8 @@ inline const char *kernel_name(int path)
 
 /* The strain pass's current sum D = sum dx (x) dX (row-major 3x3) of an atom's bonds as the
    AVX2 path forms it: a row of D per vector of four doubles, row r += dx_r (dX, l0) with the
-   direction table's entry loaded whole (the fourth lane, dx_r l0, is not used), in two sets of
+   direction table's entry loaded whole (the fourth lane, dx_r l0, is not used; per-bond
+   vectors give (dX, 0) and the same D), in two sets of
    partial sums, of the even and of the odd bonds, added at the end. The scalar path's one sum
    per entry (DLSM::add_current) makes each bond's FMAs wait for the previous bond's (4 cycles
    each); two sets halve that wait, and a row takes one FMA instead of three. GCC vector
@@ -81,21 +82,29 @@ struct CurrentSumRows {
   v4d even[3] = {}, odd[3] = {};
   int n = 0;    // bonds added
 
-  // a bond of current vector dx and table entry e (dX, then its length: four doubles)
-  template <int ODD> DLSM_ALWAYS_INLINE void add_to(const double *dx, const double *e)
+  // a bond's reference vector dX as a vector: WHOLE, a table entry (dX, then its length:
+  // four doubles, loaded at once), else three doubles and a zero (the sums of D's entries are
+  // the same either way)
+  template <bool WHOLE> static DLSM_ALWAYS_INLINE void reference(const double *dX, v4d &row)
+  {
+    row = v4d{dX[0], dX[1], dX[2], 0.0};
+    if (WHOLE) std::memcpy(&row, dX, sizeof(row));
+  }
+  // a bond of current vector dx and reference vector dX (WHOLE: see reference())
+  template <int ODD, bool WHOLE> DLSM_ALWAYS_INLINE void add_to(const double *dx, const double *dX)
   {
     v4d row;
-    std::memcpy(&row, e, sizeof(row));
+    reference<WHOLE>(dX, row);
     v4d *s = ODD ? odd : even;
     for (int r = 0; r < 3; r++) s[r] += dx[r] * row;
   }
   // the same from the partner's position xj and the atom's, xi, in all four lanes of each
-  // vector (xj_r - xi_r in each lane is dx_r: the same numbers as add_to(dx, e))
-  template <int ODD>
-  DLSM_ALWAYS_INLINE void add_from(const double *xj, const v4d *xi, const double *e)
+  // vector (xj_r - xi_r in each lane is dx_r: the same numbers as add_to(dx, dX))
+  template <int ODD, bool WHOLE>
+  DLSM_ALWAYS_INLINE void add_from(const double *xj, const v4d *xi, const double *dX)
   {
     v4d row;
-    std::memcpy(&row, e, sizeof(row));
+    reference<WHOLE>(dX, row);
     v4d *s = ODD ? odd : even;
     for (int r = 0; r < 3; r++) s[r] += (xj[r] - xi[r]) * row;
   }
@@ -105,12 +114,12 @@ struct CurrentSumRows {
     for (int r = 0; r < 3; r++) xv[r] = v4d{x[r], x[r], x[r], x[r]};
   }
   // the next bond (alternating between the sets)
-  DLSM_ALWAYS_INLINE void add(const double *dx, const double *e)
+  template <bool WHOLE> DLSM_ALWAYS_INLINE void add(const double *dx, const double *dX)
   {
     if (n++ & 1)
-      add_to<1>(dx, e);
+      add_to<1, WHOLE>(dx, dX);
     else
-      add_to<0>(dx, e);
+      add_to<0, WHOLE>(dx, dX);
   }
   // D, row-major
   DLSM_ALWAYS_INLINE void sum(double *D) const
@@ -125,10 +134,10 @@ struct CurrentSumRows {
 #define DLSM_HAVE_VECTOR_TYPES 0
 struct CurrentSumRows {    // (no AVX2 path to use it: the interface only)
   typedef double v4d[4];
-  template <int ODD> void add_to(const double *, const double *) {}
-  template <int ODD> void add_from(const double *, const v4d *, const double *) {}
+  template <int ODD, bool WHOLE> void add_to(const double *, const double *) {}
+  template <int ODD, bool WHOLE> void add_from(const double *, const v4d *, const double *) {}
   static void broadcast(const double *, v4d *) {}
-  void add(const double *, const double *) {}
+  template <bool WHOLE> void add(const double *, const double *) {}
   void sum(double *) const {}
 };
 #endif

@@ -169,8 +169,8 @@ DLSM_TARGET_AVX2 bigint DLSMStrainPass::range_avx2(const Mode &mode, int from, i
 // as in the paper's steps, counts in the fit of the step in which it breaks; that is also
 // what a continued run's set-up recomputes (the step's JUST_BROKEN bonds are not tested again,
 // its intact ones passed the test at the same positions). PATH: the kernel path whose copy this
-// is (the AVX2 path sums D by rows: DLSM::CurrentSumRows; the scalar path and per-bond vectors
-// by entries)
+// is (the AVX2 path sums D by rows, DLSM::CurrentSumRows, with either storage of the reference
+// vectors and the same numbers; the scalar path by entries)
 template <int COMPACT, int BREAK_FIRST, int PATH>
 DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int to, const int *ids,
                                                 std::vector<DeferredFit> *defer)
@@ -186,7 +186,7 @@ DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int 
   const int *type = atom->type;
   const bool keep_just_broken = mode.keep_just_broken;
   const bool trust_kept = mode.trust_kept;
-  constexpr bool by_rows = DLSM_HAVE_VECTOR_TYPES && PATH == DLSM::KERNEL_AVX2 && COMPACT;
+  constexpr bool by_rows = DLSM_HAVE_VECTOR_TYPES && PATH == DLSM::KERNEL_AVX2;
   bigint nsing = 0;
 
   for (int k = from; k < to; k++) {
@@ -209,7 +209,7 @@ DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int 
     // D = sum dx (x) dX, row-major (by_rows: summed in rows, then D)
     double D[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     DLSM::CurrentSumRows rows;
-    // bond m's current vector dx; returns its reference vector (by_rows: its table entry)
+    // bond m's current vector dx; returns its reference vector
     auto current = [&](int m, double *dx) -> const double * {
       const double *xj = &x[3 * (jl[m] & ~SKIP_BIT)];
       dx[0] = xj[0] - xi0;
@@ -229,7 +229,7 @@ DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int 
         if (DLSM::normal_fails(std::sqrt(DLSM::length2(dx)), l0, u)) return nullptr;
       }
       if (by_rows)
-        rows.add(dx, dX);
+        rows.add<COMPACT>(dx, dX);
       else
         DLSM::add_current(D, dx, dX);
       return dX;
@@ -242,9 +242,15 @@ DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int 
       if (by_rows) {    // the even and odd bonds' sums in turn, without a test of which
         DLSM::CurrentSumRows::v4d xiv[3];
         DLSM::CurrentSumRows::broadcast(&x[3 * i], xiv);
+        auto xj = [&](int m) {
+          return &x[3 * (jl[m] & ~SKIP_BIT)];
+        };
+        auto dX = [&](int m) {
+          return COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
+        };
         for (; m + 1 < np; m += 2) {
-          rows.add_from<0>(&x[3 * (jl[m] & ~SKIP_BIT)], xiv, &tab[4 * diri[m]]);
-          rows.add_from<1>(&x[3 * (jl[m + 1] & ~SKIP_BIT)], xiv, &tab[4 * diri[m + 1]]);
+          rows.add_from<0, COMPACT>(xj(m), xiv, dX(m));
+          rows.add_from<1, COMPACT>(xj(m + 1), xiv, dX(m + 1));
         }
       }
       for (; m < np; m++) add_bond(m, false);

@@ -1034,11 +1034,13 @@ TEST(Kernel, CurrentSumByRowsIsTheFitsSum)
   DLSM::CurrentSumRows::broadcast(xi, xiv);
   for (int b = 0; b < 18; b++) {
     add_current(Dscalar, &dx[3 * b], &e[4 * b]);
-    byadd.add(&dx[3 * b], &e[4 * b]);
+    byadd.add<true>(&dx[3 * b], &e[4 * b]);
     if (b % 2)
-      bypairs.add_to<1>(&dx[3 * b], &e[4 * b]), byfrom.add_from<1>(&xj[3 * b], xiv, &e[4 * b]);
+      bypairs.add_to<1, false>(&dx[3 * b], &e[4 * b]),
+          byfrom.add_from<1, true>(&xj[3 * b], xiv, &e[4 * b]);
     else
-      bypairs.add_to<0>(&dx[3 * b], &e[4 * b]), byfrom.add_from<0>(&xj[3 * b], xiv, &e[4 * b]);
+      bypairs.add_to<0, false>(&dx[3 * b], &e[4 * b]),
+          byfrom.add_from<0, true>(&xj[3 * b], xiv, &e[4 * b]);
   }
   byadd.sum(Dadd);
   bypairs.sum(Dpairs);
