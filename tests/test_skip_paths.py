@@ -5,8 +5,11 @@ gives the same trajectory as the path that does the work (to round-off; here bit
 - no energy/virial tally unless output asks for it (thermo every step vs every 100 steps);
 - no strain pass or strain communication when k_s = 0 (nu = 1/4 in 3D) vs the strain pass
   forced on by the shear failure criterion with an unreachable Us;
-- a lattice's reference vectors as 1-byte entries of a direction table vs stored per bond.
-Speed of each (bench/in.throughput, bench/README.md): 5-10 %, 25 % and 3.5x.
+- a lattice's reference vectors as 1-byte entries of a direction table vs stored per bond;
+- a model of one atom type, whose bonds' law is read once per force computation, vs the same
+  material on two types (the law read bond by bond).
+Speed of each (bench/in.throughput, bench/README.md): 5-10 %, 25 %, 3.5x, and 4 % of the force
+pass.
 """
 import numpy as np
 import pytest
@@ -50,6 +53,21 @@ def test_unbreakable_equals_breakable_that_never_breaks(np_):
 def test_energy_tally_does_not_change_the_trajectory():
     a = final_state(thermo=100)
     b = final_state(thermo=1)
+    assert np.array_equal(a, b)
+
+
+def test_one_type_equals_two_types_of_the_same_material():
+    # the same lattice and velocities with every other particle of type 2 and the same
+    # coefficients for all pairs, breakable (Un 0.002: bonds break within the run, so the law's
+    # failure test is exercised too): the force pass reads each bond's law by the partner's type
+    one = SCENE.format(style="", nu=0.19, coeffs="0.002", thermo=100)
+    two = one.replace("create_box 1 box", "create_box 2 box").replace(
+        "mass 1 1.0", "mass * 1.0\nset type 1 type/ratio 2 0.5 3871")
+    runs = [run_ok(s.replace("run 500", "compute b all pair dlsm\nrun 500\n"
+                             'print "RESULT broken $(c_b[2])"')) for s in (one, two)]
+    a, b = (np.loadtxt(r.workdir / "final.dump", skiprows=9) for r in runs)
+    assert runs[0]["broken"] > 0
+    assert runs[0]["broken"] == runs[1]["broken"]
     assert np.array_equal(a, b)
 
 

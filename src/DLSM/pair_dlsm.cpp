@@ -355,7 +355,8 @@ template <> struct CompiledFor<1> {
 // flags is compiled apart (chosen here, once per call), so that a model pays only for what it
 // uses: energy and virial tallies; the shear spring (0 none, 1 the paper's, 2 conservative);
 // breaking; the storage (0 per-bond vectors, 1 the direction table, 2 the table with the
-// surface correction's factors)
+// surface correction's factors, 3 the table in a model of one atom type, whose bonds all have
+// the law read once per call instead of once per bond)
 void PairDLSM::force_range(int from, int to, double *f, BondTally &tally,
                            std::vector<PartnerBreak> *log, ThrData *thr)
 {
@@ -364,11 +365,14 @@ void PairDLSM::force_range(int from, int to, double *f, BondTally &tally,
   // between runs acts as broken from the first force on), but never under the small
   // displacements of the time-step measurement
   const int brk = break_active && !measuring_dt;
-  const int storage = !bonds->compact ? 0 : par.surface == DLSM::SURFACE_MIRROR ? 2 : 1;
+  const int storage = !bonds->compact       ? 0
+      : par.surface == DLSM::SURFACE_MIRROR ? 2
+      : atom->ntypes == 1                   ? 3
+                                            : 1;
   CompiledFor<2>::call(evflag ? 1 : 0, [&](auto ev) {
     CompiledFor<3>::call(shear, [&](auto sh) {
       CompiledFor<2>::call(brk, [&](auto bk) {
-        CompiledFor<3>::call(storage, [&](auto st) {
+        CompiledFor<4>::call(storage, [&](auto st) {
           constexpr int EV = decltype(ev)::value, SH = decltype(sh)::value;
           constexpr int BK = decltype(bk)::value, ST = decltype(st)::value;
           if (DLSM_HAVE_AVX2_PATH && strains.kernel == DLSM::KERNEL_AVX2)
@@ -458,7 +462,10 @@ DLSM_ALWAYS_INLINE void PairDLSM::eval(int from, int to, double *_noalias const 
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const double *tab = bonds->dirtab.data();
-  constexpr bool mirror = COMPACT == 2;    // (the surface correction: see force_range)
+  constexpr bool mirror = COMPACT == 2;     // (the surface correction: see force_range)
+  constexpr bool one_law = COMPACT == 3;    // (one atom type: see force_range)
+  // its law (read here each call: fix adapt may change it between steps)
+  const DLSM::BondLaw law1 = par.law_rows(1).law<SHEAR != 0, false>(1, 0);
   constexpr auto shear = static_cast<DLSM::Shear>(SHEAR);
   // shear conservative: the fit term (Q_i + Q_j) dX of every bond in the fits of this
   // computation (those of the strain pass: in_strain_fit)
@@ -493,7 +500,8 @@ DLSM_ALWAYS_INLINE void PairDLSM::eval(int from, int to, double *_noalias const 
       const double *dX = COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
       const double l0 = COMPACT ? dX[3] : std::sqrt(dX[0] * dX[0] + dX[1] * dX[1] + dX[2] * dX[2]);
       // its failure test scales Un and Us by the bond's strength factor
-      const DLSM::BondLaw law = rows.law<SHEAR != 0, mirror>(type[j], mirror ? surfi[m] : 0);
+      const DLSM::BondLaw law =
+          one_law ? law1 : rows.law<SHEAR != 0, mirror>(type[j], mirror ? surfi[m] : 0);
       const double un = DLSM::normal_deformation(r, l0);
       const double *epsj = SHEAR ? &eps[NSTRAIN * j] : nullptr;
       bool intact = st[m] == FixDLSMBonds::INTACT;
