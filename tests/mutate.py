@@ -47,13 +47,13 @@ MUTANTS = {
                                   "partners.row(i)[m] != DLSMPartnerIndex::ABSENT) nnotintact++;"),
     "crack-lattice-units-ignored": ("src/DLSM/dlsm_crack.cpp", "  if (lattice_units) {", "  if (false) {"),
     # caught before
-    "shear-force-dropped": (LAW, "intact_bond_force(fn, ks, l0, n, T, Tn, F);",
-                            "intact_bond_force(fn, 0.0, l0, n, T, Tn, F);"),
+    "shear-force-dropped": (LAW, "intact_bond_force(fn, ks, l0, v, Tu, Tnu, F);",
+                            "intact_bond_force(fn, 0.0, l0, v, Tu, Tnu, F);"),
     "contact-sign-flipped": (LAW, "return un < 0.0 ? un : 0.0;", "return un < 0.0 ? -un : 0.0;"),
     "alpha-10-percent-off": (SETUP, ": sall[0] / sall[1] / par.vpart;", ": 1.1 * sall[0] / sall[1] / par.vpart;"),
     "weibull-draw-skipped": (SETUP, "  return DLSM::weibull_from_uniform(", "  return 1.0 + 0.0 * DLSM::weibull_from_uniform("),
-    "shear-one-end-strain": (PAIR, "Tn = DLSM::bond_traction(epsi, epsj, n, T);",
-                             "Tn = DLSM::bond_traction(epsi, epsi, n, T);"),
+    "shear-one-end-strain": (PAIR, "Tnu = DLSM::bond_traction(epsi, epsj, v.dx, Tu);",
+                             "Tnu = DLSM::bond_traction(epsi, epsi, v.dx, Tu);"),
     "un-10-percent-low": (PAIR, "if (law.fails(un, us2, lambda)) {",
                           "if (law.fails(un, us2, 0.9 * lambda)) {"),
     # the robustness fixes of issue 12 undone, one at a time
