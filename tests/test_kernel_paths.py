@@ -18,7 +18,9 @@ from lmp import ROOT, run, run_ok
 SCENE = (ROOT / "tests" / "same_results" / "in.scene").read_text()
 STEPS = 100
 # the tolerance. Measured: forces 4e-14 - 3.4e-13 (2D fy), strains 3e-14 - 6e-14,
-# energies and pressure 1e-16 - 9e-15; the difference grows from ~1e-14 at step 10 (the
+# energies and pressure 1e-16 - 9e-15; since the AVX2 strain pass sums by rows in two partial
+# sums (2026-12-24) all columns 4.8e-14 - 1.6e-13 (2D), 7.0e-14 on 2 ranks, thermo 1.5e-15 -
+# 6e-15; the difference grows from ~1e-14 at step 10 (the
 # resting lattice's forces at step 0 are round-off themselves). Any difference of the physics
 # between the paths (a term left out, another order of a non-associative sum of bond terms
 # that is not round-off) is many orders larger
