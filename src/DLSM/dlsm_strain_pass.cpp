@@ -209,13 +209,20 @@ DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int 
     // D = sum dx (x) dX, row-major (by_rows: summed in rows, then D)
     double D[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     DLSM::CurrentSumRows rows;
+    // bond m's partner's position and reference vector
+    auto xj = [&](int m) {
+      return &x[3 * (jl[m] & ~SKIP_BIT)];
+    };
+    auto dXof = [&](int m) {
+      return COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
+    };
     // bond m's current vector dx; returns its reference vector
     auto current = [&](int m, double *dx) -> const double * {
-      const double *xj = &x[3 * (jl[m] & ~SKIP_BIT)];
-      dx[0] = xj[0] - xi0;
-      dx[1] = xj[1] - xi1;
-      dx[2] = xj[2] - xi2;
-      return COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
+      const double *p = xj(m);
+      dx[0] = p[0] - xi0;
+      dx[1] = p[1] - xi1;
+      dx[2] = p[2] - xi2;
+      return dXof(m);
     };
     // adds bond m to D and returns its reference vector; none if it fails the test (test:
     // BREAK_FIRST and the bond intact)
@@ -242,15 +249,9 @@ DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int 
       if (by_rows) {    // the even and odd bonds' sums in turn, without a test of which
         DLSM::CurrentSumRows::v4d xiv[3];
         DLSM::CurrentSumRows::broadcast(&x[3 * i], xiv);
-        auto xj = [&](int m) {
-          return &x[3 * (jl[m] & ~SKIP_BIT)];
-        };
-        auto dX = [&](int m) {
-          return COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
-        };
         for (; m + 1 < np; m += 2) {
-          rows.add_from<0, COMPACT>(xj(m), xiv, dX(m));
-          rows.add_from<1, COMPACT>(xj(m + 1), xiv, dX(m + 1));
+          rows.add_from<0, COMPACT>(xj(m), xiv, dXof(m));
+          rows.add_from<1, COMPACT>(xj(m + 1), xiv, dXof(m + 1));
         }
       }
       for (; m < np; m++) add_bond(m, false);
