@@ -164,6 +164,49 @@ print "RESULT vol $(vol:%.16e)"
         assert abs(r[f"s{k}"] + r[name] * r["vol"]) < 1e-10 * scale, name
 
 
+@pytest.mark.parametrize("np_, threads", [(1, False), (2, False), (1, True)])
+def test_total_energy_alone_is_the_per_bond_tallies_sum(np_, threads):
+    """A step that needs only the total energy (thermo pe, no pressure, no per-atom output:
+    compute pair and the minimisers ask for such steps) sums the bonds' energies inside the
+    force pass; a step with per-atom energies tallies them bond by bond (ev_tally_xyz). The
+    two agree to round-off (the order of a sum: 1e-12 relative) on one rank, on two (a bond to
+    a ghost counts half on each rank) and with threads, in a block with shear springs, broken
+    bonds (a cut) and compressed contacts of broken pairs (the sheared cut's faces)."""
+    threaded = "package omp 2\nsuffix omp\n" if threads else ""
+    r = run_ok(threaded + f"""
+units lj
+atom_modify map array
+boundary p p p
+lattice sc 1.0
+region box prism 0 8 0 6 0 4 0 0 0
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+pair_style dlsm 1.5
+pair_coeff * * {E} 0.2 none
+timestep 0.01
+run 0 post no
+dlsm_crack segment 3.5 -1 3.5 2.5
+displace_atoms all random 0.02 0.02 0.02 4321 units box
+change_box all xy final 0.05 y scale 0.997 remap units box
+thermo_style custom step pe
+thermo_modify norm no
+run 0 post no
+variable alone equal $(pe:%.17g)
+compute pa all pe/atom
+compute ps all reduce sum c_pa
+thermo_style custom step pe c_ps
+thermo_modify norm no
+run 0 post no
+print "RESULT alone ${{alone}}"
+print "RESULT tallied $(pe:%.17g)"
+print "RESULT atoms $(c_ps:%.17g)"
+""", np=np_)
+    assert r["alone"] != 0.0
+    assert abs(r["alone"] - r["tallied"]) < 1e-12 * abs(r["tallied"]), (r["alone"], r["tallied"])
+    assert abs(r["atoms"] - r["tallied"]) < 1e-10 * abs(r["tallied"])
+
+
 def test_atoms_created_later_have_no_bonds():
     # create_atoms after the bonds exist: the bond count is unchanged, and the new atom feels
     # no force from the lattice (it is not bonded, and pair dlsm has no other interaction)

@@ -474,6 +474,10 @@ DLSM_ALWAYS_INLINE void PairDLSM::eval(int from, int to, double *_noalias const 
   bigint nbreak = 0;    // entries of the atoms [from, to) that broke
   double erel = 0.0;
   double lratio = 0.0;    // energy steps: the largest load ratio of the bonds left intact
+  // energy steps that need only the total energy: this rank's share summed here (a bond to
+  // a ghost counts half, as ev_tally_xyz with newton_pair 0 counts it), not a call per bond
+  const bool esum_only = EVFLAG && energy_sum_only();
+  double esum = 0.0;
 
   for (int i = from; i < to; i++) {
     const DLSM::LawRows rows = par.law_rows(type[i]);
@@ -544,13 +548,19 @@ DLSM_ALWAYS_INLINE void PairDLSM::eval(int from, int to, double *_noalias const 
         double *fj = &f[3 * j];
         for (int k = 0; k < 3; k++) fj[k] -= F[k];
       }
-      if (EVFLAG) tally_bond(i, j, nlocal, energy, F, v.dx, thr);
+      if (EVFLAG) {
+        if (esum_only)
+          esum += jowned ? energy : 0.5 * energy;
+        else
+          tally_bond(i, j, nlocal, energy, F, v.dx, thr);
+      }
     }
     // stop at the first non-finite force instead of propagating it (one test per atom)
     if (!std::isfinite(fi[0] + fi[1] + fi[2])) non_finite_force_error(i);
     for (int k = 0; k < 3; k++) f[3 * i + k] += fi[k];
   }
 
+  if (esum_only) tally_energy_sum(esum, thr);
   tally.nbreak += nbreak;
   tally.ereleased += erel;
   tally.load_ratio = std::max(tally.load_ratio, lratio);
@@ -575,6 +585,16 @@ void PairDLSM::tally_bond(int i, int j, int nlocal, double energy, const double 
     tally_bond_thr(i, j, nlocal, energy, F, del, thr);
   else
     ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, F[0], F[1], F[2], del[0], del[1], del[2]);
+}
+
+// (energy_sum_only steps) the sum of a range's bonds' energies: a thread's tally, or this
+// class's
+void PairDLSM::tally_energy_sum(double energy, ThrData *thr)
+{
+  if (thr)
+    tally_energy_sum_thr(energy, thr);
+  else
+    eng_vdwl += energy;
 }
 
 void PairDLSM::non_finite_force_error(int i)

@@ -198,6 +198,11 @@ class PairDLSM : public Pair {
   void tally_bond(int i, int j, int nlocal, double energy, const double *F, const double *dx,
                   ThrData *thr);
   virtual void tally_bond_thr(int, int, int, double, const double *, const double *, ThrData *) {}
+  // an energy step that needs only the total energy (compute pair, thermo pe: no virial, no
+  // per-atom tallies) sums the bonds' energies in the kernel and adds the sum once
+  bool energy_sum_only() const { return eflag_global && !eflag_atom && !vflag_either; }
+  void tally_energy_sum(double energy, ThrData *thr);
+  virtual void tally_energy_sum_thr(double, ThrData *) {}
   bool in_strain_fit(int i, int m, int s, double r, double l0, double Un,
                      bool drop_overstretched) const;
   [[noreturn]] void non_finite_force_error(int i);

@@ -157,6 +157,13 @@ void PairDLSMOMP::tally_bond_thr(int i, int j, int nlocal, double energy, const 
                    thr);
 }
 
+// a thread's sum of its bonds' energies (energy_sum_only steps), each already the share of
+// this rank (newton_pair 1: added as it is)
+void PairDLSMOMP::tally_energy_sum_thr(double energy, ThrData *thr)
+{
+  e_tally_thr(this, 0, 0, atom->nlocal, 1, energy, 0.0, thr);
+}
+
 /* ---------------------------------------------------------------------- */
 
 double PairDLSMOMP::memory_usage()

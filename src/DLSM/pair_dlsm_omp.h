@@ -34,6 +34,7 @@ class PairDLSMOMP : public PairDLSM, public ThrOMP {
   void compute_strain() override;
   bigint cache_atoms() override;
   void tally_bond_thr(int, int, int, double, const double *, const double *, ThrData *) override;
+  void tally_energy_sum_thr(double, ThrData *) override;
 
  private:
   std::vector<std::vector<PartnerBreak>> partner_breaks;    // per thread: this pass's breaks
