@@ -1,10 +1,12 @@
 """Regression of the main example, examples/scb/in.scb, at its default resolution (2 mm
-particles, 8780 particles, about 30 s on 2 ranks).
+particles, 8780 particles): its default loading (the static start and adaptive loading, about
+6 s on 2 ranks) and the constant-speed loading it keeps (`-var adapt no`, about 30 s).
 
-Facts asserted: the material of potentials/rock.dlsm was calibrated (examples/scb/calibrate.py)
-so that the mode I peak load equals the mean of the paper's Table 3 beta = 0 rows, 199.5 N, to
-1 %; the run must reproduce it within 10 % (the peak at 2 mm is bimodal under round-off-level
-perturbations: 185 or 201 N). A mode I test breaks the specimen along its symmetry plane: the damaged particles lie
+Facts asserted: the material of potentials/rock.dlsm was calibrated (examples/scb/calibrate.py,
+at constant speed) so that the mode I peak load equals the mean of the paper's Table 3 beta = 0
+rows, 199.5 N, to 1 %; the constant-speed run must reproduce it within 10 % (the peak at 2 mm
+is bimodal under round-off-level perturbations: 185 or 201 N), and the default run's elastic
+response, first break and peak are the constant-speed run's (test_static_start). A mode I test breaks the specimen along its symmetry plane: the damaged particles lie
 within a few particles of x = 0 and the crack runs from the notch tip most of the way to the pin.
 The notch inclined at 54 degrees (mode II, `-var beta 54`) is the digital line of its segment,
 and its crack starts at the notch tip and kinks out of the notch's plane.
@@ -25,16 +27,24 @@ import dlsm_pattern  # noqa: E402
 EXAMPLE = ROOT / "examples" / "scb"
 TARGET_N = 1e3 * np.mean([0.187, 0.193, 0.183, 0.235])
 D, R, A = 0.002, 0.0475, 0.0164
+CONSTANT = "variable adapt index no\n"    # in.scb's constant-speed loading (the calibration's)
+FINAL_DUMP = "\nwrite_dump all custom final.dump id x y z c_dmg modify sort id\n"
+
+
+def in_scb(head=""):
+    """in.scb's text with the potentials' path made absolute, after the lines head (index
+    variables set there override the input's defaults)."""
+    return head + (EXAMPLE / "in.scb").read_text().replace("../../potentials",
+                                                          str(ROOT / "potentials"))
 
 
 @pytest.fixture(scope="module")
 def scb(tmp_path_factory):
+    """in.scb at constant speed (-var adapt no), with the README's plot of its curve."""
     work = tmp_path_factory.mktemp("scb")
     for f in ("in.scb", "plot_scb.py"):
         shutil.copy(EXAMPLE / f, work / f)
-    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
-    r = run_ok(script + "\nwrite_dump all custom final.dump id x y z c_dmg modify sort id\n",
-               np=2, workdir=work, timeout=1200)
+    r = run_ok(in_scb(CONSTANT) + FINAL_DUMP, np=2, workdir=work, timeout=1200)
     # the plot is the README's second command (Debian's python3 has matplotlib)
     subprocess.run(["/usr/bin/python3", "plot_scb.py", "scb_load.txt", "scb_load.png"], cwd=work,
                    check=True)
@@ -42,7 +52,7 @@ def scb(tmp_path_factory):
 
 
 def test_peak_load_matches_table3(scb):
-    # at 2 mm the peak is bimodal under round-off-level perturbations (185.4 or 200.6 N over
+    # the calibration's loading (constant speed); at 2 mm the peak is bimodal under round-off-level perturbations (185.4 or 200.6 N over
     # five 1e-9 d perturbations, examples/scb/README.md): 10 % around the target covers both
     # branches, and no more
     assert abs(scb["Peak load"] / TARGET_N - 1) < 0.10, scb["Peak load"]
@@ -72,8 +82,10 @@ def test_a_run_cut_short_by_nmax_says_so(scb, tmp_path):
     assert "has not failed after nmax = 1000 steps" in log
 
 
-def test_mode_one_crack_path(scb):
-    data = np.loadtxt(scb.workdir / "final.dump", skiprows=9)
+@pytest.mark.parametrize("loading", ["scb", "scb_static"])
+def test_mode_one_crack_path(loading, request):
+    """Both loadings break the specimen along its symmetry plane from the notch tip."""
+    data = np.loadtxt(request.getfixturevalue(loading).workdir / "final.dump", skiprows=9)
     x, y, dmg = data[:, 1], data[:, 2], data[:, 4]
     cracked = dmg >= 0.25
     assert cracked.sum() > 20
@@ -86,12 +98,13 @@ VFAST, VNEAR, UFAST, NADAPT = 0.01, 0.0025, 0.8, 100    # in.scb's adaptive load
 
 
 def adaptive_run(tmp_path_factory, name, extra=""):
-    """in.scb at 2 mm on 2 ranks with adaptive loading at the speeds above (and extra lines)."""
+    """in.scb at 2 mm on 2 ranks with adaptive loading at the speeds above, without the static
+    start (and extra lines)."""
     work = tmp_path_factory.mktemp(name)
-    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
-    head = (f"variable adapt index yes\nvariable vfast index {VFAST}\nvariable vnear index {VNEAR}\n"
-            f"variable ufast index {UFAST}\nvariable nadapt index {NADAPT}\n" + extra)
-    return run_ok(head + script, np=2, workdir=work, timeout=1200)
+    head = (f"variable adapt index yes\nvariable ustatic index 0\nvariable vfast index {VFAST}\n"
+            f"variable vnear index {VNEAR}\nvariable ufast index {UFAST}\n"
+            f"variable nadapt index {NADAPT}\n" + extra)
+    return run_ok(in_scb(head), np=2, workdir=work, timeout=1200)
 
 
 def first_break(a):
@@ -161,12 +174,15 @@ USTATIC = 0.9    # in.scb's static start: the load ratio the elastic response is
 
 @pytest.fixture(scope="module")
 def scb_static(tmp_path_factory):
-    return adaptive_run(tmp_path_factory, "scb_static", f"variable ustatic index {USTATIC}\n")
+    """in.scb as it is: its default loading, the static start to USTATIC and then the adaptive
+    loading at the speeds above (the main example, as cmake/setup.sh runs it)."""
+    work = tmp_path_factory.mktemp("scb_static")
+    return run_ok(in_scb() + FINAL_DUMP, np=2, workdir=work, timeout=1200)
 
 
 def test_static_start(scb, scb_static):
-    """-var ustatic: the elastic response solved by a minimiser up to the load ratio USTATIC,
-    then loaded adaptively. The static state lies on the constant-speed run's curve (its load at
+    """The default loading (-var ustatic 0.9 with adapt yes): the elastic response solved by a
+    minimiser up to the load ratio USTATIC, then loaded adaptively. The static state lies on the constant-speed run's curve (its load at
     its travel within 0.5 %: measured 0.06 %) at the load ratio asked for (within 1 %: the
     geometric nonlinearity of a linear field scaled up, measured 0.2 %); the particles start with
     the velocities of steady loading, so that over the first 200 steps the load stays within 2 %
@@ -191,7 +207,7 @@ def test_static_start(scb, scb_static):
     assert rows[0][7] == pytest.approx(VNEAR, rel=1e-12)
     assert abs(first_break(fast)[1] / first_break(slow)[1] - 1) < 0.01
     # a single 2 mm peak is on one of two branches, 178-202 N in every loading's ensemble
-    # (README; this run 180 N on 2 ranks, the constant-speed one 200 N): 12 % covers both
+    # (README; this run 188.9 N on 2 ranks, the constant-speed one 199.9 N): 12 % covers both
     assert abs(scb_static["Peak load"] / scb["Peak load"] - 1) < 0.12
     steps = [sum(int(n) for n in re.findall(r"^Loop time of \S+ on \d+ procs for (\d+) steps",
                                               r.output, re.M)) for r in (scb, scb_static)]
@@ -204,9 +220,9 @@ def test_static_start_refuses_what_it_cannot_do():
     force left once the material is restored shows (above 1e-4 of the first force: nu 0.24 for
     0.25 leaves 3.5e-3; the right one 1e-6; E does not enter: the displacements do not depend
     on it)."""
-    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
-    script = "variable nmax index 0\n" + script
-    for head, want in (("variable ustatic index 0.9\n", "ustatic = 0.9 with adapt = no: expected 0"),
+    script = in_scb("variable nmax index 0\n")
+    for head, want in (("variable adapt index no\nvariable ustatic index 0.9\n",
+                        "ustatic = 0.9 with adapt = no: expected 0"),
                        ("variable adapt index yes\nvariable ustatic index 1\n",
                         "ustatic = 1 with adapt = yes: expected 0"),
                        ("variable adapt index yes\nvariable ustatic index 0.9\nvariable nu index 0.24\n",
@@ -225,11 +241,10 @@ BETA = 54    # degrees from the load line: mode II at s/R = 0.5 (Table 3's third
 
 @pytest.fixture(scope="module")
 def scb_inclined(tmp_path_factory):
+    """in.scb -var beta 54 with its default loading."""
     work = tmp_path_factory.mktemp("scb54")
-    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
-    script = script.replace("variable beta     index 0", f"variable beta     index {BETA}")
-    return run_ok(script + "\nwrite_dump all custom final.dump id x y z c_dmg modify sort id\n",
-                  np=2, workdir=work, timeout=1200)
+    return run_ok(in_scb(f"variable beta index {BETA}\n") + FINAL_DUMP, np=2, workdir=work,
+                  timeout=1200)
 
 
 def test_inclined_notch_is_the_digital_line_of_its_segment(scb, scb_inclined):
@@ -254,12 +269,13 @@ def test_inclined_notch_is_the_digital_line_of_its_segment(scb, scb_inclined):
 
 
 def test_mode_two_crack_kinks_from_the_notch_tip(scb, scb_inclined):
-    """Mode II (beta = 54): the crack starts at the notch tip (the damaged particle nearest to
-    it within 2 d; measured 1.7 d) and kinks out of the notch's plane, by 70.5 degrees in
-    linear elastic fracture mechanics (maximum tangential stress) and 108 here (the median
-    direction of the damaged particles 2 to 6 d from the tip): between 45 and 135. The peak is
-    above mode I's, as in the experiments (P54/P0 1.83, Table 3; measured here 268.4 / 200.1 =
-    1.34: examples/scb/README.md, "Mixed mode", for why it is low)."""
+    """Mode II (beta = 54, the default loading): the crack starts at the notch tip (the damaged
+    particle nearest to it within 2 d; measured 1.7 d) and kinks out of the notch's plane, by
+    70.5 degrees in linear elastic fracture mechanics (maximum tangential stress) and 111 here
+    (the median direction of the damaged particles 2 to 6 d from the tip; 108 at constant
+    speed): between 45 and 135. The peak is above mode I's at constant speed, as in the
+    experiments (P54/P0 1.83, Table 3; measured here 265.1 / 199.9 = 1.33, at constant speed
+    268.4 / 200.1: examples/scb/README.md, "Mixed mode", for why it is low)."""
     data = np.loadtxt(scb_inclined.workdir / "final.dump", skiprows=9)
     x, y, dmg = data[:, 1], data[:, 2], data[:, 4]
     b = np.radians(BETA)
@@ -294,8 +310,7 @@ def test_rollers_where_the_supports_fall_between_particle_columns():
     """At 0.5 mm and D 95 mm the supports x = +-23.75 mm lie halfway between two particle
     columns (x = 23.5 and 24 mm): the rollers are both columns' bottom particles (a tie), in
     each of the plate's two layers, 4 per side; in.scb once found none there."""
-    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
-    script = "variable nmax index 0\n" + script
+    script = in_scb(CONSTANT + "variable nmax index 0\n")
     head = "variable d index 0.0005\nvariable t index 0.001\n"
     r = run_ok(head + script + '\nprint "RESULT rollers $(count(rollers))"\n')
     assert r["rollers"] == 8, r["rollers"]
@@ -308,8 +323,7 @@ def test_contacts_of_finite_width():
     wpin/2 of the arc's top (0, R), counted here from the lattice sites inside the half disc
     (1.15 mm: no site at a tie). A width below one column, or a pin without particles, is
     refused."""
-    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
-    script = "variable nmax index 0\n" + script
+    script = in_scb(CONSTANT + "variable nmax index 0\n")
     d, t = 0.0005, 0.001
     head = f"variable d index {d}\nvariable t index {t}\n"
     r = run_ok(head + "variable wsup index 0.0025\nvariable wpin index 0.0023\n" + script
@@ -340,8 +354,7 @@ def scb_packing(tmp_path_factory):
     m = run_modes.packing_variables(ROOT / "build" / "lmp", work / "tile", D, 0.25)
     head = "".join(f"variable {k} index {v!r}\n" if isinstance(v, float) else
                    f"variable {k} index {v}\n" for k, v in m.items())
-    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
-    script = "variable nmax index 12000\n" + script
+    script = in_scb(CONSTANT + "variable nmax index 12000\n")
     tail = ("compute bl all dlsm/bond/local batom1 batom2 dx0 dy0 state\nrun 0 post no\n"
             "write_dump all local bonds.dump c_bl[*] modify format float %.17g\n"
             "write_dump all custom atoms.dump id x y z modify sort id format float %.17g\n")
@@ -377,9 +390,24 @@ def test_packing_specimen_is_the_half_disc_without_bonds_across_the_notch(scb_pa
 
 
 def test_packing_is_refused_without_its_numbers():
-    script = (EXAMPLE / "in.scb").read_text().replace("../../potentials", str(ROOT / "potentials"))
+    script = in_scb()
     for head, want in (("variable lattice index fcc\n", "lattice = fcc: expected sc or packing"),
                        ("variable lattice index packing\n",
                         "lattice packing needs -var packing, vp, alpha and rbond > 0")):
         bad = run(head + script)
         assert bad.rc != 0 and want in bad.output, bad.output[-2000:]
+
+
+def test_goal_four_figure_is_made_from_the_committed_results(tmp_path):
+    """bench/loading_pareto.py draws issue 17 goal 4's figure from bench/results alone: every
+    scheme's error is against the one reference it names (the series' references are the same
+    six runs, which the script asserts), the reference itself at time 1 and error 0."""
+    out = tmp_path / "pareto"
+    subprocess.run(["/usr/bin/python3", str(ROOT / "bench" / "loading_pareto.py"), "--out",
+                    str(out)], check=True, capture_output=True)
+    rows = [line.split("|")[1:-1] for line in (tmp_path / "pareto.md").read_text().splitlines()
+            if line.startswith("| ") and not line.startswith("| scheme")]
+    by_name = {r[0].strip(): r for r in rows}
+    ref = by_name["constant 0.00125 m/s (reference)"]
+    assert float(ref[2]) == 1.0 and ref[3].strip() == "+0.0 %"
+    assert len(rows) >= 8 and (tmp_path / "pareto.png").stat().st_size > 1000

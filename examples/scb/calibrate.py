@@ -43,11 +43,21 @@ def launcher(np_):
     return cmd
 
 
+# in.scb loads by default with the static start and adaptive loading (README, "A static
+# start"); the drivers' documented results (calibration, ensembles, modes, toughness, loading
+# schemes) were made at constant speed, so run_scb asks in.scb for it unless told otherwise
+# (adapt yes alone is the adaptive loading without the static start, as the drivers' docs say)
+CONSTANT_SPEED = {"adapt": "no", "ustatic": 0}
+
+
 def run_scb(lmp, np_, variables, workdir, script=None, result="Peak load"):
     """Run in.scb (or another script) in workdir with these -var settings; returns the number
-    of its last line `result: value ...` (default the peak load, N) and the log's text. A peak
-    of a run that its input reports unfinished (in.scb and in.cnbd: nmax steps reached before
-    the specimen failed) raises."""
+    of its last line `result: value ...` (default the peak load, N) and the log's text. in.scb
+    runs at constant speed unless the variables say otherwise (CONSTANT_SPEED). A peak of a
+    run that its input reports unfinished (in.scb and in.cnbd: nmax steps reached before the
+    specimen failed) raises."""
+    if script is None or Path(script).name == "in.scb":
+        variables = {**CONSTANT_SPEED, **variables}
     script = script or HERE / "in.scb"
     cmd = launcher(np_) + [str(lmp), "-in", str(script)]
     for k, v in variables.items():

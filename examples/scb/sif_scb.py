@@ -81,7 +81,8 @@ def isrm_y(a_over_r, s_over_2r=0.5):
 def elastic_script(beta, d, ramp_steps, hold_steps):
     """in.scb made elastic, with a sharp inclined crack and a displacement dump; returns the
     script and the crack's tip."""
-    text = (HERE / "in.scb").read_text()
+    # (its ramp and hold replace the constant-speed loading's run: adapt no)
+    text = "variable adapt index no\n" + (HERE / "in.scb").read_text()
     sb, cb = math.sin(math.radians(beta)), math.cos(math.radians(beta))
     off = (0.5 * d * cb, -0.5 * d * sb)
     tip = (off[0] + A_SCB * sb, off[1] + A_SCB * cb)

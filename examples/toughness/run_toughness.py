@@ -90,8 +90,9 @@ def variables(test, d, material=MATERIAL):
     common = {"d": d, "material": material, "potfile": POTFILE, "E": E, "nu": nu, "rho": rho,
               "D": D_MM * 1e-3}
     if test == "SCB":
+        # (constant speed: in.scb's default loading is the static start)
         return "scb", {**common, "t": B_MM * 1e-3, "a": SCB_A * 1e-3, "sR": SCB_SPAN / D_MM,
-                       "vload": VLOAD}
+                       "vload": VLOAD, "adapt": "no"}
     disc = {**common, "lattice": "sc", "layers": round(B_MM * 1e-3 / d), "cracks": 1, "beta": 0,
             "vload": VLOAD, "maxdisp": stop}
     if test == "CSTBD":
