@@ -87,8 +87,10 @@ struct CurrentSumRows {
   // the same either way)
   template <bool WHOLE> static DLSM_ALWAYS_INLINE void reference(const double *dX, v4d &row)
   {
-    row = v4d{dX[0], dX[1], dX[2], 0.0};
-    if (WHOLE) std::memcpy(&row, dX, sizeof(row));
+    if (WHOLE)
+      std::memcpy(&row, dX, sizeof(row));
+    else
+      row = v4d{dX[0], dX[1], dX[2], 0.0};
   }
   // a bond of current vector dx and reference vector dX (WHOLE: see reference())
   template <int ODD, bool WHOLE> DLSM_ALWAYS_INLINE void add_to(const double *dx, const double *dX)

@@ -209,9 +209,12 @@ DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int 
     // D = sum dx (x) dX, row-major (by_rows: summed in rows, then D)
     double D[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     DLSM::CurrentSumRows rows;
-    // bond m's partner's position and reference vector
+    // bond m's partner (its index without the SKIP_BIT), its position and reference vector
+    auto jof = [&](int m) {
+      return jl[m] & ~SKIP_BIT;
+    };
     auto xj = [&](int m) {
-      return &x[3 * (jl[m] & ~SKIP_BIT)];
+      return &x[3 * jof(m)];
     };
     auto dXof = [&](int m) {
       return COMPACT ? &tab[4 * diri[m]] : &refi[3 * m];
@@ -230,7 +233,7 @@ DLSM_ALWAYS_INLINE bigint DLSMStrainPass::range(const Mode &mode, int from, int 
       double dx[3];
       const double *dX = current(m, dx);
       if (BREAK_FIRST && test) {
-        const int j = jl[m] & ~SKIP_BIT;
+        const int j = jof(m);
         const double l0 = COMPACT ? dX[3] : std::sqrt(DLSM::length2(dX));
         const double u = bonds->strength_of(i, m) * par.Un[type[i]][type[j]];
         if (DLSM::normal_fails(std::sqrt(DLSM::length2(dx)), l0, u)) return nullptr;

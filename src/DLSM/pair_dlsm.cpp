@@ -464,8 +464,9 @@ DLSM_ALWAYS_INLINE void PairDLSM::eval(int from, int to, double *_noalias const 
   const double *tab = bonds->dirtab.data();
   constexpr bool mirror = COMPACT == 2;     // (the surface correction: see force_range)
   constexpr bool one_law = COMPACT == 3;    // (one atom type: see force_range)
-  // its law (read here each call: fix adapt may change it between steps)
-  const DLSM::BondLaw law1 = par.law_rows(1).law<SHEAR != 0, false>(1, 0);
+  // its law (read here each call: fix adapt may change it between steps; unread otherwise)
+  const DLSM::BondLaw law1 = one_law ? par.law_rows(1).law<SHEAR != 0, false>(1, 0)
+                                     : DLSM::BondLaw{};
   constexpr auto shear = static_cast<DLSM::Shear>(SHEAR);
   // shear conservative: the fit term (Q_i + Q_j) dX of every bond in the fits of this
   // computation (those of the strain pass: in_strain_fit)
