@@ -8,8 +8,9 @@ default; one run per scheme: the disc has no perturbation seed).
         [--out loading_2mm]
 
 A scheme is a name and in.scb variables, e.g. `slow:` (none: the constant speed that
-calibrate.run_scb asks for, the pin at vload throughout), `adaptive:adapt=yes,vfast=0.01,
-vnear=0.0025` (without the static start) or `static:adapt=yes,ustatic=0.9` (in.scb's default). The reference is the first
+calibrate.run_scb asks for, the pin at vload throughout),
+`adaptive:adapt=yes,vfast=0.01,vnear=0.0025` (without the static start) or
+`static:adapt=yes,ustatic=0.9` (in.scb's default). The reference is the first
 scheme's ensemble mean. For each scheme the script prints and writes (OUT.md) the mean peak,
 its spread and its error against the reference, the load at the first break (the end of the
 elastic response, which loading must not change), the steps and the wall time per run, and
