@@ -71,15 +71,22 @@ def test_a_run_cut_short_by_nmax_says_so(scb, tmp_path):
     """A pin slowed by the user needs more steps than the default nmax; a run that ends there
     before the load has fallen to a quarter of its peak says that its peak is that of an
     unfinished test, and the drivers' run_scb (calibration, ensembles) refuses the number. The
-    default run, which fails within nmax, does not say it."""
+    default run, which fails within nmax, does not say it, and run_scb returns its peak (the
+    log's echo of the input's warning command, with the same words, is not the warning: it
+    once made run_scb refuse every run)."""
     assert not re.search(r"has not failed after nmax = \d+ steps", scb.output)
     sys.path.insert(0, str(EXAMPLE))
     import calibrate
+    lmp, pot = ROOT / "build" / "lmp", ROOT / "potentials" / "rock.dlsm"
     with pytest.raises(RuntimeError, match="unfinished test"):
-        calibrate.run_scb(ROOT / "build" / "lmp", 1,
-                          {"nmax": 1000, "potfile": ROOT / "potentials" / "rock.dlsm"}, tmp_path)
+        calibrate.run_scb(lmp, 1, {"nmax": 1000, "potfile": pot}, tmp_path)
     log = (tmp_path / "log.lammps").read_text()
     assert "has not failed after nmax = 1000 steps" in log
+    done = tmp_path / "done"
+    done.mkdir()
+    peak, log = calibrate.run_scb(lmp, 1, {"potfile": pot, "adapt": "yes", "ustatic": 0.9}, done)
+    assert "the specimen has not failed after nmax" in log    # the echo
+    assert peak == float(re.findall(r"^Peak load: (\S+)", log, re.M)[-1]) and peak > 100
 
 
 @pytest.mark.parametrize("loading", ["scb", "scb_static"])
@@ -212,6 +219,22 @@ def test_static_start(scb, scb_static):
     steps = [sum(int(n) for n in re.findall(r"^Loop time of \S+ on \d+ procs for (\d+) steps",
                                               r.output, re.M)) for r in (scb, scb_static)]
     assert steps[1] < steps[0] / 5, steps
+
+
+def test_stopping_sooner_keeps_the_peak(scb_static, tmp_path):
+    """-var fstop 0.8: the run stops once the load has fallen below 0.8 of its peak instead of
+    a quarter. Up to there it is the default run step for step (same input, ranks and round-
+    off), so its peak is the default's to the last digit, in fewer steps (measured 0.83 of
+    them at 2 mm: the load falls steadily after the peak); fstop outside (0, 1) is refused."""
+    r = run_ok(in_scb("variable fstop index 0.8\n"), np=2, workdir=tmp_path, timeout=1200)
+    assert r["Peak load"] == scb_static["Peak load"]
+    last = np.loadtxt(tmp_path / "scb_load.txt")[-1]
+    assert 0.25 * r["Peak load"] < last[1] < 0.8 * r["Peak load"], last
+    steps = [max(thermo_rows(x.output)) for x in (scb_static, r)]
+    assert steps[1] < steps[0], steps
+    for bad in ("0", "1"):
+        b = run(in_scb(f"variable fstop index {bad}\nvariable nmax index 0\n"))
+        assert b.rc != 0 and f"fstop = {bad}: expected 0 < fstop < 1" in b.output
 
 
 def test_static_start_refuses_what_it_cannot_do():

@@ -64,7 +64,10 @@ def run_scb(lmp, np_, variables, workdir, script=None, result="Peak load"):
         cmd += ["-var", k, str(v)]
     subprocess.run(cmd + ["-log", "log.lammps", "-screen", "none"], cwd=workdir, check=True)
     text = (Path(workdir) / "log.lammps").read_text()
-    if result == "Peak load" and "the specimen has not failed after nmax" in text:
+    # (the warning as printed, its number substituted: the log's echo of the input's if
+    # command holds the same words)
+    if result == "Peak load" and re.search(
+            r"^in\.\w+: WARNING: the specimen has not failed after nmax = \d+ steps", text, re.M):
         raise RuntimeError(f"{script}: the run ended before the specimen failed, so its peak is "
                            "that of an unfinished test: raise -var nmax (its log: "
                            f"{Path(workdir) / 'log.lammps'})")
