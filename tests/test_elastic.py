@@ -170,8 +170,8 @@ def test_total_energy_alone_is_the_per_bond_tallies_sum(np_, threads):
     compute pair and the minimisers ask for such steps) sums the bonds' energies inside the
     force pass; a step with per-atom energies tallies them bond by bond (ev_tally_xyz). The
     two agree to round-off (the order of a sum: 1e-12 relative) on one rank, on two (a bond to
-    a ghost counts half on each rank) and with threads, in a block with shear springs, broken
-    bonds (a cut) and compressed contacts of broken pairs (the sheared cut's faces)."""
+    a ghost counts half on each rank) and with threads, in a sheared, compressed block with
+    shear springs and a cut (64 broken pairs, which keep their compression-only contacts)."""
     threaded = "package omp 2\nsuffix omp\n" if threads else ""
     r = run_ok(threaded + f"""
 units lj
